@@ -1,11 +1,15 @@
 // `blastfdem run MODEL.yaml [-o OUT] [--set PATH=VALUE ...] [--quiet]`: a model whose root has a
-// `solid:` block runs the FEM/DEM solid; otherwise it is a gas-network model.
+// `coupling:` block runs the gas network and the solid together, one with only a `solid:` block
+// the FEM/DEM solid; otherwise it is a gas-network model.
 #include "Commands.h"
 #include "blast/gas/GasRun.h"
 #include "blast/io/InputNode.h"
 
 #ifdef BLAST_HAVE_SOLID
 #include "blast/solid/SolidRun.h"
+#endif
+#ifdef BLAST_HAVE_COUPLING
+#include "blast/coupling/CoupledRun.h"
 #endif
 
 #include <memory>
@@ -26,6 +30,17 @@ struct RunArguments {
 int runModelFile(const std::string &model, const std::string &outputDirectory,
                  const std::vector<std::string> &overrides, bool quiet) {
   const io::InputNode root = io::InputNode::loadFile(model, overrides);
+  if (root.has("coupling")) {
+#ifdef BLAST_HAVE_COUPLING
+    coupling::CoupledRunOptions options;
+    options.outputDirectory = outputDirectory;
+    options.quiet = quiet;
+    (void)coupling::runCoupledModel(root, options);
+    return 0;
+#else
+    root.fail("coupling", "this blastfdem was built without the coupling library (it needs the solid)");
+#endif
+  }
   if (root.has("solid")) {
 #ifdef BLAST_HAVE_SOLID
     solid::SolidRunOptions options;

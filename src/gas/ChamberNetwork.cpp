@@ -202,6 +202,14 @@ void ChamberNetwork::setExternalVolume(int chamber, double volume, double volume
   }
   entry.externalVolume = volume;
   entry.externalRate = volumeRate;
+  entry.externalLinear = false;
+}
+
+void ChamberNetwork::setExternalVolumePath(int chamber, double time, double volume, double volumeRate) {
+  setExternalVolume(chamber, volume, volumeRate);
+  auto &entry = chambers_.at(chamber);
+  entry.externalTime = time;
+  entry.externalLinear = true;
 }
 
 void ChamberNetwork::setConduitGeometry(int conduit, const ConduitGeometry &geometry) {
@@ -224,6 +232,11 @@ int ChamberNetwork::ventedMassSlot() const {
 }
 
 std::vector<double> ChamberNetwork::initialState() const {
+  // Fixed at the first call (the integrator's start): an external volume changes afterwards, and
+  // the balance needs the gas there was at the start, not the gas the start state would hold now.
+  if (initialState_.size() == stateSize()) {
+    return initialState_;
+  }
   std::vector<double> y(stateSize(), 0.0);
   for (const auto &entry : chambers_) {
     if (entry.slot < 0) {
@@ -236,6 +249,7 @@ std::vector<double> ChamberNetwork::initialState() const {
     y[entry.slot] = rho * volume;
     y[entry.slot + 1] = rho * volume * eos_->internalEnergy(rho, entry.spec.temperature);
   }
+  initialState_ = y;
   return y;
 }
 
@@ -282,7 +296,8 @@ void ChamberNetwork::volumeOf(const ChamberEntry &entry, double t, std::span<con
     volume = interpolate(entry.spec.volumeTableTime, entry.spec.volumeTableValue, t, rate);
     return;
   case VolumeLaw::external:
-    volume = entry.externalVolume;
+    volume =
+        entry.externalVolume + (entry.externalLinear ? entry.externalRate * (t - entry.externalTime) : 0.0);
     rate = entry.externalRate;
     return;
   case VolumeLaw::body: {

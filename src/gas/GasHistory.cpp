@@ -1,11 +1,9 @@
-#include "GasHistory.h"
+#include "blast/gas/GasHistory.h"
 
 namespace blast::gas {
 
-GasHistory::GasHistory(const std::string &path, const ChamberNetwork &network, const std::string &title)
-    : network_(network), writer_(path) {
-  writer_.addGlobalAttribute("title", title);
-  writer_.addGlobalAttribute("source", "blastfdem gas network");
+GasHistory::GasHistory(io::HistoryWriter &writer, const ChamberNetwork &network)
+    : network_(network), writer_(writer) {
   writer_.addGlobalAttribute("flow_mode", network.flowMode() == FlowMode::paper ? "paper" : "consistent");
   writer_.addGlobalAttribute("eos", network.eos().name());
   std::vector<std::string> chambers;
@@ -59,11 +57,9 @@ GasHistory::GasHistory(const std::string &path, const ChamberNetwork &network, c
   energyError_ =
       writer_.addSeries("energy_balance_error", "1",
                         "|U - (initial + detonated - vented - work)| / (initial + detonated + work)");
-  writer_.endDefinition();
 }
 
-void GasHistory::record(double t, std::span<const double> y) {
-  writer_.beginRecord(t);
+void GasHistory::write(double t, std::span<const double> y) {
   const int n = network_.chamberCount();
   for (auto &column : scratch_) {
     column.assign(static_cast<std::size_t>(n), 0.0);
@@ -127,7 +123,6 @@ void GasHistory::record(double t, std::span<const double> y) {
   writer_.write(gasEnergy_, b.gasEnergy);
   writer_.write(massError_, b.massError());
   writer_.write(energyError_, b.energyError());
-  writer_.flush();
 }
 
 } // namespace blast::gas

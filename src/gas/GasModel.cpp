@@ -72,6 +72,11 @@ void readChambers(const io::InputNode &root, ChamberNetwork &network) {
         }
         spec.volume = spec.volumeTableValue.front();
         law = VolumeLaw::table;
+      } else if (node.has("volume_from")) {
+        // A coupling (a solid's boundary) gives the volume and its rate every step.
+        (void)node.choice("volume_from", {"solid"});
+        spec.volume = 0.0;
+        law = VolumeLaw::external;
       } else {
         spec.volume = node.number("volume", Range::positive(), "m^3");
       }

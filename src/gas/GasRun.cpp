@@ -1,7 +1,7 @@
 #include "blast/gas/GasRun.h"
 
-#include "GasHistory.h"
 #include "blast/core/Progress.h"
+#include "blast/gas/GasHistory.h"
 #include "blast/gas/GasModel.h"
 
 #include <algorithm>
@@ -18,24 +18,32 @@ GasRunSummary runGasModel(const io::InputNode &root, const GasRunOptions &option
   root.checkUnknownKeys();
 
   std::filesystem::create_directories(options.outputDirectory);
-  GasHistory history((std::filesystem::path(options.outputDirectory) / "history.nc").string(), *model.network,
-                     model.title);
   NetworkIntegrator integrator(*model.network, model.integrator);
+  io::HistoryWriter writer((std::filesystem::path(options.outputDirectory) / "history.nc").string());
+  writer.addGlobalAttribute("title", model.title);
+  writer.addGlobalAttribute("source", "blastfdem gas network");
+  GasHistory history(writer, *model.network);
+  writer.endDefinition();
+  const auto record = [&] {
+    writer.beginRecord(integrator.time());
+    history.write(integrator.time(), integrator.state());
+    writer.flush();
+  };
   Progress progress("gas", model.integrator.startTime, model.endTime, options.quiet ? nullptr : stderr);
-  history.record(integrator.time(), integrator.state());
+  record();
   const double start = integrator.time();
   const auto records = static_cast<long>(std::ceil((model.endTime - start) / model.outputInterval - 1e-9));
   for (long k = 1; k <= records; ++k) {
     const double target = std::min(model.endTime, start + static_cast<double>(k) * model.outputInterval);
     integrator.advanceTo(target);
-    history.record(integrator.time(), integrator.state());
+    record();
     progress.update(integrator.time(), integrator.statistics().steps);
   }
   progress.finish(integrator.time(), integrator.statistics().steps);
 
   GasRunSummary summary;
   summary.endTime = integrator.time();
-  summary.records = history.records();
+  summary.records = writer.records();
   summary.balance = model.network->balance(integrator.time(), integrator.state());
   summary.statistics = integrator.statistics();
   summary.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();

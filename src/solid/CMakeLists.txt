@@ -2,7 +2,7 @@
 include(${CMAKE_CURRENT_SOURCE_DIR}/contact.cmake OPTIONAL)
 set(BLAST_SOLID_SOURCES
     Mesh.cpp MeshGenerator.cpp ElasticMaterial.cpp CohesiveLaw.cpp RankineCriterion.cpp TimeTable.cpp
-    BoundaryConditions.cpp EnergyBalance.cpp CrackNetwork.cpp SolidModel.cpp VtuWriter.cpp SolidRun.cpp)
+    BoundaryConditions.cpp EnergyBalance.cpp CrackNetwork.cpp SolidModel.cpp SolidHistory.cpp VtuWriter.cpp SolidRun.cpp)
 set(BLAST_SOLID_PRIVATE_DEPS ${GMSH_LIBRARY})
 if(TARGET OpenMP::OpenMP_CXX)
   list(APPEND BLAST_SOLID_PRIVATE_DEPS OpenMP::OpenMP_CXX)

@@ -4,6 +4,7 @@
 #include "blast/core/Progress.h"
 #include "blast/io/HistoryFile.h"
 #include "blast/solid/MeshGenerator.h"
+#include "blast/solid/SolidHistory.h"
 #include "blast/solid/TimeTable.h"
 #include "blast/solid/VtuWriter.h"
 
@@ -262,31 +263,7 @@ int runSolidModel(const io::InputNode &root, const SolidRunOptions &options) {
   std::filesystem::create_directories(out);
   io::HistoryWriter history((out / "history.nc").string());
   history.addGlobalAttribute("source", "blastfdem solid (FEM/DEM)");
-  const int kinetic =
-      history.addSeries("kinetic_energy", "J", "kinetic energy (per m of thickness in plane strain)");
-  const int strain = history.addSeries("strain_energy", "J", "elastic strain energy of the triangles");
-  const int cohesive = history.addSeries("cohesive_energy", "J", "elastic energy stored in cohesive cracks");
-  const int contactEnergy =
-      history.addSeries("contact_energy", "J", "energy stored in contact penalty springs");
-  const int fracture =
-      history.addSeries("fracture_dissipated", "J", "energy dissipated by cohesive cracking");
-  const int friction = history.addSeries("friction_dissipated", "J", "energy dissipated by contact friction");
-  const int damping = history.addSeries("damping_dissipated", "J", "energy dissipated by mass damping");
-  const int work =
-      history.addSeries("external_work", "J", "work of loads, prescribed velocities and gravity");
-  const int residual = history.addSeries("energy_residual", "J", "energy balance residual");
-  const int relative = history.addSeries("energy_balance_error", "1",
-                                         "energy balance residual relative to the energy exchanged");
-  const int failed = history.addSeries("failed_edges", "1", "number of failed (cracked) element edges");
-  const int separatedEdges = history.addSeries("separated_edges", "1", "failed edges with no cohesion left");
-  const int crackLength = history.addSeries("crack_length", "m", "total length of the failed edges");
-  const int fragmentCount = history.addSeries("fragments", "1", "number of fragments");
-  const int stepSize = history.addSeries("time_step", "s", "time step");
-  std::vector<int> volumeSeries;
-  volumeSeries.reserve(closed.size());
-  for (const auto &name : closed) {
-    volumeSeries.push_back(history.addSeries(name + "_volume", "m^3", "volume enclosed by boundary " + name));
-  }
+  SolidHistory series(history, closed);
   history.endDefinition();
   VtuWriter snapshots(out.string());
 
@@ -299,29 +276,7 @@ int runSolidModel(const io::InputNode &root, const SolidRunOptions &options) {
                         " % at t = " + std::to_string(model->time()) + " s (unstable run)");
     }
     history.beginRecord(model->time());
-    history.write(kinetic, e.kinetic);
-    history.write(strain, e.strain);
-    history.write(cohesive, e.cohesiveStored);
-    history.write(contactEnergy, e.contactStored);
-    history.write(fracture, e.fractureDissipated);
-    history.write(friction, e.frictionDissipated);
-    history.write(damping, e.dampingDissipated);
-    history.write(work, e.externalWork);
-    history.write(residual, e.residual());
-    history.write(relative, e.relativeError());
-    const auto network = model->crackNetwork();
-    double separated = 0.0;
-    for (const auto &f : network.faces) {
-      separated += f.separated ? 1.0 : 0.0;
-    }
-    history.write(failed, static_cast<double>(network.faces.size()));
-    history.write(separatedEdges, separated);
-    history.write(crackLength, network.totalLength());
-    history.write(fragmentCount, static_cast<double>(model->fragments().size()));
-    history.write(stepSize, model->timeStep());
-    for (std::size_t i = 0; i < closed.size(); ++i) {
-      history.write(volumeSeries[i], model->enclosedVolume(closed[i]));
-    }
+    series.write(*model);
     history.flush();
   };
   Progress progress("solid", 0.0, endTime, options.quiet ? nullptr : stderr);

@@ -73,7 +73,7 @@ VtuWriter::VtuWriter(std::string directory) : directory_(std::move(directory)) {
   pvdPath_ = (std::filesystem::path(directory_) / "mesh.pvd").string();
 }
 
-void VtuWriter::write(const SolidModel &model) {
+void VtuWriter::write(const SolidModel &model, std::span<const double> crackPressure) {
   const int index = snapshots();
   char name[64];
   const auto n = model.nodeCount();
@@ -131,7 +131,7 @@ void VtuWriter::write(const SolidModel &model) {
     const std::size_t faces = network.faces.size();
     xml << header(4 * faces, 2 * faces);
     std::vector<double> points;
-    std::vector<double> opening, damage;
+    std::vector<double> opening, damage, pressure;
     std::vector<std::int32_t> separated, crack(2 * faces, -1);
     std::vector<std::int64_t> connectivity, offsets;
     for (std::size_t c = 0; c < network.cracks.size(); ++c) {
@@ -150,13 +150,15 @@ void VtuWriter::write(const SolidModel &model) {
         opening.push_back(0.5 * (face.opening[0] + face.opening[1]));
         damage.push_back(face.damage);
         separated.push_back(face.separated ? 1 : 0);
+        const auto i = static_cast<std::size_t>(&face - network.faces.data());
+        pressure.push_back(i < crackPressure.size() ? crackPressure[i] : 0.0);
       }
     }
     std::vector<std::uint8_t> types(2 * faces, 3); // VTK_LINE
     xml << "<CellData Scalars=\"damage\">\n"
         << data.add("opening", "Float64", 1, opening) << data.add("damage", "Float64", 1, damage)
         << data.add("separated", "Int32", 1, separated) << data.add("crack", "Int32", 1, crack)
-        << "</CellData>\n";
+        << data.add("gas_pressure", "Float64", 1, pressure) << "</CellData>\n";
     xml << "<Points>\n" << data.add("points", "Float64", 3, points) << "</Points>\n";
     xml << "<Cells>\n"
         << data.add("connectivity", "Int64", 1, connectivity) << data.add("offsets", "Int64", 1, offsets)

@@ -47,6 +47,9 @@ public:
 
   // Coupling: a chamber with VolumeLaw::external takes its volume and rate from outside.
   void setExternalVolume(int chamber, double volume, double volumeRate);
+  // The same, moving linearly from now on: V(t) = volume + volumeRate (t - time), so that the
+  // chamber's density follows the wall over an integration interval (operator splitting).
+  void setExternalVolumePath(int chamber, double time, double volume, double volumeRate);
   // A conduit's geometry changed (a crack opened): rebuilds its flow characteristics.
   void setConduitGeometry(int conduit, const ConduitGeometry &geometry);
   void setConduitOpen(int conduit, bool open);
@@ -101,7 +104,9 @@ private:
     int body = -1; // VolumeLaw::body: the body that moves its wall
     double externalVolume = 0.0;
     double externalRate = 0.0;
-    ChamberState fixed; // reservoirs: their constant state
+    double externalTime = 0.0;   // s, with externalLinear
+    bool externalLinear = false; // volume moves at externalRate from externalTime
+    ChamberState fixed;          // reservoirs: their constant state
   };
   struct ConduitEntry {
     ConduitSpec spec;
@@ -161,6 +166,7 @@ private:
         soundSpeed, enthalpy;
   };
   mutable ChamberArrays thermo_;
+  mutable std::vector<double> initialState_; // fixed at the first initialState()
   mutable SparsePattern pattern_;
   mutable bool patternBuilt_ = false;
   // For each conduit: positions in the value array of its 4 (rows) x 4 (columns) block and of the

@@ -2,8 +2,9 @@
 // ParaView output of a SolidModel: one VTK XML UnstructuredGrid (.vtu, raw appended binary)
 // per snapshot for the triangles (point data: displacement, velocity; cell data: stress, damage,
 // fragment id, failed-edge count) and one for the crack faces (line cells: opening, damage,
-// separated), collected in a .pvd file. Every file is written to a temporary name and renamed,
-// so a run killed at any moment leaves only complete files behind.
+// separated, the gas pressure loading them), collected in a .pvd file. Every file is written to a temporary
+// name and renamed, so a run killed at any moment leaves only complete files behind.
+#include <span>
 #include <string>
 #include <vector>
 
@@ -16,7 +17,9 @@ public:
   // `directory`/mesh/ receives the snapshots, `directory`/mesh.pvd the collection.
   explicit VtuWriter(std::string directory);
   // Writes snapshot number `snapshots()` at the model's current time and rewrites the .pvd.
-  void write(const SolidModel &model);
+  // `crackPressure`: the gas pressure on each crack face (Pa, by crackNetwork() face index);
+  // faces beyond its end get 0.
+  void write(const SolidModel &model, std::span<const double> crackPressure = {});
   [[nodiscard]] int snapshots() const { return static_cast<int>(times_.size()); }
   [[nodiscard]] const std::string &pvdPath() const { return pvdPath_; }
 

@@ -1,0 +1,44 @@
+#pragma once
+// The gas volume that a named boundary of the solid encloses (a borehole, a gun chamber), as a
+// closed chain of its faces in the deformed configuration, and its rate from the nodal velocities.
+//
+// When a crack reaches the boundary, its mouth node is duplicated and the boundary's faces no
+// longer share their end nodes. The chain is then closed across each mouth by the chord between
+// the two copies of the node, so the enclosure is the hole up to the crack mouths; the gas in the
+// crack itself is counted by CrackGas, from the crack faces. (Summing the faces alone, as a shoelace
+// over an open chain, depends on the origin and goes wrong as soon as a mouth opens.)
+//
+// Plane strain: area x thickness. Axisymmetric (x = r): the revolved volume 2 pi \int r dA, by
+// Green's theorem -2 pi \oint r^2/2 dz over the chain; a chain whose two ends lie on the axis is
+// closed along it (a chamber on the axis, e.g. a gun's).
+#include "blast/solid/SolidModel.h"
+
+#include <string>
+#include <vector>
+
+namespace blast::coupling {
+
+struct Enclosure {
+  double volume = 0.0; // m^3 (plane strain: per the model's thickness)
+  double rate = 0.0;   // dV/dt from the nodal velocities, m^3/s
+};
+
+class ChamberEnclosure {
+public:
+  // Orders the boundary's faces into one chain; throws blast::Error when the boundary does not
+  // exist or is not a closed chain (or, axisymmetric, a chain from the axis to the axis).
+  ChamberEnclosure(const solid::SolidModel &solid, std::string boundary);
+
+  [[nodiscard]] Enclosure measure(const solid::SolidModel &solid) const;
+  [[nodiscard]] const std::string &boundary() const { return boundary_; }
+  [[nodiscard]] int group() const { return group_; }
+  // The chain's faces in order, as indices into SolidModel::boundaryFaces(boundary()).
+  [[nodiscard]] const std::vector<int> &order() const { return order_; }
+
+private:
+  std::string boundary_;
+  int group_ = -1;
+  std::vector<int> order_;
+};
+
+} // namespace blast::coupling

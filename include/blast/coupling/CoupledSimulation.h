@@ -1,0 +1,147 @@
+#pragma once
+// The explosion computed with the gas and the cracking solid together (the paper's Section 3 and
+// Example 3): the gas network (blast::gas) and the FEM/DEM solid (blast::solid) advanced by
+// operator splitting over macro steps of k solid steps.
+//
+//   Lie:    solid over [t, t+D] under the pressures at t; the chambers' volumes are measured on the
+//           deformed solid; the gas over [t, t+D] with each volume moving linearly between the two
+//           measurements (so the gas does its P dV work along the wall's path).      First order.
+//   Strang: gas over [t, t+D/2] along the volume extrapolated from the wall's velocity; solid over
+//           [t, t+D] under the half-step pressures; gas over [t+D/2, t+D] to the measured
+//           volume.                                                                  Second order.
+//
+// Each coupled chamber is a chamber of the network with VolumeLaw::external bounded by a closed
+// boundary of the solid (ChamberEnclosure), plus the cracks its gas reaches within the effective
+// zone (CrackGas): their faces carry the chamber's pressure and their volume is gas volume; the
+// cracks that leave the zone vent through a conduit to an atmosphere reservoir.
+//
+// Energy across the interface: the gas's work (the network's integral of P dV) and the work of
+// the pressure loads on the solid (the pressure the solid saw times the volume change of each
+// macro step) are accumulated side by side (InterfaceBalance); they differ by the splitting error.
+//
+// Loading: `coupled` is the paper's proposed algorithm (Fig. 28). `held` is the algorithm of the
+// paper's ref. [15] (Fig. 27): the chambers' walls carry a prescribed pressure until detonation
+// ends, the gas sees the undeformed volume until then, and the two are coupled only afterwards
+// (the gas then expands at once into the volume the wall has reached: a free expansion).
+#include "blast/coupling/ChamberEnclosure.h"
+#include "blast/coupling/CrackGas.h"
+#include "blast/coupling/EffectiveZone.h"
+#include "blast/gas/ChamberNetwork.h"
+#include "blast/gas/NetworkIntegrator.h"
+#include "blast/solid/SolidModel.h"
+
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace blast::coupling {
+
+enum class Splitting { lie, strang };
+enum class Loading { coupled, held };
+
+struct ChamberCoupling {
+  int chamber = -1;     // chamber of the network; its VolumeLaw must be external
+  std::string boundary; // closed boundary of the solid that encloses it
+  EffectiveZone zone = EffectiveZone::everywhere();
+  bool cracks = true;        // the gas enters the cracks that open on the boundary
+  int atmosphere = -1;       // reservoir that cracks leaving the zone vent to; -1: none
+  double ventFriction = 0.0; // Darcy f of the crack vent (Eq. 21)
+};
+
+struct CouplingSettings {
+  Splitting splitting = Splitting::strang;
+  int solidStepsPerMacroStep = 1; // k
+  Loading loading = Loading::coupled;
+  double heldPressure = 0.0;         // Pa, with Loading::held
+  double heldUntil = -1.0;           // s, with Loading::held; < 0: the last detonation of the network
+  int crackUpdateInterval = 1;       // macro steps between updates of the crack gas
+  double ventUpdateTolerance = 0.02; // relative change of a vent's area or length that rebuilds it
+};
+
+// Work across the gas-solid interface (J, per the thickness in plane strain).
+struct InterfaceBalance {
+  double gasWork = 0.0;             // integral of P dV done by the coupled chambers' gas
+  double loadWork = 0.0;            // work of the gas pressure on the solid: sum of p_solid x dV
+  double heldWork = 0.0;            // work of the held pressure (Loading::held), which no gas supplies
+  double largestStepMismatch = 0.0; // largest |d gasWork - d loadWork| of one macro step
+  [[nodiscard]] double mismatch() const { return gasWork - loadWork; }
+};
+
+// What the coupling knows of one chamber after the last macro step.
+struct CoupledChamberState {
+  double pressure = 0.0;    // Pa, the gas pressure (the load, unless held)
+  double load = 0.0;        // Pa, the pressure the solid carried over the last macro step
+  double holeVolume = 0.0;  // m^3, enclosed by the boundary up to the crack mouths
+  double holeRate = 0.0;    // m^3/s
+  double crackVolume = 0.0; // m^3, of the reached cracks inside the zone
+  double crackLength = 0.0; // m
+  int cracks = 0;           // cracks reached
+  CrackVent vent;
+  int ventConduit = -1; // conduit index in the network, or -1
+};
+
+class CoupledSimulation {
+public:
+  // The network's coupled chambers take their initial volume from the solid here, before the
+  // integrator starts: build the network, then hand both over.
+  CoupledSimulation(std::unique_ptr<solid::SolidModel> solid, std::unique_ptr<gas::ChamberNetwork> network,
+                    const gas::IntegratorOptions &integrator, std::vector<ChamberCoupling> chambers,
+                    CouplingSettings settings);
+  ~CoupledSimulation();
+  CoupledSimulation(const CoupledSimulation &) = delete;
+  CoupledSimulation &operator=(const CoupledSimulation &) = delete;
+
+  // One macro step; returns its length (s). `limit` (s) shortens it to land on a time.
+  double macroStep(double limit);
+  void advanceTo(double time);
+
+  [[nodiscard]] double time() const { return time_; }
+  [[nodiscard]] long macroSteps() const { return macroSteps_; }
+  [[nodiscard]] const solid::SolidModel &solid() const { return *solid_; }
+  [[nodiscard]] const gas::ChamberNetwork &network() const { return *network_; }
+  [[nodiscard]] const gas::NetworkIntegrator &integrator() const { return *integrator_; }
+  [[nodiscard]] std::span<const double> gasState() const;
+  [[nodiscard]] const InterfaceBalance &interfaceBalance() const { return balance_; }
+  [[nodiscard]] std::span<const ChamberCoupling> couplings() const { return couplings_; }
+  [[nodiscard]] std::span<const CoupledChamberState> chambers() const { return states_; }
+  // Pressure the solid carries on each crack face now (index into SolidModel::crackNetwork().faces).
+  [[nodiscard]] std::span<const double> crackFacePressures() const;
+  [[nodiscard]] const CouplingSettings &settings() const { return settings_; }
+  [[nodiscard]] double heldUntil() const { return heldUntil_; }
+  // Seconds of wall clock spent in the solid and in the coupling + gas, for benchmarks.
+  [[nodiscard]] double solidSeconds() const { return solidSeconds_; }
+  [[nodiscard]] double gasSeconds() const { return gasSeconds_; }
+  [[nodiscard]] double couplingSeconds() const { return couplingSeconds_; }
+
+private:
+  struct Loads; // the pressures the solid's load callbacks read
+
+  [[nodiscard]] bool holding(double t) const;
+  void updateCracks();
+  void setLoads(std::span<const double> pressures);
+  void advanceGas(double from, double to, std::span<const double> volumeFrom,
+                  std::span<const double> volumeTo);
+  [[nodiscard]] std::vector<double> gasPressures();
+  [[nodiscard]] std::vector<double> measureVolumes();
+  [[nodiscard]] double gasWork() const;
+
+  std::unique_ptr<solid::SolidModel> solid_;
+  std::unique_ptr<gas::ChamberNetwork> network_;
+  std::unique_ptr<gas::NetworkIntegrator> integrator_;
+  std::vector<ChamberCoupling> couplings_;
+  std::vector<ChamberEnclosure> enclosures_;
+  std::vector<CoupledChamberState> states_;
+  CouplingSettings settings_;
+  std::shared_ptr<Loads> loads_;
+  InterfaceBalance balance_;
+  double time_ = 0.0;
+  double heldUntil_ = -1.0;
+  long macroSteps_ = 0;
+  std::vector<double> volumes_;     // gas volume of each coupled chamber at time_
+  std::vector<double> crackRates_;  // d(crack volume)/dt estimated over the last macro step
+  std::vector<double> heldVolumes_; // Loading::held: the volume the gas keeps until coupling
+  double solidSeconds_ = 0.0, gasSeconds_ = 0.0, couplingSeconds_ = 0.0;
+};
+
+} // namespace blast::coupling

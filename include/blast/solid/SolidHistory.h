@@ -1,0 +1,28 @@
+#pragma once
+// A SolidModel's time series in a history file: the energies and their balance, the cracks and
+// fragments, the time step, and the volume enclosed by chosen boundaries. It defines its series in
+// a writer that others may share (a coupled run adds the gas network's) and writes them into the
+// record the writer's owner began.
+#include "blast/io/HistoryFile.h"
+#include "blast/solid/SolidModel.h"
+
+#include <string>
+#include <vector>
+
+namespace blast::solid {
+
+class SolidHistory {
+public:
+  // `volumeBoundaries`: closed boundaries whose enclosed volume is recorded as <name>_volume.
+  SolidHistory(io::HistoryWriter &writer, std::vector<std::string> volumeBoundaries);
+  void write(const SolidModel &model);
+
+private:
+  io::HistoryWriter &writer_;
+  std::vector<std::string> volumeBoundaries_;
+  int kinetic_, strain_, cohesive_, contact_, fracture_, friction_, damping_, work_, residual_, relative_;
+  int failed_, separated_, crackLength_, fragments_, timeStep_;
+  std::vector<int> volumes_;
+};
+
+} // namespace blast::solid

@@ -1,0 +1,140 @@
+#include "blast/coupling/CoupledModel.h"
+
+#include "blast/core/Error.h"
+#include "blast/gas/GasModel.h"
+#include "blast/solid/SolidRun.h"
+
+namespace blast::coupling {
+namespace {
+
+std::array<double, 2> readPoint(const io::InputNode &node, const std::string &key) {
+  const auto values = node.numbers(key, Range::any(), "m");
+  if (values.size() != 2) {
+    node.fail(key, "needs two coordinates [x, y] (m)");
+  }
+  return {values[0], values[1]};
+}
+
+} // namespace
+
+EffectiveZone readEffectiveZone(const io::InputNode &zone) {
+  const int kinds =
+      (zone.has("circle") ? 1 : 0) + (zone.has("rectangle") ? 1 : 0) + (zone.has("polygon") ? 1 : 0);
+  if (kinds != 1) {
+    zone.fail("", "give exactly one of `circle` (center, radius), `rectangle` (lower, upper) or `polygon` "
+                  "(vertices)");
+  }
+  try {
+    if (zone.has("circle")) {
+      const auto circle = zone.child("circle");
+      return EffectiveZone::circle(readPoint(circle, "center"),
+                                   circle.number("radius", Range::positive(), "m"));
+    }
+    if (zone.has("rectangle")) {
+      const auto rectangle = zone.child("rectangle");
+      const auto lower = readPoint(rectangle, "lower");
+      const auto upper = readPoint(rectangle, "upper");
+      if (!(upper[0] > lower[0] && upper[1] > lower[1])) {
+        rectangle.fail("upper", "must lie above and to the right of `lower`");
+      }
+      return EffectiveZone::rectangle(lower, upper);
+    }
+    const auto polygon = zone.child("polygon");
+    const auto xs = polygon.numbers("x", Range::any(), "m");
+    const auto ys = polygon.numbers("y", Range::any(), "m");
+    if (xs.size() != ys.size() || xs.size() < 3) {
+      polygon.fail("y", "needs lists `x` and `y` of the same length (>= 3 vertices)");
+    }
+    std::vector<std::array<double, 2>> vertices;
+    for (std::size_t i = 0; i < xs.size(); ++i) {
+      vertices.push_back({xs[i], ys[i]});
+    }
+    return EffectiveZone::polygon(std::move(vertices));
+  } catch (const InputError &) {
+    throw;
+  } catch (const Error &e) {
+    zone.fail("", e.what());
+  }
+}
+
+CoupledModel loadCoupledModel(const io::InputNode &root) {
+  CoupledModel model;
+  gas::GasModel gas = gas::loadGasModel(root, gas::EosRegistry::withBuiltins());
+  model.title = gas.title;
+  model.endTime = gas.endTime;
+  model.outputInterval = gas.outputInterval;
+  if (gas.network->bodyCount() > 0) {
+    root.fail("bodies", "a coupled model moves its walls with the solid: gas `bodies` are not allowed");
+  }
+  const auto solidNode = root.child("solid");
+  auto solid = solid::buildSolidModel(solidNode);
+  const auto solver = root.child("solver");
+  const double fixedStep = solver.number("time_step", 0.0, Range::nonNegative(), "s");
+  if (fixedStep > 0.0) {
+    try {
+      solid->setTimeStep(fixedStep);
+    } catch (const Error &e) {
+      solver.fail("time_step", e.what());
+    }
+  }
+  model.snapshotInterval = model.endTime / 20.0;
+  if (const auto output = root.optionalChild("output")) {
+    model.snapshotInterval =
+        output->number("snapshot_interval", model.snapshotInterval, Range::positive(), "s");
+  }
+
+  const auto coupling = root.child("coupling");
+  CouplingSettings settings;
+  settings.splitting =
+      coupling.choice("splitting", "strang", {"lie", "strang"}) == "lie" ? Splitting::lie : Splitting::strang;
+  settings.solidStepsPerMacroStep =
+      static_cast<int>(coupling.integer("solid_steps_per_macro_step", 1, Range::closed(1, 1000)));
+  settings.crackUpdateInterval =
+      static_cast<int>(coupling.integer("crack_update_interval", 1, Range::closed(1, 1000)));
+  settings.ventUpdateTolerance = coupling.number("vent_update_tolerance", 0.02, Range::open(0.0, 1.0), "1");
+  const std::string loading = coupling.choice("loading", "coupled", {"coupled", "held"});
+  if (loading == "held") {
+    settings.loading = Loading::held;
+    settings.heldPressure = coupling.number("held_pressure", Range::positive(), "Pa");
+    settings.heldUntil = coupling.number("held_until", -1.0, Range::any(), "s");
+  }
+  std::vector<ChamberCoupling> chambers;
+  for (const auto &node : coupling.list("chambers")) {
+    ChamberCoupling c;
+    const std::string name = node.text("chamber");
+    c.chamber = gas.network->findChamber(name);
+    if (c.chamber < 0 || gas.network->chamber(c.chamber).reservoir) {
+      node.fail("chamber", "no (non-reservoir) chamber named '" + name + "' in `chambers`");
+    }
+    c.boundary = node.text("boundary");
+    if (solid->boundaryGroup(c.boundary) < 0) {
+      node.fail("boundary", "the solid has no boundary named '" + c.boundary + "'");
+    }
+    c.cracks = node.flag("cracks", true);
+    if (node.has("vent_to")) {
+      const std::string vent = node.text("vent_to");
+      c.atmosphere = gas.network->findChamber(vent);
+      if (c.atmosphere < 0 || !gas.network->chamber(c.atmosphere).reservoir) {
+        node.fail("vent_to", "no reservoir chamber named '" + vent + "'");
+      }
+    }
+    c.ventFriction = node.number("vent_friction", 0.0, Range::closed(0.0, 10.0), "1");
+    if (const auto zone = node.optionalChild("effective_zone")) {
+      c.zone = readEffectiveZone(*zone);
+    }
+    chambers.push_back(std::move(c));
+  }
+  try {
+    model.simulation = std::make_unique<CoupledSimulation>(std::move(solid), std::move(gas.network),
+                                                           gas.integrator, std::move(chambers), settings);
+  } catch (const InputError &) {
+    throw;
+  } catch (const SolverError &) {
+    throw;
+  } catch (const Error &e) {
+    coupling.fail("chambers", e.what());
+  }
+  return model;
+}
+
+} // namespace blast::coupling

@@ -1,0 +1,103 @@
+#include "blast/coupling/CoupledRun.h"
+
+#include "blast/core/Progress.h"
+#include "blast/coupling/CoupledHistory.h"
+#include "blast/coupling/CoupledModel.h"
+#include "blast/solid/VtuWriter.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+
+namespace blast::coupling {
+
+CoupledRunSummary runCoupledModel(const io::InputNode &root, const CoupledRunOptions &options) {
+  const auto wallStart = std::chrono::steady_clock::now();
+  CoupledModel model = loadCoupledModel(root);
+  root.checkUnknownKeys();
+  auto &sim = *model.simulation;
+
+  const std::filesystem::path out = options.outputDirectory.empty() ? "." : options.outputDirectory;
+  std::filesystem::create_directories(out);
+  CoupledHistory history((out / "history.nc").string(), sim, model.title);
+  solid::VtuWriter snapshots(out.string());
+  Progress progress("coupled", sim.time(), model.endTime, options.quiet ? nullptr : stderr);
+
+  history.record();
+  snapshots.write(sim.solid(), sim.crackFacePressures());
+  const double start = sim.time();
+  long nextRecord = 1, nextSnapshot = 1;
+  const auto at = [&](long k, double interval) {
+    return std::min(model.endTime, start + static_cast<double>(k) * interval);
+  };
+  while (sim.time() < model.endTime * (1.0 - 1e-12)) {
+    const double target =
+        std::min(at(nextRecord, model.outputInterval), at(nextSnapshot, model.snapshotInterval));
+    while (sim.time() < target * (1.0 - 1e-12)) {
+      (void)sim.macroStep(target);
+      progress.update(sim.time(), sim.solid().steps());
+    }
+    if (sim.time() >= at(nextRecord, model.outputInterval) * (1.0 - 1e-12)) {
+      history.record();
+      ++nextRecord;
+    }
+    if (sim.time() >= at(nextSnapshot, model.snapshotInterval) * (1.0 - 1e-12)) {
+      snapshots.write(sim.solid(), sim.crackFacePressures());
+      ++nextSnapshot;
+    }
+  }
+  progress.finish(sim.time(), sim.solid().steps());
+
+  CoupledRunSummary summary;
+  summary.endTime = sim.time();
+  summary.macroSteps = sim.macroSteps();
+  summary.solidSteps = sim.solid().steps();
+  summary.records = history.records();
+  const auto gas = sim.network().balance(sim.time(), sim.gasState());
+  const auto energy = sim.solid().energies();
+  const auto &interface = sim.interfaceBalance();
+  summary.gasMassError = gas.massError();
+  summary.gasEnergyError = gas.energyError();
+  summary.solidEnergyError = energy.relativeError();
+  summary.interfaceError =
+      std::abs(interface.mismatch()) / std::max(gas.initialEnergy + gas.detonatedEnergy, 1e-300);
+  summary.solidSeconds = sim.solidSeconds();
+  summary.gasSeconds = sim.gasSeconds();
+  summary.couplingSeconds = sim.couplingSeconds();
+  summary.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
+  if (!options.quiet) {
+    std::printf("%s\n", model.title.c_str());
+    std::printf(
+        "  run to t = %.6g s: %ld macro steps, %ld solid steps, %ld gas steps; %.2f s wall (solid %.2f, "
+        "gas %.2f, coupling %.2f)\n",
+        summary.endTime, summary.macroSteps, summary.solidSteps, sim.integrator().statistics().steps,
+        summary.wallSeconds, summary.solidSeconds, summary.gasSeconds, summary.couplingSeconds);
+    std::printf(
+        "  gas mass balance:   initial %.6e + detonated %.6e - vented %.6e = %.6e kg; in gas %.6e kg; "
+        "relative error %.2e\n",
+        gas.initialMass, gas.detonatedMass, gas.ventedMass, gas.expectedMass(), gas.gasMass, gas.massError());
+    std::printf(
+        "  gas energy balance: initial %.6e + detonated %.6e - vented %.6e - work %.6e = %.6e J; in gas "
+        "%.6e J; relative error %.2e\n",
+        gas.initialEnergy, gas.detonatedEnergy, gas.ventedEnergy, gas.work, gas.expectedEnergy(),
+        gas.gasEnergy, gas.energyError());
+    std::printf(
+        "  solid energy balance: kinetic %.6e + strain %.6e + cohesive %.6e + contact %.6e + dissipated "
+        "%.6e vs work %.6e + initial %.6e J; relative error %.2e\n",
+        energy.kinetic, energy.strain, energy.cohesiveStored, energy.contactStored,
+        energy.fractureDissipated + energy.frictionDissipated + energy.dampingDissipated, energy.externalWork,
+        energy.initial, energy.relativeError());
+    std::printf(
+        "  interface: gas P dV work %.6e J, work of the gas loads on the solid %.6e J, held-pressure work "
+        "%.6e J; mismatch %.2e of the gas energy (largest step %.3e J)\n",
+        interface.gasWork, interface.loadWork, interface.heldWork, summary.interfaceError,
+        interface.largestStepMismatch);
+    std::printf("  history: %s (%zu records), snapshots: %s\n", (out / "history.nc").string().c_str(),
+                summary.records, snapshots.pvdPath().c_str());
+  }
+  return summary;
+}
+
+} // namespace blast::coupling

@@ -1,0 +1,326 @@
+#include "blast/coupling/CoupledSimulation.h"
+
+#include "blast/core/Error.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+namespace blast::coupling {
+namespace {
+using Clock = std::chrono::steady_clock;
+double seconds(Clock::time_point from) {
+  return std::chrono::duration<double>(Clock::now() - from).count();
+}
+} // namespace
+
+struct CoupledSimulation::Loads {
+  std::vector<double> chamber;  // Pa, on each coupled chamber's boundary
+  std::vector<int> faceChamber; // per crack face: the coupled chamber whose gas fills it, or -1
+  std::vector<double> face;     // Pa, per crack face
+};
+
+CoupledSimulation::CoupledSimulation(std::unique_ptr<solid::SolidModel> solid,
+                                     std::unique_ptr<gas::ChamberNetwork> network,
+                                     const gas::IntegratorOptions &integrator,
+                                     std::vector<ChamberCoupling> chambers, CouplingSettings settings)
+    : solid_(std::move(solid)), network_(std::move(network)), couplings_(std::move(chambers)),
+      settings_(settings), loads_(std::make_shared<Loads>()) {
+  if (!solid_ || !network_) {
+    throw Error("coupling: needs a solid and a gas network");
+  }
+  if (couplings_.empty()) {
+    throw Error("coupling: no chamber is coupled to the solid");
+  }
+  settings_.solidStepsPerMacroStep = std::max(1, settings_.solidStepsPerMacroStep);
+  settings_.crackUpdateInterval = std::max(1, settings_.crackUpdateInterval);
+  const std::size_t n = couplings_.size();
+  states_.resize(n);
+  loads_->chamber.assign(n, 0.0);
+  for (std::size_t c = 0; c < n; ++c) {
+    auto &coupling = couplings_[c];
+    if (coupling.chamber < 0 || coupling.chamber >= network_->chamberCount()) {
+      throw Error("coupling: chamber index out of range");
+    }
+    for (std::size_t d = 0; d < c; ++d) {
+      if (couplings_[d].chamber == coupling.chamber || couplings_[d].boundary == coupling.boundary) {
+        throw Error("coupling: chamber '" + network_->chamber(coupling.chamber).name + "' or boundary '" +
+                    coupling.boundary + "' is coupled twice");
+      }
+    }
+    enclosures_.emplace_back(*solid_, coupling.boundary);
+    if (coupling.atmosphere >= 0) {
+      if (coupling.atmosphere >= network_->chamberCount() ||
+          !network_->chamber(coupling.atmosphere).reservoir) {
+        throw Error("coupling: the cracks of chamber '" + network_->chamber(coupling.chamber).name +
+                    "' must vent to a reservoir");
+      }
+      gas::ConduitSpec vent;
+      vent.name = network_->chamber(coupling.chamber).name + "_crack_vent";
+      vent.from = coupling.chamber;
+      vent.to = coupling.atmosphere;
+      vent.geometry = {0.0, 0.0, 1.0, 0.0, coupling.ventFriction}; // closed until a crack leaves the zone
+      states_[c].ventConduit = network_->addConduit(vent);
+      network_->setConduitOpen(states_[c].ventConduit, false);
+    }
+    const auto index = static_cast<int>(c);
+    solid_->addPressure({coupling.boundary, [loads = loads_, index](double /*t*/, int /*face*/) {
+                           return loads->chamber[static_cast<std::size_t>(index)];
+                         }});
+  }
+  solid_->setCrackPressure([loads = loads_](double /*t*/, int face) {
+    const auto i = static_cast<std::size_t>(face);
+    return i < loads->face.size() ? loads->face[i] : 0.0;
+  });
+
+  updateCracks();
+  volumes_ = measureVolumes();
+  crackRates_.assign(n, 0.0);
+  for (std::size_t c = 0; c < n; ++c) {
+    // Throws unless the chamber takes its volume from outside.
+    network_->setExternalVolume(couplings_[c].chamber, volumes_[c], 0.0);
+  }
+  if (settings_.loading == Loading::held) {
+    const auto &detonations = network_->detonations();
+    heldUntil_ = settings_.heldUntil >= 0.0 ? settings_.heldUntil
+                                            : (detonations.empty() ? 0.0 : detonations.back().time);
+    heldVolumes_ = volumes_;
+  }
+  integrator_ = std::make_unique<gas::NetworkIntegrator>(*network_, integrator);
+  time_ = integrator_->time();
+  setLoads(gasPressures());
+}
+
+CoupledSimulation::~CoupledSimulation() = default;
+
+std::span<const double> CoupledSimulation::gasState() const {
+  return integrator_->state();
+}
+
+std::span<const double> CoupledSimulation::crackFacePressures() const {
+  return loads_->face;
+}
+
+bool CoupledSimulation::holding(double t) const {
+  return settings_.loading == Loading::held && t < heldUntil_ * (1.0 - 1e-12);
+}
+
+std::vector<double> CoupledSimulation::gasPressures() {
+  std::vector<double> p(couplings_.size());
+  for (std::size_t c = 0; c < couplings_.size(); ++c) {
+    p[c] = network_->chamberState(couplings_[c].chamber, time_, integrator_->state()).pressure;
+    states_[c].pressure = p[c];
+  }
+  return p;
+}
+
+void CoupledSimulation::setLoads(std::span<const double> pressures) {
+  const bool held = holding(time_);
+  for (std::size_t c = 0; c < couplings_.size(); ++c) {
+    loads_->chamber[c] = held ? settings_.heldPressure : pressures[c];
+    states_[c].load = loads_->chamber[c];
+  }
+  loads_->face.assign(loads_->faceChamber.size(), 0.0);
+  for (std::size_t i = 0; i < loads_->faceChamber.size(); ++i) {
+    const int c = loads_->faceChamber[i];
+    // While the pressure is held, the gas is not in the cracks (ref. [15]'s algorithm).
+    if (c >= 0 && !held) {
+      loads_->face[i] = loads_->chamber[static_cast<std::size_t>(c)];
+    }
+  }
+}
+
+void CoupledSimulation::updateCracks() {
+  const bool anyCracks =
+      std::any_of(couplings_.begin(), couplings_.end(), [](const auto &c) { return c.cracks; });
+  if (!anyCracks || solid_->failedEdgeCount() == 0) {
+    return;
+  }
+  const auto cracks = solid_->crackNetwork();
+  loads_->faceChamber.assign(cracks.faces.size(), -1);
+  for (std::size_t c = 0; c < couplings_.size(); ++c) {
+    const auto &coupling = couplings_[c];
+    if (!coupling.cracks) {
+      continue;
+    }
+    const auto gas = crackGas(*solid_, cracks, enclosures_[c].group(), coupling.zone);
+    for (std::size_t i = 0; i < gas.reached.size(); ++i) {
+      if (gas.reached[i] != 0 && loads_->faceChamber[i] < 0) {
+        loads_->faceChamber[i] = static_cast<int>(c);
+      }
+    }
+    auto &state = states_[c];
+    state.crackVolume = gas.volume;
+    state.crackLength = gas.length;
+    state.cracks = gas.cracks;
+    if (state.ventConduit < 0) {
+      continue;
+    }
+    const bool wasOpen = state.vent.area > 0.0;
+    const auto &vent = gas.vent;
+    if (vent.area <= 0.0) {
+      if (wasOpen) {
+        network_->setConduitOpen(state.ventConduit, false);
+      }
+      state.vent = vent;
+      continue;
+    }
+    const double tolerance = settings_.ventUpdateTolerance;
+    const bool changed = !wasOpen || std::abs(vent.area - state.vent.area) > tolerance * state.vent.area ||
+                         std::abs(vent.length - state.vent.length) > tolerance * state.vent.length;
+    if (changed) {
+      const double length = std::max(vent.length, vent.aperture);
+      network_->setConduitGeometry(
+          state.ventConduit,
+          {vent.area, vent.area, length, gas::slitHydraulicDiameter(vent.aperture), coupling.ventFriction});
+      network_->setConduitOpen(state.ventConduit, true);
+      state.vent = vent;
+    }
+  }
+}
+
+std::vector<double> CoupledSimulation::measureVolumes() {
+  std::vector<double> v(couplings_.size());
+  for (std::size_t c = 0; c < couplings_.size(); ++c) {
+    const Enclosure e = enclosures_[c].measure(*solid_);
+    states_[c].holeVolume = e.volume;
+    states_[c].holeRate = e.rate;
+    v[c] = e.volume + states_[c].crackVolume;
+    if (!(v[c] > 0.0)) {
+      throw SolverError("coupling: the gas volume of chamber '" +
+                        network_->chamber(couplings_[c].chamber).name + "' is " + std::to_string(v[c]) +
+                        " m^3 at t = " + std::to_string(solid_->time()) + " s (the solid has closed it)");
+    }
+  }
+  return v;
+}
+
+void CoupledSimulation::advanceGas(double from, double to, std::span<const double> volumeFrom,
+                                   std::span<const double> volumeTo) {
+  const auto start = Clock::now();
+  const double span = to - from;
+  for (std::size_t c = 0; c < couplings_.size(); ++c) {
+    network_->setExternalVolumePath(couplings_[c].chamber, from, volumeFrom[c],
+                                    span > 0.0 ? (volumeTo[c] - volumeFrom[c]) / span : 0.0);
+  }
+  integrator_->restart();
+  integrator_->advanceTo(to);
+  gasSeconds_ += seconds(start);
+}
+
+double CoupledSimulation::gasWork() const {
+  return network_->balance(integrator_->time(), integrator_->state()).work;
+}
+
+double CoupledSimulation::macroStep(double limit) {
+  const auto stepStart = Clock::now();
+  const double gasBefore = gasSeconds_;
+  const double t0 = time_;
+  const std::size_t n = couplings_.size();
+  // k whole solid steps, unless the limit is within reach: then land on it.
+  const double dt = solid_->timeStep();
+  const int k = settings_.solidStepsPerMacroStep;
+  const bool landing = t0 + (k + 0.5) * dt >= limit;
+  double t1 = landing ? limit : t0 + k * dt;
+  double span = t1 - t0;
+  if (!(span > 0.0)) {
+    throw SolverError("coupling: no positive macro step at t = " + std::to_string(t0) + " s");
+  }
+  const bool heldBefore = holding(t0);
+  if (settings_.loading == Loading::held && !heldBefore && !heldVolumes_.empty()) {
+    // The held pressure ends: the gas expands at once into the volume the wall has reached.
+    heldVolumes_.clear();
+    volumes_ = measureVolumes();
+  }
+  const double workBefore = gasWork();
+  std::vector<double> start = heldBefore ? heldVolumes_ : volumes_;
+  std::vector<double> loadsUsed(n);
+
+  const auto advanceSolid = [&] {
+    const auto solidStart = Clock::now();
+    if (landing) {
+      solid_->advanceTo(t1);
+    } else {
+      // Exactly k steps of the stable step, so that the coupling never changes the solid's steps.
+      for (int i = 0; i < k; ++i) {
+        (void)solid_->step();
+      }
+      // A crack may have shortened the stable step on the way: the step ends where the solid is.
+      t1 = solid_->time();
+      span = t1 - t0;
+    }
+    solidSeconds_ += seconds(solidStart);
+  };
+  // The wall at t1: the cracks the gas reaches (when due) and the volumes they enclose, so that
+  // the gas does its P dV work along every change of its volume.
+  std::vector<double> crackBefore(n);
+  for (std::size_t c = 0; c < n; ++c) {
+    crackBefore[c] = states_[c].crackVolume;
+  }
+  const auto measureWall = [&] {
+    if ((macroSteps_ + 1) % settings_.crackUpdateInterval == 0) {
+      updateCracks();
+    }
+    return measureVolumes();
+  };
+  std::vector<double> end;
+  if (settings_.splitting == Splitting::lie) {
+    setLoads(gasPressures());
+    advanceSolid();
+    end = measureWall();
+    advanceGas(t0, t1, start, heldBefore ? start : end);
+  } else {
+    std::vector<double> half(n);
+    for (std::size_t c = 0; c < n; ++c) {
+      half[c] = heldBefore ? start[c] : start[c] + 0.5 * span * (states_[c].holeRate + crackRates_[c]);
+    }
+    advanceGas(t0, t0 + 0.5 * span, start, half);
+    time_ = t0 + 0.5 * span;
+    setLoads(gasPressures());
+    advanceSolid();
+    end = measureWall();
+    advanceGas(t0 + 0.5 * span, t1, half, heldBefore ? start : end);
+  }
+  for (std::size_t c = 0; c < n; ++c) {
+    loadsUsed[c] = loads_->chamber[c];
+  }
+  time_ = t1;
+  ++macroSteps_;
+
+  // Work across the interface over this step.
+  const double gasWorkStep = gasWork() - workBefore;
+  double loadWorkStep = 0.0;
+  for (std::size_t c = 0; c < n; ++c) {
+    const double dv = end[c] - (heldBefore ? volumes_[c] : start[c]);
+    loadWorkStep += loadsUsed[c] * dv;
+  }
+  if (heldBefore) {
+    balance_.heldWork += loadWorkStep;
+  } else {
+    balance_.loadWork += loadWorkStep;
+    balance_.largestStepMismatch =
+        std::max(balance_.largestStepMismatch, std::abs(gasWorkStep - loadWorkStep));
+  }
+  balance_.gasWork += gasWorkStep;
+
+  for (std::size_t c = 0; c < n; ++c) {
+    crackRates_[c] = (states_[c].crackVolume - crackBefore[c]) / (span * settings_.crackUpdateInterval);
+  }
+  volumes_ = std::move(end);
+  if (!holding(t1)) {
+    for (std::size_t c = 0; c < n; ++c) {
+      network_->setExternalVolume(couplings_[c].chamber, volumes_[c], 0.0);
+    }
+  }
+  setLoads(gasPressures());
+  couplingSeconds_ += seconds(stepStart) - (gasSeconds_ - gasBefore);
+  return span;
+}
+
+void CoupledSimulation::advanceTo(double time) {
+  while (time_ < time * (1.0 - 1e-14)) {
+    (void)macroStep(time);
+  }
+}
+
+} // namespace blast::coupling

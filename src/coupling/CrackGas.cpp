@@ -1,0 +1,63 @@
+#include "blast/coupling/CrackGas.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace blast::coupling {
+
+CrackGasState crackGas(const solid::SolidModel &solid, const solid::CrackNetwork &network, int chamberGroup,
+                       const EffectiveZone &zone) {
+  CrackGasState state;
+  state.reached.assign(network.faces.size(), 0);
+  const auto x = solid.positions();
+  const bool axisymmetric = solid.settings().analysis == solid::Analysis::Axisymmetric;
+  const double thickness = solid.settings().thickness;
+  // Out-of-plane measure of a slit at radius r.
+  const auto width = [&](double r) { return axisymmetric ? 2.0 * std::numbers::pi * r : thickness; };
+  for (const auto &crack : network.cracks) {
+    if (!crack.touches(chamberGroup) || crack.orderedFaces.empty()) {
+      continue;
+    }
+    // Gas enters only through an open mouth.
+    const auto &mouth = network.faces[crack.orderedFaces.front()];
+    if (std::max(mouth.opening[0], mouth.opening[1]) <= 0.0) {
+      continue;
+    }
+    ++state.cracks;
+    double inside = 0.0;
+    bool vents = false;
+    double ventAperture = 0.0;
+    double ventWidth = 0.0;
+    for (int i : crack.orderedFaces) {
+      const auto &face = network.faces[i];
+      const double mx =
+          0.25 * (x[2 * face.sideA[0]] + x[2 * face.sideA[1]] + x[2 * face.sideB[0]] + x[2 * face.sideB[1]]);
+      const double my = 0.25 * (x[2 * face.sideA[0] + 1] + x[2 * face.sideA[1] + 1] +
+                                x[2 * face.sideB[0] + 1] + x[2 * face.sideB[1] + 1]);
+      const double aperture = 0.5 * (std::max(face.opening[0], 0.0) + std::max(face.opening[1], 0.0));
+      if (!zone.contains(mx, my)) {
+        // The first face out of the zone (in hop order from the chamber) sets the vent's aperture.
+        if (!vents) {
+          vents = true;
+          ventAperture = aperture;
+          ventWidth = width(mx);
+        }
+        continue;
+      }
+      state.reached[i] = 1;
+      inside += face.length;
+      state.volume += aperture * face.length * width(mx);
+    }
+    state.length += inside;
+    if (vents && ventAperture > 0.0) {
+      ++state.vent.cracks;
+      state.vent.area += ventAperture * ventWidth;
+      state.vent.aperture = std::max(state.vent.aperture, ventAperture);
+      state.vent.length = std::max(state.vent.length, inside);
+    }
+  }
+  return state;
+}
+
+} // namespace blast::coupling

@@ -1,0 +1,56 @@
+#include "blast/solid/SolidHistory.h"
+
+namespace blast::solid {
+
+SolidHistory::SolidHistory(io::HistoryWriter &writer, std::vector<std::string> volumeBoundaries)
+    : writer_(writer), volumeBoundaries_(std::move(volumeBoundaries)) {
+  kinetic_ = writer_.addSeries("kinetic_energy", "J", "kinetic energy (per m of thickness in plane strain)");
+  strain_ = writer_.addSeries("strain_energy", "J", "elastic strain energy of the triangles");
+  cohesive_ = writer_.addSeries("cohesive_energy", "J", "elastic energy stored in cohesive cracks");
+  contact_ = writer_.addSeries("contact_energy", "J", "energy stored in contact penalty springs");
+  fracture_ = writer_.addSeries("fracture_dissipated", "J", "energy dissipated by cohesive cracking");
+  friction_ = writer_.addSeries("friction_dissipated", "J", "energy dissipated by contact friction");
+  damping_ = writer_.addSeries("damping_dissipated", "J", "energy dissipated by mass damping");
+  work_ = writer_.addSeries("external_work", "J", "work of loads, prescribed velocities and gravity");
+  residual_ = writer_.addSeries("energy_residual", "J", "energy balance residual");
+  relative_ = writer_.addSeries("energy_balance_error", "1",
+                                "energy balance residual relative to the energy exchanged");
+  failed_ = writer_.addSeries("failed_edges", "1", "number of failed (cracked) element edges");
+  separated_ = writer_.addSeries("separated_edges", "1", "failed edges with no cohesion left");
+  crackLength_ = writer_.addSeries("crack_length", "m", "total length of the failed edges");
+  fragments_ = writer_.addSeries("fragments", "1", "number of fragments");
+  timeStep_ = writer_.addSeries("time_step", "s", "time step");
+  volumes_.reserve(volumeBoundaries_.size());
+  for (const auto &name : volumeBoundaries_) {
+    volumes_.push_back(writer_.addSeries(name + "_volume", "m^3", "volume enclosed by boundary " + name));
+  }
+}
+
+void SolidHistory::write(const SolidModel &model) {
+  const auto e = model.energies();
+  writer_.write(kinetic_, e.kinetic);
+  writer_.write(strain_, e.strain);
+  writer_.write(cohesive_, e.cohesiveStored);
+  writer_.write(contact_, e.contactStored);
+  writer_.write(fracture_, e.fractureDissipated);
+  writer_.write(friction_, e.frictionDissipated);
+  writer_.write(damping_, e.dampingDissipated);
+  writer_.write(work_, e.externalWork);
+  writer_.write(residual_, e.residual());
+  writer_.write(relative_, e.relativeError());
+  const auto network = model.crackNetwork();
+  double separated = 0.0;
+  for (const auto &f : network.faces) {
+    separated += f.separated ? 1.0 : 0.0;
+  }
+  writer_.write(failed_, static_cast<double>(network.faces.size()));
+  writer_.write(separated_, separated);
+  writer_.write(crackLength_, network.totalLength());
+  writer_.write(fragments_, static_cast<double>(model.fragments().size()));
+  writer_.write(timeStep_, model.timeStep());
+  for (std::size_t i = 0; i < volumeBoundaries_.size(); ++i) {
+    writer_.write(volumes_[i], model.enclosedVolume(volumeBoundaries_[i]));
+  }
+}
+
+} // namespace blast::solid
