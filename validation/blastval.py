@@ -110,3 +110,39 @@ def time_plot(title, ylabel, curves, xscale=1e3, xlabel="time (ms)"):
     ax.grid(True, alpha=0.3)
     ax.legend()
     return fig
+
+
+def read_vtu(path):
+    """Arrays of a VTK XML UnstructuredGrid written by blastfdem (raw appended data): a dict of
+    numpy arrays by DataArray name, shaped (n, components)."""
+    import re
+
+    import numpy as np
+
+    with open(path, "rb") as f:
+        content = f.read()
+    marker = content.index(b'<AppendedData encoding="raw">')
+    start = content.index(b"_", marker) + 1
+    xml = content[:marker].decode()
+    types = {"Float64": np.float64, "Int64": np.int64, "Int32": np.int32, "UInt8": np.uint8}
+    arrays = {}
+    for match in re.finditer(r'<DataArray type="(\w+)" Name="(\w+)" NumberOfComponents="(\d+)" '
+                             r'format="appended" offset="(\d+)"', xml):
+        kind, name, components, offset = match.group(1), match.group(2), int(match.group(3)), int(match.group(4))
+        position = start + offset
+        size = int(np.frombuffer(content[position:position + 8], dtype=np.uint64)[0])
+        values = np.frombuffer(content[position + 8:position + 8 + size], dtype=types[kind])
+        arrays[name] = values.reshape(-1, components) if components > 1 else values
+    return arrays
+
+
+def snapshots(run_dir):
+    """(time, solid vtu path, cracks vtu path) of a run's mesh.pvd, in time order."""
+    import re
+
+    with open(os.path.join(run_dir, "mesh.pvd")) as f:
+        text = f.read()
+    entries = re.findall(r'<DataSet timestep="([^"]+)" part="(\d)" file="([^"]+)"/>', text)
+    solids = {float(t): os.path.join(run_dir, p) for t, part, p in entries if part == "0"}
+    cracks = {float(t): os.path.join(run_dir, p) for t, part, p in entries if part == "1"}
+    return [(t, solids[t], cracks.get(t)) for t in sorted(solids)]

@@ -93,10 +93,14 @@ CoupledModel loadCoupledModel(const io::InputNode &root) {
       static_cast<int>(coupling.integer("crack_update_interval", 1, Range::closed(1, 1000)));
   settings.ventUpdateTolerance = coupling.number("vent_update_tolerance", 0.02, Range::open(0.0, 1.0), "1");
   const std::string loading = coupling.choice("loading", "coupled", {"coupled", "held"});
+  // Read in either case, so that one file serves both algorithms (`--set coupling.loading=held`).
+  settings.heldPressure = coupling.number("held_pressure", 0.0, Range::nonNegative(), "Pa");
+  settings.heldUntil = coupling.number("held_until", -1.0, Range::any(), "s");
   if (loading == "held") {
     settings.loading = Loading::held;
-    settings.heldPressure = coupling.number("held_pressure", Range::positive(), "Pa");
-    settings.heldUntil = coupling.number("held_until", -1.0, Range::any(), "s");
+    if (!(settings.heldPressure > 0.0)) {
+      coupling.fail("held_pressure", "`loading: held` needs the held pressure (Pa, > 0)");
+    }
   }
   std::vector<ChamberCoupling> chambers;
   for (const auto &node : coupling.list("chambers")) {

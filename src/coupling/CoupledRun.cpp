@@ -1,5 +1,6 @@
 #include "blast/coupling/CoupledRun.h"
 
+#include "blast/core/Error.h"
 #include "blast/core/Progress.h"
 #include "blast/coupling/CoupledHistory.h"
 #include "blast/coupling/CoupledModel.h"
@@ -25,7 +26,16 @@ CoupledRunSummary runCoupledModel(const io::InputNode &root, const CoupledRunOpt
   solid::VtuWriter snapshots(out.string());
   Progress progress("coupled", sim.time(), model.endTime, options.quiet ? nullptr : stderr);
 
-  history.record();
+  const auto record = [&] {
+    const double error = sim.solid().energies().relativeError();
+    if (error > 0.5) {
+      // Half of the solid's energy unaccounted for: the explicit integration has become unstable.
+      throw SolverError("coupled: the solid's energy balance is violated by " + std::to_string(100.0 * error) +
+                        " % at t = " + std::to_string(sim.time()) + " s (unstable run)");
+    }
+    history.record();
+  };
+  record();
   snapshots.write(sim.solid(), sim.crackFacePressures());
   const double start = sim.time();
   long nextRecord = 1, nextSnapshot = 1;
@@ -40,7 +50,7 @@ CoupledRunSummary runCoupledModel(const io::InputNode &root, const CoupledRunOpt
       progress.update(sim.time(), sim.solid().steps());
     }
     if (sim.time() >= at(nextRecord, model.outputInterval) * (1.0 - 1e-12)) {
-      history.record();
+      record();
       ++nextRecord;
     }
     if (sim.time() >= at(nextSnapshot, model.snapshotInterval) * (1.0 - 1e-12)) {

@@ -215,6 +215,7 @@ double CoupledSimulation::gasWork() const {
 double CoupledSimulation::macroStep(double limit) {
   const auto stepStart = Clock::now();
   const double gasBefore = gasSeconds_;
+  const double solidBefore = solidSeconds_;
   const double t0 = time_;
   const std::size_t n = couplings_.size();
   // k whole solid steps, unless the limit is within reach: then land on it.
@@ -313,7 +314,7 @@ double CoupledSimulation::macroStep(double limit) {
     }
   }
   setLoads(gasPressures());
-  couplingSeconds_ += seconds(stepStart) - (gasSeconds_ - gasBefore);
+  couplingSeconds_ += seconds(stepStart) - (gasSeconds_ - gasBefore) - (solidSeconds_ - solidBefore);
   return span;
 }
 

@@ -2,27 +2,28 @@
 
 namespace blast::solid {
 
-SolidHistory::SolidHistory(io::HistoryWriter &writer, std::vector<std::string> volumeBoundaries)
+SolidHistory::SolidHistory(io::HistoryWriter &writer, std::vector<std::string> volumeBoundaries,
+                           const std::string &prefix)
     : writer_(writer), volumeBoundaries_(std::move(volumeBoundaries)) {
-  kinetic_ = writer_.addSeries("kinetic_energy", "J", "kinetic energy (per m of thickness in plane strain)");
-  strain_ = writer_.addSeries("strain_energy", "J", "elastic strain energy of the triangles");
-  cohesive_ = writer_.addSeries("cohesive_energy", "J", "elastic energy stored in cohesive cracks");
-  contact_ = writer_.addSeries("contact_energy", "J", "energy stored in contact penalty springs");
-  fracture_ = writer_.addSeries("fracture_dissipated", "J", "energy dissipated by cohesive cracking");
-  friction_ = writer_.addSeries("friction_dissipated", "J", "energy dissipated by contact friction");
-  damping_ = writer_.addSeries("damping_dissipated", "J", "energy dissipated by mass damping");
-  work_ = writer_.addSeries("external_work", "J", "work of loads, prescribed velocities and gravity");
-  residual_ = writer_.addSeries("energy_residual", "J", "energy balance residual");
-  relative_ = writer_.addSeries("energy_balance_error", "1",
+  kinetic_ = writer_.addSeries(prefix + "kinetic_energy", "J", "kinetic energy (per m of thickness in plane strain)");
+  strain_ = writer_.addSeries(prefix + "strain_energy", "J", "elastic strain energy of the triangles");
+  cohesive_ = writer_.addSeries(prefix + "cohesive_energy", "J", "elastic energy stored in cohesive cracks");
+  contact_ = writer_.addSeries(prefix + "contact_energy", "J", "energy stored in contact penalty springs");
+  fracture_ = writer_.addSeries(prefix + "fracture_dissipated", "J", "energy dissipated by cohesive cracking");
+  friction_ = writer_.addSeries(prefix + "friction_dissipated", "J", "energy dissipated by contact friction");
+  damping_ = writer_.addSeries(prefix + "damping_dissipated", "J", "energy dissipated by mass damping");
+  work_ = writer_.addSeries(prefix + "external_work", "J", "work of loads, prescribed velocities and gravity");
+  residual_ = writer_.addSeries(prefix + "energy_residual", "J", "energy balance residual");
+  relative_ = writer_.addSeries(prefix + "energy_balance_error", "1",
                                 "energy balance residual relative to the energy exchanged");
-  failed_ = writer_.addSeries("failed_edges", "1", "number of failed (cracked) element edges");
-  separated_ = writer_.addSeries("separated_edges", "1", "failed edges with no cohesion left");
-  crackLength_ = writer_.addSeries("crack_length", "m", "total length of the failed edges");
-  fragments_ = writer_.addSeries("fragments", "1", "number of fragments");
-  timeStep_ = writer_.addSeries("time_step", "s", "time step");
+  failed_ = writer_.addSeries(prefix + "failed_edges", "1", "number of failed (cracked) element edges");
+  separated_ = writer_.addSeries(prefix + "separated_edges", "1", "failed edges with no cohesion left");
+  crackLength_ = writer_.addSeries(prefix + "crack_length", "m", "total length of the failed edges");
+  fragments_ = writer_.addSeries(prefix + "fragments", "1", "number of fragments");
+  timeStep_ = writer_.addSeries(prefix + "time_step", "s", "time step");
   volumes_.reserve(volumeBoundaries_.size());
   for (const auto &name : volumeBoundaries_) {
-    volumes_.push_back(writer_.addSeries(name + "_volume", "m^3", "volume enclosed by boundary " + name));
+    volumes_.push_back(writer_.addSeries(prefix + name + "_volume", "m^3", "volume enclosed by boundary " + name));
   }
 }
 

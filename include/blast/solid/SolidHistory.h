@@ -14,7 +14,9 @@ namespace blast::solid {
 class SolidHistory {
 public:
   // `volumeBoundaries`: closed boundaries whose enclosed volume is recorded as <name>_volume.
-  SolidHistory(io::HistoryWriter &writer, std::vector<std::string> volumeBoundaries);
+  // `prefix` goes before every series name (a coupled run's file says "solid_").
+  SolidHistory(io::HistoryWriter &writer, std::vector<std::string> volumeBoundaries,
+               const std::string &prefix = "");
   void write(const SolidModel &model);
 
 private:
