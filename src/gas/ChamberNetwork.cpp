@@ -6,7 +6,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <set>
 #include <utility>
 
 namespace blast::gas {
@@ -91,6 +90,11 @@ ChamberNetwork::ChamberNetwork(std::shared_ptr<const EquationOfState> eos, FlowM
   }
 }
 
+void ChamberNetwork::structureChanged() {
+  patternBuilt_ = false;
+  ++structureVersion_;
+}
+
 int ChamberNetwork::addChamber(const ChamberSpec &spec, VolumeLaw law) {
   if (findChamber(spec.name) >= 0) {
     throw InputError("chamber name '" + spec.name + "' is used twice");
@@ -105,29 +109,26 @@ int ChamberNetwork::addChamber(const ChamberSpec &spec, VolumeLaw law) {
     throw InputError("chamber '" + spec.name +
                      "': a volume table needs >= 2 increasing times, one volume each");
   }
+  // Solved once here: the balance asks for the initial state at every record.
+  entry.initialDensity = densityFromPressure(*eos_, spec.pressure, spec.temperature);
+  entry.initialEnergy = eos_->internalEnergy(entry.initialDensity, spec.temperature);
   if (spec.reservoir) {
-    const double rho = densityFromPressure(*eos_, spec.pressure, spec.temperature);
-    entry.fixed.density = rho;
-    entry.fixed.specificEnergy = eos_->internalEnergy(rho, spec.temperature);
+    entry.fixed.density = entry.initialDensity;
+    entry.fixed.specificEnergy = entry.initialEnergy;
   } else {
-    entry.slot = 2 * dynamicChambers_++;
-    // Body slots follow the chambers: shift any bodies already added.
-    for (auto &body : bodies_) {
-      body.slot += 2;
-    }
+    // Appended: the slots of everything added before stay where they are.
+    entry.slot = dynamicSlots_;
+    dynamicSlots_ += 2;
   }
   chambers_.push_back(std::move(entry));
-  patternBuilt_ = false;
+  chamberNames_.emplace(spec.name, chamberCount() - 1);
+  structureChanged();
   return chamberCount() - 1;
 }
 
 int ChamberNetwork::findChamber(const std::string &name) const {
-  for (int i = 0; i < chamberCount(); ++i) {
-    if (chambers_[i].spec.name == name) {
-      return i;
-    }
-  }
-  return -1;
+  const auto found = chamberNames_.find(name);
+  return found == chamberNames_.end() ? -1 : found->second;
 }
 
 void ChamberNetwork::buildCharacteristics(ConduitEntry &entry) const {
@@ -163,7 +164,7 @@ int ChamberNetwork::addConduit(const ConduitSpec &spec) {
   entry.open = spec.opensOn.empty();
   buildCharacteristics(entry);
   conduits_.push_back(std::move(entry));
-  patternBuilt_ = false;
+  structureChanged();
   return conduitCount() - 1;
 }
 
@@ -176,11 +177,12 @@ int ChamberNetwork::addBody(const BodySpec &body) {
   }
   BodyEntry entry;
   entry.spec = body;
-  entry.slot = 2 * dynamicChambers_ + 2 * bodyCount();
+  entry.slot = dynamicSlots_;
+  dynamicSlots_ += 2;
   bodies_.push_back(entry);
   chambers_[body.chamber].law = VolumeLaw::body;
   chambers_[body.chamber].body = bodyCount() - 1;
-  patternBuilt_ = false;
+  structureChanged();
   return bodyCount() - 1;
 }
 
@@ -193,15 +195,21 @@ void ChamberNetwork::addCharge(const ChargeSpec &charge) {
   }
   std::stable_sort(detonations_.begin(), detonations_.end(),
                    [](const DetonationEvent &a, const DetonationEvent &b) { return a.time < b.time; });
+  structureChanged();
 }
 
-void ChamberNetwork::setExternalVolume(int chamber, double volume, double volumeRate) {
+void ChamberNetwork::setExternalVolume(int chamber, double time, double volume, double volumeRate) {
   auto &entry = chambers_.at(chamber);
   if (entry.law != VolumeLaw::external) {
     throw Error("chamber '" + entry.spec.name + "' does not take its volume from outside");
   }
+  if (!(volume > 0.0) || !std::isfinite(volumeRate) || !std::isfinite(time)) {
+    throw Error("chamber '" + entry.spec.name + "': external volume " + std::to_string(volume) +
+                " m^3 (rate " + std::to_string(volumeRate) + " m^3/s) must be positive and finite");
+  }
   entry.externalVolume = volume;
   entry.externalRate = volumeRate;
+  entry.externalTime = time;
 }
 
 void ChamberNetwork::setConduitGeometry(int conduit, const ConduitGeometry &geometry) {
@@ -215,12 +223,11 @@ void ChamberNetwork::setConduitOpen(int conduit, bool open) {
 }
 
 std::size_t ChamberNetwork::stateSize() const {
-  return 2 * static_cast<std::size_t>(dynamicChambers_) + 2 * static_cast<std::size_t>(bodyCount()) +
-         kAccumulators;
+  return static_cast<std::size_t>(dynamicSlots_) + kAccumulators;
 }
 
 int ChamberNetwork::ventedMassSlot() const {
-  return 2 * dynamicChambers_ + 2 * bodyCount();
+  return dynamicSlots_;
 }
 
 std::vector<double> ChamberNetwork::initialState() const {
@@ -232,11 +239,40 @@ std::vector<double> ChamberNetwork::initialState() const {
     double volume = 0.0;
     double rate = 0.0;
     volumeOf(entry, 0.0, y, volume, rate);
-    const double rho = densityFromPressure(*eos_, entry.spec.pressure, entry.spec.temperature);
+    const double rho = entry.initialDensity;
     y[entry.slot] = rho * volume;
-    y[entry.slot + 1] = rho * volume * eos_->internalEnergy(rho, entry.spec.temperature);
+    y[entry.slot + 1] = rho * volume * entry.initialEnergy;
   }
   return y;
+}
+
+std::vector<double> ChamberNetwork::carryState(double t, std::span<const double> y) {
+  if (y.size() < kAccumulators || y.size() > stateSize()) {
+    throw Error("carryState: a state of " + std::to_string(y.size()) +
+                " entries is not an earlier layout of " + "this network (" + std::to_string(stateSize()) +
+                " entries)");
+  }
+  const std::size_t carried = y.size() - kAccumulators;
+  std::vector<double> grown(stateSize(), 0.0);
+  std::copy_n(y.begin(), carried, grown.begin());
+  std::copy_n(y.begin() + static_cast<std::ptrdiff_t>(carried), kAccumulators,
+              grown.begin() + ventedMassSlot());
+  for (auto &entry : chambers_) {
+    if (entry.slot < 0 || static_cast<std::size_t>(entry.slot) < carried) {
+      continue;
+    }
+    double volume = 0.0;
+    double rate = 0.0;
+    volumeOf(entry, t, grown, volume, rate);
+    const double mass = entry.initialDensity * volume;
+    const double energy = mass * entry.initialEnergy;
+    grown[static_cast<std::size_t>(entry.slot)] = mass;
+    grown[static_cast<std::size_t>(entry.slot) + 1] = energy;
+    entry.addedDuringRun = true;
+    addedMass_ += mass;
+    addedEnergy_ += energy;
+  }
+  return grown;
 }
 
 std::vector<double> ChamberNetwork::stateScales() const {
@@ -282,7 +318,7 @@ void ChamberNetwork::volumeOf(const ChamberEntry &entry, double t, std::span<con
     volume = interpolate(entry.spec.volumeTableTime, entry.spec.volumeTableValue, t, rate);
     return;
   case VolumeLaw::external:
-    volume = entry.externalVolume;
+    volume = entry.externalVolume + entry.externalRate * (t - entry.externalTime);
     rate = entry.externalRate;
     return;
   case VolumeLaw::body: {
@@ -296,6 +332,10 @@ void ChamberNetwork::volumeOf(const ChamberEntry &entry, double t, std::span<con
 }
 
 void ChamberNetwork::updateChamberStates(double t, std::span<const double> y) const {
+  if (y.size() != stateSize()) {
+    throw Error("a state of " + std::to_string(y.size()) + " entries for a network of " +
+                std::to_string(stateSize()) + ": after the network changed, restart its integrator");
+  }
   ChamberArrays &a = thermo_;
   const std::size_t n = chambers_.size();
   for (auto *column : {&a.mass, &a.energy, &a.volume, &a.volumeRate, &a.density, &a.specificEnergy,
@@ -474,8 +514,33 @@ void ChamberNetwork::conduitMassFlow(int k, double &massFlow, double &energyFlow
 }
 
 ConduitFlow ChamberNetwork::conduitFlow(int k, double t, std::span<const double> y) const {
+  if (k < 0 || k >= conduitCount()) {
+    throw Error("no conduit " + std::to_string(k));
+  }
   updateChamberStates(t, y);
   return evaluateConduit(k, false).flow;
+}
+
+std::vector<ChamberState> ChamberNetwork::chamberStates(double t, std::span<const double> y) const {
+  updateChamberStates(t, y);
+  std::vector<ChamberState> states(chambers_.size());
+  for (int i = 0; i < chamberCount(); ++i) {
+    states[static_cast<std::size_t>(i)] = stateAt(i);
+  }
+  return states;
+}
+
+void ChamberNetwork::observe(double t, std::span<const double> y, std::vector<ChamberState> &chambers,
+                             std::vector<ConduitFlow> &conduits) const {
+  updateChamberStates(t, y);
+  chambers.resize(chambers_.size());
+  for (int i = 0; i < chamberCount(); ++i) {
+    chambers[static_cast<std::size_t>(i)] = stateAt(i);
+  }
+  conduits.resize(conduits_.size());
+  for (int k = 0; k < conduitCount(); ++k) {
+    conduits[static_cast<std::size_t>(k)] = evaluateConduit(k, false).flow;
+  }
 }
 
 double ChamberNetwork::bodyKineticEnergy(int b, std::span<const double> y) const {
@@ -529,9 +594,12 @@ void ChamberNetwork::explicitRhs(double t, std::span<const double> y, std::span<
 
 void ChamberNetwork::buildPattern() const {
   const std::size_t n = stateSize();
-  std::set<std::pair<std::int64_t, std::int64_t>> entries; // (column, row)
+  // (column, row), sorted and made unique below: rebuilt at every change of a growing network.
+  std::vector<std::pair<std::int64_t, std::int64_t>> entries;
+  entries.reserve(n + 24 * conduits_.size());
   for (std::size_t i = 0; i < n; ++i) {
-    entries.emplace(i, i); // KLU factors M - gamma J: keep the diagonal present.
+    const auto diagonal = static_cast<std::int64_t>(i);
+    entries.emplace_back(diagonal, diagonal); // KLU factors M - gamma J: keep the diagonal present.
   }
   const int vented = ventedMassSlot();
   auto rowsAndColumns = [&](const ConduitEntry &entry, std::array<int, 6> &rows,
@@ -554,11 +622,13 @@ void ChamberNetwork::buildPattern() const {
     for (const int r : rows) {
       for (const int c : columns) {
         if (r >= 0 && c >= 0) {
-          entries.emplace(c, r);
+          entries.emplace_back(c, r);
         }
       }
     }
   }
+  std::sort(entries.begin(), entries.end());
+  entries.erase(std::unique(entries.begin(), entries.end()), entries.end());
   pattern_.size = n;
   pattern_.columnStart.assign(n + 1, 0);
   pattern_.rowIndex.clear();
@@ -671,12 +741,18 @@ void ChamberNetwork::applyDetonation(const DetonationEvent &event, std::span<dou
 }
 
 NetworkBalance ChamberNetwork::balance(double /*t*/, std::span<const double> y) const {
+  if (y.size() != stateSize()) {
+    throw Error("balance: the state has " + std::to_string(y.size()) + " entries, the network " +
+                std::to_string(stateSize()) + " (carry it over after a change)");
+  }
   NetworkBalance b;
   const auto y0 = initialState();
   for (const auto &entry : chambers_) {
     if (entry.slot >= 0) {
-      b.initialMass += y0[entry.slot];
-      b.initialEnergy += y0[entry.slot + 1];
+      if (!entry.addedDuringRun) {
+        b.initialMass += y0[entry.slot];
+        b.initialEnergy += y0[entry.slot + 1];
+      }
       b.gasMass += y[entry.slot];
       b.gasEnergy += y[entry.slot + 1];
     }
@@ -684,6 +760,8 @@ NetworkBalance ChamberNetwork::balance(double /*t*/, std::span<const double> y) 
   const int vented = ventedMassSlot();
   b.detonatedMass = detonatedMass_;
   b.detonatedEnergy = detonatedEnergy_;
+  b.addedMass = addedMass_;
+  b.addedEnergy = addedEnergy_;
   b.ventedMass = y[vented];
   b.ventedEnergy = y[vented + 1];
   b.work = y[vented + 2];

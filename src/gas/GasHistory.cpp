@@ -13,6 +13,7 @@ GasHistory::GasHistory(const std::string &path, const ChamberNetwork &network, c
   for (int i = 0; i < network.chamberCount(); ++i) {
     chambers.push_back(network.chamber(i).name);
   }
+  chambers_ = chambers.size();
   writer_.addDimension("chamber", chambers.size());
   writer_.addLabels("chamber", chambers);
   pressure_ = writer_.addSeries("pressure", "Pa", "chamber pressure", "chamber");
@@ -27,6 +28,7 @@ GasHistory::GasHistory(const std::string &path, const ChamberNetwork &network, c
     for (int k = 0; k < network.conduitCount(); ++k) {
       conduits.push_back(network.conduit(k).name);
     }
+    conduits_ = conduits.size();
     writer_.addDimension("conduit", conduits.size());
     writer_.addLabels("conduit", conduits);
     massFlow_ = writer_.addSeries("mass_flow", "kg s-1", "conduit mass flow, positive from `from` to `to`",
@@ -41,6 +43,7 @@ GasHistory::GasHistory(const std::string &path, const ChamberNetwork &network, c
     for (int b = 0; b < network.bodyCount(); ++b) {
       bodies.push_back(network.body(b).name);
     }
+    bodies_ = bodies.size();
     writer_.addDimension("body", bodies.size());
     writer_.addLabels("body", bodies);
     position_ = writer_.addSeries("position", "m", "body travel along the bore", "body");
@@ -49,79 +52,63 @@ GasHistory::GasHistory(const std::string &path, const ChamberNetwork &network, c
   }
   massDetonated_ = writer_.addSeries("mass_detonated", "kg", "gas mass released by detonation so far");
   massVented_ = writer_.addSeries("mass_vented", "kg", "net gas mass that flowed into reservoirs");
+  massAdded_ = writer_.addSeries("mass_added", "kg", "initial gas of chambers added during the run");
   energyDetonated_ = writer_.addSeries("energy_detonated", "J", "energy released by detonation so far");
   energyVented_ = writer_.addSeries("energy_vented", "J", "net stagnation enthalpy carried into reservoirs");
+  energyAdded_ = writer_.addSeries("energy_added", "J", "internal energy of chambers added during the run");
   work_ = writer_.addSeries("work", "J", "P dV work done by the gas on walls and bodies");
   gasMass_ = writer_.addSeries("gas_mass", "kg", "gas mass in all non-reservoir chambers");
   gasEnergy_ = writer_.addSeries("gas_energy", "J", "internal energy in all non-reservoir chambers");
-  massError_ = writer_.addSeries("mass_balance_error", "1",
-                                 "|gas - (initial + detonated - vented)| / (initial + detonated)");
-  energyError_ =
-      writer_.addSeries("energy_balance_error", "1",
-                        "|U - (initial + detonated - vented - work)| / (initial + detonated + work)");
+  massError_ =
+      writer_.addSeries("mass_balance_error", "1",
+                        "|gas - (initial + detonated + added - vented)| / (initial + detonated + added)");
+  energyError_ = writer_.addSeries(
+      "energy_balance_error", "1",
+      "|U - (initial + detonated + added - vented - work)| / (initial + detonated + added + work)");
   writer_.endDefinition();
 }
 
 void GasHistory::record(double t, std::span<const double> y) {
   writer_.beginRecord(t);
-  const int n = network_.chamberCount();
-  for (auto &column : scratch_) {
-    column.assign(static_cast<std::size_t>(n), 0.0);
-  }
-  for (int i = 0; i < n; ++i) {
-    const ChamberState s = network_.chamberState(i, t, y);
-    const auto index = static_cast<std::size_t>(i);
-    scratch_[0][index] = s.pressure;
-    scratch_[1][index] = s.density;
-    scratch_[2][index] = s.temperature;
-    scratch_[3][index] = network_.chamber(i).reservoir ? 0.0 : s.mass;
-    scratch_[4][index] = network_.chamber(i).reservoir ? 0.0 : s.energy;
-    scratch_[5][index] = network_.chamber(i).reservoir ? 0.0 : s.volume;
-  }
-  const int chamberSeries[6] = {pressure_, density_, temperature_, mass_, energy_, volume_};
-  for (int j = 0; j < 6; ++j) {
-    writer_.write(chamberSeries[j], scratch_[j]);
-  }
-  if (massFlow_ >= 0) {
-    const int m = network_.conduitCount();
-    std::vector<double> flow(static_cast<std::size_t>(m));
-    std::vector<double> machIn(flow.size());
-    std::vector<double> machOut(flow.size());
-    std::vector<double> choked(flow.size());
-    for (int k = 0; k < m; ++k) {
-      const ConduitFlow f = network_.conduitFlow(k, t, y);
-      const auto index = static_cast<std::size_t>(k);
-      flow[index] = f.massFlow;
-      machIn[index] = f.machIn;
-      machOut[index] = f.machOut;
-      choked[index] = f.choked ? 1.0 : 0.0;
+  network_.observe(t, y, chamberStates_, conduitFlows_);
+  auto writeColumn = [&](int series, std::size_t count, auto &&value) {
+    column_.resize(count);
+    for (std::size_t i = 0; i < count; ++i) {
+      column_[i] = value(i);
     }
-    writer_.write(massFlow_, flow);
-    writer_.write(machIn_, machIn);
-    writer_.write(machOut_, machOut);
-    writer_.write(choked_, choked);
+    writer_.write(series, column_);
+  };
+  auto dynamic = [&](std::size_t i, double value) {
+    return network_.chamber(static_cast<int>(i)).reservoir ? 0.0 : value;
+  };
+  writeColumn(pressure_, chambers_, [&](std::size_t i) { return chamberStates_[i].pressure; });
+  writeColumn(density_, chambers_, [&](std::size_t i) { return chamberStates_[i].density; });
+  writeColumn(temperature_, chambers_, [&](std::size_t i) { return chamberStates_[i].temperature; });
+  writeColumn(mass_, chambers_, [&](std::size_t i) { return dynamic(i, chamberStates_[i].mass); });
+  writeColumn(energy_, chambers_, [&](std::size_t i) { return dynamic(i, chamberStates_[i].energy); });
+  writeColumn(volume_, chambers_, [&](std::size_t i) { return dynamic(i, chamberStates_[i].volume); });
+  if (massFlow_ >= 0) {
+    writeColumn(massFlow_, conduits_, [&](std::size_t k) { return conduitFlows_[k].massFlow; });
+    writeColumn(machIn_, conduits_, [&](std::size_t k) { return conduitFlows_[k].machIn; });
+    writeColumn(machOut_, conduits_, [&](std::size_t k) { return conduitFlows_[k].machOut; });
+    writeColumn(choked_, conduits_, [&](std::size_t k) { return conduitFlows_[k].choked ? 1.0 : 0.0; });
   }
   if (position_ >= 0) {
-    const int nb = network_.bodyCount();
-    std::vector<double> position(static_cast<std::size_t>(nb));
-    std::vector<double> velocity(position.size());
-    std::vector<double> kinetic(position.size());
-    for (int b = 0; b < nb; ++b) {
-      const auto index = static_cast<std::size_t>(b);
-      const int slot = network_.bodySlot(b);
-      position[index] = y[static_cast<std::size_t>(slot)];
-      velocity[index] = y[static_cast<std::size_t>(slot) + 1];
-      kinetic[index] = network_.bodyKineticEnergy(b, y);
-    }
-    writer_.write(position_, position);
-    writer_.write(velocity_, velocity);
-    writer_.write(kinetic_, kinetic);
+    auto slot = [&](std::size_t b) {
+      return static_cast<std::size_t>(network_.bodySlot(static_cast<int>(b)));
+    };
+    writeColumn(position_, bodies_, [&](std::size_t b) { return y[slot(b)]; });
+    writeColumn(velocity_, bodies_, [&](std::size_t b) { return y[slot(b) + 1]; });
+    writeColumn(kinetic_, bodies_,
+                [&](std::size_t b) { return network_.bodyKineticEnergy(static_cast<int>(b), y); });
   }
   const NetworkBalance b = network_.balance(t, y);
   writer_.write(massDetonated_, b.detonatedMass);
   writer_.write(massVented_, b.ventedMass);
+  writer_.write(massAdded_, b.addedMass);
   writer_.write(energyDetonated_, b.detonatedEnergy);
   writer_.write(energyVented_, b.ventedEnergy);
+  writer_.write(energyAdded_, b.addedEnergy);
   writer_.write(work_, b.work);
   writer_.write(gasMass_, b.gasMass);
   writer_.write(gasEnergy_, b.gasEnergy);

@@ -3,6 +3,7 @@
 #include "blast/core/Error.h"
 
 #include <filesystem>
+#include <unordered_set>
 
 #ifndef BLAST_INSTALLED_MODELS_DIR
 #define BLAST_INSTALLED_MODELS_DIR ""
@@ -178,13 +179,13 @@ GasModel loadGasModel(const io::InputNode &root, const EosRegistry &registry) {
   readConduits(root, *model.network);
   readBodies(root, *model.network);
   readCharges(root, *model.network);
+  std::unordered_set<std::string> events;
+  for (int b = 0; b < model.network->bodyCount(); ++b) {
+    events.insert(model.network->body(b).exitEvent());
+  }
   for (int k = 0; k < model.network->conduitCount(); ++k) {
     const std::string &event = model.network->conduit(k).opensOn;
-    bool known = false;
-    for (int b = 0; b < model.network->bodyCount(); ++b) {
-      known = known || model.network->body(b).exitEvent() == event;
-    }
-    if (!event.empty() && !known) {
+    if (!event.empty() && !events.contains(event)) {
       root.list("conduits")[static_cast<std::size_t>(k)].fail(
           "opens_on", "no event '" + event + "'; events are <body name>_exit");
     }

@@ -25,9 +25,12 @@ GasRunSummary runGasModel(const io::InputNode &root, const GasRunOptions &option
   history.record(integrator.time(), integrator.state());
   const double start = integrator.time();
   const auto records = static_cast<long>(std::ceil((model.endTime - start) / model.outputInterval - 1e-9));
+  std::chrono::steady_clock::duration integrating{};
   for (long k = 1; k <= records; ++k) {
     const double target = std::min(model.endTime, start + static_cast<double>(k) * model.outputInterval);
+    const auto stepStart = std::chrono::steady_clock::now();
     integrator.advanceTo(target);
+    integrating += std::chrono::steady_clock::now() - stepStart;
     history.record(integrator.time(), integrator.state());
     progress.update(integrator.time(), integrator.statistics().steps);
   }
@@ -39,14 +42,15 @@ GasRunSummary runGasModel(const io::InputNode &root, const GasRunOptions &option
   summary.balance = model.network->balance(integrator.time(), integrator.state());
   summary.statistics = integrator.statistics();
   summary.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
+  summary.integrationSeconds = std::chrono::duration<double>(integrating).count();
   if (!options.quiet) {
     const auto &b = summary.balance;
     const auto &s = summary.statistics;
     std::printf("%s\n", model.title.c_str());
     std::printf("  run to t = %.6g s: %ld steps (%ld failed), %ld Newton iterations, %ld Jacobians, "
-                "%ld restarts at events, %.2f s wall\n",
+                "%ld restarts at events, %.2f s wall (%.2f s integrating)\n",
                 summary.endTime, s.steps, s.failedSteps, s.newtonIterations, s.jacobianEvaluations,
-                s.restarts, summary.wallSeconds);
+                s.restarts, summary.wallSeconds, summary.integrationSeconds);
     std::printf("  mass balance:   initial %.6e + detonated %.6e - vented %.6e = %.6e kg; in gas %.6e kg; "
                 "relative error %.2e\n",
                 b.initialMass, b.detonatedMass, b.ventedMass, b.expectedMass(), b.gasMass, b.massError());

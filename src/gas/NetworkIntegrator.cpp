@@ -10,7 +10,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <exception>
+#include <utility>
+#include <vector>
 
 namespace blast::gas {
 
@@ -25,6 +28,10 @@ struct NetworkIntegrator::Impl {
   void *arkode = nullptr;
   double t = 0.0;
   std::size_t nextDetonation = 0;
+  std::size_t scheduledDetonations = 0;
+  std::uint64_t structureVersion = 0;
+  int rootCount = 0;
+  long resizes = 0;
   std::vector<IntegratorEvent> events;
   long restarts = 0;
   // The first exception thrown inside a callback; rethrown once ARKODE returns.
@@ -127,26 +134,16 @@ struct NetworkIntegrator::Impl {
     const auto y0 = network.initialState();
     std::copy(y0.begin(), y0.end(), view(y).begin());
     t = options.startTime;
+    structureVersion = network.structureVersion();
+    scheduledDetonations = network.detonations().size();
     applyDetonationsUpTo(t);
     arkode = ARKStepCreate(explicitPart, implicitPart, t, y, context);
     if (arkode == nullptr) {
       throw SolverError("ARKStepCreate failed");
     }
     check(ARKStepSetUserData(arkode, this), "ARKStepSetUserData");
-    const auto scales = network.stateScales();
-    auto tol = view(tolerances);
-    for (std::size_t i = 0; i < scales.size(); ++i) {
-      tol[i] = options.absoluteTolerance * scales[i];
-    }
-    check(ARKStepSVtolerances(arkode, options.relativeTolerance, tolerances), "ARKStepSVtolerances");
-    const SparsePattern &pattern = network.jacobianPattern();
-    jacobian = SUNSparseMatrix(n, n, static_cast<sunindextype>(pattern.rowIndex.size()), CSC_MAT, context);
-    linearSolver = SUNLinSol_KLU(y, jacobian, context);
-    if (jacobian == nullptr || linearSolver == nullptr) {
-      throw SolverError("could not create the sparse KLU linear solver");
-    }
-    check(ARKStepSetLinearSolver(arkode, linearSolver, jacobian), "ARKStepSetLinearSolver");
-    check(ARKStepSetJacFn(arkode, jacobianOf), "ARKStepSetJacFn");
+    setTolerances();
+    attachLinearSolver();
     check(ARKStepSetMaxNumSteps(arkode, options.maxSteps), "ARKStepSetMaxNumSteps");
     if (options.maxStep > 0.0) {
       check(ARKStepSetMaxStep(arkode, options.maxStep), "ARKStepSetMaxStep");
@@ -154,10 +151,86 @@ struct NetworkIntegrator::Impl {
     if (options.initialStep > 0.0) {
       check(ARKStepSetInitStep(arkode, options.initialStep), "ARKStepSetInitStep");
     }
-    if (network.rootCount() > 0) {
-      check(ARKStepRootInit(arkode, network.rootCount(), roots), "ARKStepRootInit");
+    initRoots();
+  }
+
+  void setTolerances() {
+    const auto scales = network.stateScales();
+    auto tol = view(tolerances);
+    for (std::size_t i = 0; i < scales.size(); ++i) {
+      tol[i] = options.absoluteTolerance * scales[i];
+    }
+    check(ARKStepSVtolerances(arkode, options.relativeTolerance, tolerances), "ARKStepSVtolerances");
+  }
+
+  // A new matrix and a new KLU solver for the network's current pattern: KLU's symbolic analysis
+  // is done at the first setup of a solver and then reused, so a changed pattern needs a new one.
+  void attachLinearSolver() {
+    const auto n = static_cast<sunindextype>(network.stateSize());
+    const SparsePattern &pattern = network.jacobianPattern();
+    SUNMatrix matrix = SUNSparseMatrix(
+        n, n, static_cast<sunindextype>(std::max<std::size_t>(pattern.rowIndex.size(), 1)), CSC_MAT, context);
+    SUNLinearSolver solver = matrix == nullptr ? nullptr : SUNLinSol_KLU(y, matrix, context);
+    if (matrix == nullptr || solver == nullptr) {
+      if (matrix != nullptr) {
+        SUNMatDestroy(matrix);
+      }
+      throw SolverError("could not create the sparse KLU linear solver");
+    }
+    // ARKODE drops its interface to the old solver here; the old objects are ours to free after.
+    const int flag = ARKStepSetLinearSolver(arkode, solver, matrix);
+    std::swap(linearSolver, solver);
+    std::swap(jacobian, matrix);
+    if (solver != nullptr) {
+      SUNLinSolFree(solver);
+    }
+    if (matrix != nullptr) {
+      SUNMatDestroy(matrix);
+    }
+    check(flag, "ARKStepSetLinearSolver");
+    check(ARKStepSetJacFn(arkode, jacobianOf), "ARKStepSetJacFn");
+  }
+
+  void initRoots() {
+    rootCount = network.rootCount();
+    if (rootCount > 0) {
+      check(ARKStepRootInit(arkode, rootCount, roots), "ARKStepRootInit");
       check(ARKStepSetNoInactiveRootWarn(arkode), "ARKStepSetNoInactiveRootWarn");
     }
+  }
+
+  // The network changed structure since the state was built: carry the state over and rebuild
+  // everything sized by it. ARKStepResize rather than a new ARKODE memory: it keeps the step size
+  // (the solution is continuous across the change, only new components appear), every option and
+  // the cumulative statistics; the vectors it owns are re-cloned from the new state.
+  void resize() {
+    if (network.detonations().size() != scheduledDetonations) {
+      throw Error("charges cannot be added to a gas network during a run");
+    }
+    std::vector<double> grown = network.carryState(t, view(y));
+    const auto n = static_cast<sunindextype>(grown.size());
+    N_Vector state = N_VNew_Serial(n, context);
+    N_Vector tol = N_VNew_Serial(n, context);
+    if (state == nullptr || tol == nullptr) {
+      if (state != nullptr) {
+        N_VDestroy(state);
+      }
+      throw SolverError("could not allocate the resized gas network state");
+    }
+    std::copy(grown.begin(), grown.end(), view(state).begin());
+    N_VDestroy(y);
+    N_VDestroy(tolerances);
+    y = state;
+    tolerances = tol;
+    structureVersion = network.structureVersion();
+    check(ARKStepResize(arkode, y, 1.0, t, nullptr, nullptr), "ARKStepResize");
+    setTolerances();
+    attachLinearSolver();
+    if (network.rootCount() != rootCount) {
+      initRoots();
+    }
+    ++resizes;
+    ++restarts;
   }
 
   void applyDetonationsUpTo(double time) {
@@ -178,8 +251,19 @@ struct NetworkIntegrator::Impl {
     ++restarts;
   }
 
+  void restart() {
+    if (network.structureVersion() != structureVersion) {
+      resize();
+    } else {
+      reset();
+    }
+  }
+
   void advanceTo(double target) {
     events.clear();
+    if (network.structureVersion() != structureVersion) {
+      resize();
+    }
     const auto &schedule = network.detonations();
     while (t < target) {
       const double stop =
@@ -231,7 +315,7 @@ const std::vector<IntegratorEvent> &NetworkIntegrator::events() const {
   return impl_->events;
 }
 void NetworkIntegrator::restart() {
-  impl_->reset();
+  impl_->restart();
 }
 
 IntegratorStatistics NetworkIntegrator::statistics() const {
@@ -244,6 +328,7 @@ IntegratorStatistics NetworkIntegrator::statistics() const {
   ARKStepGetNumLinSolvSetups(mem, &s.linearSetups);
   ARKStepGetNumJacEvals(mem, &s.jacobianEvaluations);
   s.restarts = impl_->restarts;
+  s.resizes = impl_->resizes;
   return s;
 }
 

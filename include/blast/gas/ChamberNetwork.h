@@ -8,9 +8,19 @@
 // Jacobian; wall work and body motion are the explicit part; detonations are instantaneous
 // sources applied between steps.
 //
-// State vector layout: for each non-reservoir chamber (m, U); for each body (travel, velocity);
-// then the accumulators (vented mass, vented energy, work). Not thread-safe: the right-hand side
-// keeps scratch space.
+// State vector layout: (m, U) for each non-reservoir chamber and (travel, velocity) for each body,
+// in the order they were added; then the accumulators (vented mass, vented energy, work). A
+// network grown during a run appends to that order, so an earlier state is a prefix of the new
+// one up to its accumulators (carryState). Not thread-safe: the right-hand side keeps scratch
+// space.
+//
+// Growing during a run (a coupled solid adds crack chambers and crack conduits): between two
+// NetworkIntegrator::advanceTo calls, addChamber, addConduit and addBody may be called, then
+// NetworkIntegrator::restart() (advanceTo also notices a structural change by itself). Existing
+// chambers keep their m and U, bodies their travel and velocity, the accumulators theirs; a new
+// chamber starts with the gas of its spec (pressure, temperature, volume at that time), booked in
+// the balance as added by network changes. A crack that closes is a conduit set closed
+// (setConduitOpen); nothing is ever removed. Charges cannot be added during a run.
 #include "blast/gas/Chamber.h"
 #include "blast/gas/Conduit.h"
 #include "blast/gas/ConduitCharacteristic.h"
@@ -19,11 +29,12 @@
 #include "blast/gas/MovingBody.h"
 #include "blast/gas/NetworkBalance.h"
 
+#include <array>
 #include <cstdint>
-#include <functional>
 #include <memory>
 #include <span>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 namespace blast::gas {
@@ -39,14 +50,17 @@ class ChamberNetwork {
 public:
   ChamberNetwork(std::shared_ptr<const EquationOfState> eos, FlowMode mode);
 
-  // Building the network (before the first state is asked for).
+  // Building the network; chambers, conduits and bodies may also be added during a run (above).
   int addChamber(const ChamberSpec &spec, VolumeLaw law = VolumeLaw::constant);
   int addConduit(const ConduitSpec &spec);
   int addBody(const BodySpec &body);
   void addCharge(const ChargeSpec &charge);
 
-  // Coupling: a chamber with VolumeLaw::external takes its volume and rate from outside.
-  void setExternalVolume(int chamber, double volume, double volumeRate);
+  // Coupling: a chamber with VolumeLaw::external has volume `volume` at `time` and changes at
+  // `volumeRate` from then on (V(t) = volume + volumeRate (t - time)), so its P dV work is that of
+  // a continuous, piecewise linear volume when each call continues the previous one. Until the
+  // first call its volume is its spec's.
+  void setExternalVolume(int chamber, double time, double volume, double volumeRate);
   // A conduit's geometry changed (a crack opened): rebuilds its flow characteristics.
   void setConduitGeometry(int conduit, const ConduitGeometry &geometry);
   void setConduitOpen(int conduit, bool open);
@@ -59,7 +73,7 @@ public:
   [[nodiscard]] const ChamberSpec &chamber(int i) const { return chambers_.at(i).spec; }
   [[nodiscard]] const ConduitSpec &conduit(int k) const { return conduits_.at(k).spec; }
   [[nodiscard]] const BodySpec &body(int b) const { return bodies_.at(b).spec; }
-  [[nodiscard]] int findChamber(const std::string &name) const; // -1 if none
+  [[nodiscard]] int findChamber(const std::string &name) const; // -1 if none; O(1)
   [[nodiscard]] const EquationOfState &eos() const { return *eos_; }
   [[nodiscard]] FlowMode flowMode() const { return mode_; }
   // Index in the state vector of chamber i's mass (energy at +1), or -1 for a reservoir.
@@ -67,10 +81,21 @@ public:
   [[nodiscard]] int bodySlot(int b) const { return bodies_.at(b).slot; }
   // Magnitudes of each state component, for absolute tolerances.
   [[nodiscard]] std::vector<double> stateScales() const;
+  // Changes whenever the state layout or the Jacobian pattern does (a chamber, conduit, body or
+  // charge added): an integrator holding a state of an older version must carry it over.
+  [[nodiscard]] std::uint64_t structureVersion() const { return structureVersion_; }
+  // Carries `y`, a state of an earlier layout of this network, into the current layout at time t:
+  // the entries it has keep their values exactly; chambers added since get the gas of their spec
+  // (booked as added by network changes: call this once per change), bodies start at rest.
+  [[nodiscard]] std::vector<double> carryState(double t, std::span<const double> y);
 
-  // Observers.
+  // Observers. chamberState and conduitFlow evaluate the whole network for one item; observe and
+  // chamberStates evaluate it once for all (O(chambers + conduits)): use them for records.
   [[nodiscard]] ChamberState chamberState(int i, double t, std::span<const double> y) const;
   [[nodiscard]] ConduitFlow conduitFlow(int k, double t, std::span<const double> y) const;
+  [[nodiscard]] std::vector<ChamberState> chamberStates(double t, std::span<const double> y) const;
+  void observe(double t, std::span<const double> y, std::vector<ChamberState> &chambers,
+               std::vector<ConduitFlow> &conduits) const;
   [[nodiscard]] double bodyKineticEnergy(int b, std::span<const double> y) const;
   [[nodiscard]] bool bodyHasExited(int b) const { return bodies_.at(b).exited; }
   [[nodiscard]] NetworkBalance balance(double t, std::span<const double> y) const;
@@ -101,7 +126,11 @@ private:
     int body = -1; // VolumeLaw::body: the body that moves its wall
     double externalVolume = 0.0;
     double externalRate = 0.0;
-    ChamberState fixed; // reservoirs: their constant state
+    double externalTime = 0.0;
+    ChamberState fixed;          // reservoirs: their constant state
+    double initialDensity = 0.0; // kg/m^3, from the spec's pressure and temperature
+    double initialEnergy = 0.0;  // J/kg
+    bool addedDuringRun = false; // its gas is booked as added, not initial
   };
   struct ConduitEntry {
     ConduitSpec spec;
@@ -142,7 +171,7 @@ private:
   [[nodiscard]] const ConduitCharacteristic &reverseCharacteristic(const ConduitEntry &entry) const;
   void buildPattern() const;
   [[nodiscard]] int ventedMassSlot() const;
-  void requireFinalised() const;
+  void structureChanged();
 
   std::shared_ptr<const EquationOfState> eos_;
   FlowMode mode_;
@@ -150,9 +179,13 @@ private:
   std::vector<ConduitEntry> conduits_;
   std::vector<BodyEntry> bodies_;
   std::vector<DetonationEvent> detonations_;
+  std::unordered_map<std::string, int> chamberNames_;
   double detonatedMass_ = 0.0;
   double detonatedEnergy_ = 0.0;
-  int dynamicChambers_ = 0;
+  double addedMass_ = 0.0;   // kg, gas of chambers added during a run
+  double addedEnergy_ = 0.0; // J
+  int dynamicSlots_ = 0;     // state entries before the accumulators
+  std::uint64_t structureVersion_ = 0;
 
   // Scratch, reused by every right-hand side evaluation: the chambers' states as structure of
   // arrays (one batched EOS call per evaluation).

@@ -18,7 +18,8 @@ struct GasRunSummary {
   std::size_t records = 0;
   NetworkBalance balance;
   IntegratorStatistics statistics;
-  double wallSeconds = 0.0;
+  double wallSeconds = 0.0;        // the whole run: reading, building, integrating, recording
+  double integrationSeconds = 0.0; // inside NetworkIntegrator::advanceTo alone
 };
 
 // Reads the model (and checks it for unknown keys), runs it and writes the history.

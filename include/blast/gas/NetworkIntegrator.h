@@ -6,6 +6,18 @@
 // Events: detonation cells are scheduled times (the integrator stops exactly there, adds the
 // cell's gas and restarts the method); a body leaving its bore is an ARKODE root (located to
 // round-off, then the network fires it and the method restarts). Neither is stepped over.
+//
+// A network changed between two advanceTo calls (see ChamberNetwork.h, "Growing during a run"):
+//   network.addChamber(...); network.addConduit(...); network.setConduitOpen(k, false);
+//   network.setExternalVolume(i, t, V, dVdt); network.setConduitGeometry(k, g);
+//   integrator.restart();
+//   integrator.advanceTo(t + dt);
+// restart() carries the state over to the new layout exactly (ChamberNetwork::carryState),
+// resizes ARKODE's memory in place (ARKStepResize: the step size, options and statistics are
+// kept), rebuilds the Jacobian pattern, the sparse matrix and the KLU solver (so its symbolic
+// analysis is redone), the tolerances and the root functions. Without a structural change it
+// only restarts the method (values changed: a volume, a geometry, a conduit opened or closed).
+// advanceTo carries a structural change over by itself; state() has the old layout until then.
 #include "blast/gas/ChamberNetwork.h"
 
 #include <memory>
@@ -32,7 +44,8 @@ struct IntegratorStatistics {
   long newtonIterations = 0;
   long linearSetups = 0;
   long jacobianEvaluations = 0;
-  long restarts = 0; // after events
+  long restarts = 0; // after events and restart()
+  long resizes = 0;  // the network changed structure during the run
 };
 
 struct IntegratorEvent {
@@ -54,7 +67,8 @@ public:
   [[nodiscard]] IntegratorStatistics statistics() const;
   // Events that happened in the last advanceTo.
   [[nodiscard]] const std::vector<IntegratorEvent> &events() const;
-  // Restart after the network was changed from outside (a volume or a conduit geometry).
+  // Restart after the network was changed from outside: values (a volume, a conduit geometry or
+  // opening) or structure (chambers, conduits, bodies added), see above.
   void restart();
 
 private:
