@@ -236,14 +236,23 @@ std::vector<double> ChamberNetwork::initialState() const {
     if (entry.slot < 0) {
       continue;
     }
-    double volume = 0.0;
-    double rate = 0.0;
-    volumeOf(entry, 0.0, y, volume, rate);
-    const double rho = entry.initialDensity;
-    y[entry.slot] = rho * volume;
-    y[entry.slot + 1] = rho * volume * entry.initialEnergy;
+    const double mass = entry.initialDensity * entryVolume(entry, 0.0, y);
+    y[entry.slot] = mass;
+    y[entry.slot + 1] = mass * entry.initialEnergy;
   }
   return y;
+}
+
+double ChamberNetwork::entryVolume(const ChamberEntry &entry, double t, std::span<const double> y) const {
+  // An external chamber's gas fills its spec volume: later setExternalVolume calls move the
+  // volume, not the gas it started with.
+  if (entry.law == VolumeLaw::external) {
+    return entry.spec.volume;
+  }
+  double volume = 0.0;
+  double rate = 0.0;
+  volumeOf(entry, t, y, volume, rate);
+  return volume;
 }
 
 std::vector<double> ChamberNetwork::carryState(double t, std::span<const double> y) {
@@ -261,10 +270,7 @@ std::vector<double> ChamberNetwork::carryState(double t, std::span<const double>
     if (entry.slot < 0 || static_cast<std::size_t>(entry.slot) < carried) {
       continue;
     }
-    double volume = 0.0;
-    double rate = 0.0;
-    volumeOf(entry, t, grown, volume, rate);
-    const double mass = entry.initialDensity * volume;
+    const double mass = entry.initialDensity * entryVolume(entry, t, grown);
     const double energy = mass * entry.initialEnergy;
     grown[static_cast<std::size_t>(entry.slot)] = mass;
     grown[static_cast<std::size_t>(entry.slot) + 1] = energy;

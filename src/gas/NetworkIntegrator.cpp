@@ -189,6 +189,13 @@ struct NetworkIntegrator::Impl {
     }
     check(flag, "ARKStepSetLinearSolver");
     check(ARKStepSetJacFn(arkode, jacobianOf), "ARKStepSetJacFn");
+    // No rescaling of the Newton correction by 2 / (1 + gamma / gamma_old) when the step changed
+    // since the last matrix setup: that assumes the stiff part dominates the iteration matrix,
+    // while chambers with little or no conduit flow have M - gamma J ~ I. There it makes the
+    // first correction wrong by the relative change of gamma, and the Newton test (scaled by the
+    // convergence rate of earlier, exact solves) accepts it: after each step shortened to land on
+    // an output time the solution drifted by ~1e-7 at rtol 1e-10 (the external-volume test).
+    check(ARKStepSetLinearSolutionScaling(arkode, SUNFALSE), "ARKStepSetLinearSolutionScaling");
   }
 
   void initRoots() {

@@ -58,8 +58,8 @@ public:
 
   // Coupling: a chamber with VolumeLaw::external has volume `volume` at `time` and changes at
   // `volumeRate` from then on (V(t) = volume + volumeRate (t - time)), so its P dV work is that of
-  // a continuous, piecewise linear volume when each call continues the previous one. Until the
-  // first call its volume is its spec's.
+  // a continuous, piecewise linear volume when each call continues the previous one. It starts
+  // (at the start of the run, or when added during it) with its spec's gas in its spec's volume.
   void setExternalVolume(int chamber, double time, double volume, double volumeRate);
   // A conduit's geometry changed (a crack opened): rebuilds its flow characteristics.
   void setConduitGeometry(int conduit, const ConduitGeometry &geometry);
@@ -163,6 +163,8 @@ private:
   [[noreturn]] void reportNonPhysical() const;
   void volumeOf(const ChamberEntry &entry, double t, std::span<const double> y, double &volume,
                 double &rate) const;
+  // The volume a chamber's initial gas fills when it enters the state at time t.
+  [[nodiscard]] double entryVolume(const ChamberEntry &entry, double t, std::span<const double> y) const;
   [[nodiscard]] ChamberSensitivity sensitivity(int i) const;
   [[nodiscard]] ConduitEvaluation evaluateConduit(int k, bool withDerivatives) const;
   // The right-hand side's hot path: mass and energy flow only.
