@@ -78,7 +78,8 @@ CoupledSimulation::CoupledSimulation(std::unique_ptr<solid::SolidModel> solid,
   crackRates_.assign(n, 0.0);
   for (std::size_t c = 0; c < n; ++c) {
     // Throws unless the chamber takes its volume from outside.
-    network_->setExternalVolume(couplings_[c].chamber, volumes_[c], 0.0);
+    network_->setInitialVolume(couplings_[c].chamber, volumes_[c]);
+    network_->setExternalVolume(couplings_[c].chamber, 0.0, volumes_[c], 0.0);
   }
   if (settings_.loading == Loading::held) {
     const auto &detonations = network_->detonations();
@@ -200,7 +201,7 @@ void CoupledSimulation::advanceGas(double from, double to, std::span<const doubl
   const auto start = Clock::now();
   const double span = to - from;
   for (std::size_t c = 0; c < couplings_.size(); ++c) {
-    network_->setExternalVolumePath(couplings_[c].chamber, from, volumeFrom[c],
+    network_->setExternalVolume(couplings_[c].chamber, from, volumeFrom[c],
                                     span > 0.0 ? (volumeTo[c] - volumeFrom[c]) / span : 0.0);
   }
   integrator_->restart();
@@ -310,7 +311,7 @@ double CoupledSimulation::macroStep(double limit) {
   volumes_ = std::move(end);
   if (!holding(t1)) {
     for (std::size_t c = 0; c < n; ++c) {
-      network_->setExternalVolume(couplings_[c].chamber, volumes_[c], 0.0);
+      network_->setExternalVolume(couplings_[c].chamber, t1, volumes_[c], 0.0);
     }
   }
   setLoads(gasPressures());

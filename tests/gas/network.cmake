@@ -1,5 +1,5 @@
 # Tests of the chamber network, its integrator and the model-file front end.
-blast_add_catch_test(test_gas_network SOURCES NetworkTest.cpp GasModelTest.cpp EosBatchTest.cpp
+blast_add_catch_test(test_gas_network SOURCES NetworkTest.cpp NetworkGrowthTest.cpp GasModelTest.cpp EosBatchTest.cpp
                      LIBS blastfdem::gas LABELS gas)
 
 # The `run` command end to end: exit statuses and messages.
@@ -16,7 +16,7 @@ if(TARGET blastfdem)
                          "bad-unknown-key.yaml:3: key 'chambers\\[0\\]\\.volume': required key is missing \\(did you mean it for 'volum' at line 4\\?\\)"
                          run ${data}/bad-unknown-key.yaml -o ${out}/unknown)
   blast_run_command_test("an unknown key exits 2 naming file, line, key and the allowed keys" 2
-                         "bad-extra-key.yaml:5: key 'chambers\\[0\\]\\.colour': unknown key; allowed here: name, pressure, reservoir, temperature, volume, volume_table"
+                         "bad-extra-key.yaml:5: key 'chambers\\[0\\]\\.colour': unknown key; allowed here: name, pressure, reservoir, temperature, volume, volume_from, volume_table"
                          run ${data}/bad-extra-key.yaml -o ${out}/extra)
   blast_run_command_test("a negative volume exits 2 with the allowed range" 2
                          "bad-negative-volume.yaml:4: key 'chambers\\[0\\]\\.volume': value -0\\.01 is out of range; allowed \\(0, inf\\) \\[m\\^3\\]"

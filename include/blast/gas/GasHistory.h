@@ -26,9 +26,14 @@ private:
   int pressure_, density_, temperature_, mass_, energy_, volume_;
   int massFlow_ = -1, machIn_ = -1, machOut_ = -1, choked_ = -1;
   int position_ = -1, velocity_ = -1, kinetic_ = -1;
-  int massDetonated_, massVented_, energyDetonated_, energyVented_, work_, gasMass_, gasEnergy_, massError_,
-      energyError_;
-  std::vector<double> scratch_[6];
+  int massDetonated_, massVented_, massAdded_, energyDetonated_, energyVented_, energyAdded_, work_, gasMass_,
+      gasEnergy_, massError_, energyError_;
+  // Chambers, conduits and bodies as defined in the file: a network grown later records its
+  // first items per item (its balance covers all).
+  std::size_t chambers_ = 0, conduits_ = 0, bodies_ = 0;
+  std::vector<ChamberState> chamberStates_;
+  std::vector<ConduitFlow> conduitFlows_;
+  std::vector<double> column_;
 };
 
 } // namespace blast::gas
