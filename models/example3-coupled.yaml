@@ -3,12 +3,12 @@ title: Example 3, nitroglycerin in the borehole of a concrete block, gas and sol
 # borehole in its middle; nitroglycerin (Table 4) fills the bottom 0.526 m of the borehole
 # (1600 kg/m^3 x 0.526 m x 0.01 m x 1 m = 8.416 kg, Table 4's M_exp) and detonates in 400 cells
 # at 7580 m/s from the bottom (the column is consumed at 69.4 us). The gas fills the borehole and
-# the cracks that open on it within the effective zone; cracks that leave the zone vent to the
-# atmosphere. Values the paper leaves open, chosen here:
+# the cracks that open on it within the effective zone, each crack a chamber of its own fed through
+# a conduit along the crack; cracks that leave the zone vent to the atmosphere. Values the paper leaves open, chosen here:
 #  - the effective zone (Fig. 19 shows it, without numbers): a rectangle 0.25 m around the borehole;
 #  - the explosion state: Table 4's T_exp = 3300 K with Table 2's R = 264 J/(kg K) (Table 4 is
 #    inconsistent with Eq. 13: 10 GPa at 1600 kg/m^3 and 3300 K needs R = 344 J/(kg K));
-#  - the crack vent's Darcy friction 0.02 (a rough slit);
+#  - the Darcy friction of the crack conduits, 0.02 (a rough slit);
 #  - the air in the borehole at 1 atm, 300 K, carried by the products' EOS (a rho^(b-1) ~ 0).
 eos:
   set: nitroglycerin       # models/eos/nitroglycerin.yaml: Eq. (13), gamma 1.15, a 10.99e-10, b 4
@@ -72,9 +72,9 @@ coupling:
   chambers:
     - chamber: borehole
       boundary: borehole
-      cracks: true
+      cracks: conduits         # conduits (each crack a chamber + a conduit through it) | lumped | none
       vent_to: atmosphere
-      vent_friction: 0.02
+      crack_friction: 0.02     # Darcy f of the crack conduits and vents
       effective_zone:
         rectangle: {lower: [0.745, 0.25], upper: [1.255, 1.75]}
 solver:

@@ -29,6 +29,10 @@ CoupledHistory::CoupledHistory(const std::string &path, const CoupledSimulation 
   crackLength_ = writer_.addSeries("crack_gas_length", "m", "length of the cracks the chamber's gas fills",
                                    "coupled_chamber");
   cracks_ = writer_.addSeries("crack_gas_cracks", "1", "cracks the chamber's gas reaches", "coupled_chamber");
+  crackChambers_ = writer_.addSeries(
+      "crack_chambers", "1", "crack chambers the chamber feeds (cracks: conduits)", "coupled_chamber");
+  crackMass_ = writer_.addSeries("crack_gas_mass", "kg", "gas in the crack chambers (cracks: conduits)",
+                                 "coupled_chamber");
   ventArea_ =
       writer_.addSeries("vent_area", "m2", "area of the cracks venting the chamber out of the effective zone",
                         "coupled_chamber");
@@ -51,7 +55,7 @@ void CoupledHistory::record() {
   gas_->write(sim.time(), sim.gasState());
   solid_->write(sim.solid());
   const auto states = sim.chambers();
-  std::vector<double> hole, crack, length, count, vent, load;
+  std::vector<double> hole, crack, length, count, vent, load, chambers, mass;
   for (const auto &s : states) {
     hole.push_back(s.holeVolume);
     crack.push_back(s.crackVolume);
@@ -59,11 +63,15 @@ void CoupledHistory::record() {
     count.push_back(static_cast<double>(s.cracks));
     vent.push_back(s.vent.area);
     load.push_back(s.load);
+    chambers.push_back(static_cast<double>(s.crackChambers));
+    mass.push_back(s.crackGasMass);
   }
   writer_.write(holeVolume_, hole);
   writer_.write(crackVolume_, crack);
   writer_.write(crackLength_, length);
   writer_.write(cracks_, count);
+  writer_.write(crackChambers_, chambers);
+  writer_.write(crackMass_, mass);
   writer_.write(ventArea_, vent);
   writer_.write(load_, load);
   const auto &b = sim.interfaceBalance();

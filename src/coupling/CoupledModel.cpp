@@ -114,7 +114,10 @@ CoupledModel loadCoupledModel(const io::InputNode &root) {
     if (solid->boundaryGroup(c.boundary) < 0) {
       node.fail("boundary", "the solid has no boundary named '" + c.boundary + "'");
     }
-    c.cracks = node.flag("cracks", true);
+    const std::string cracks = node.choice("cracks", "conduits", {"conduits", "lumped", "none"});
+    c.cracks = cracks == "conduits" ? CrackFlow::conduits
+               : cracks == "lumped" ? CrackFlow::lumped
+                                    : CrackFlow::none;
     if (node.has("vent_to")) {
       const std::string vent = node.text("vent_to");
       c.atmosphere = gas.network->findChamber(vent);
@@ -122,7 +125,7 @@ CoupledModel loadCoupledModel(const io::InputNode &root) {
         node.fail("vent_to", "no reservoir chamber named '" + vent + "'");
       }
     }
-    c.ventFriction = node.number("vent_friction", 0.0, Range::closed(0.0, 10.0), "1");
+    c.crackFriction = node.number("crack_friction", 0.0, Range::closed(0.0, 10.0), "1");
     if (const auto zone = node.optionalChild("effective_zone")) {
       c.zone = readEffectiveZone(*zone);
     }

@@ -30,8 +30,9 @@ CoupledRunSummary runCoupledModel(const io::InputNode &root, const CoupledRunOpt
     const double error = sim.solid().energies().relativeError();
     if (error > 0.5) {
       // Half of the solid's energy unaccounted for: the explicit integration has become unstable.
-      throw SolverError("coupled: the solid's energy balance is violated by " + std::to_string(100.0 * error) +
-                        " % at t = " + std::to_string(sim.time()) + " s (unstable run)");
+      throw SolverError("coupled: the solid's energy balance is violated by " +
+                        std::to_string(100.0 * error) + " % at t = " + std::to_string(sim.time()) +
+                        " s (unstable run)");
     }
     history.record();
   };

@@ -12,11 +12,14 @@ using Clock = std::chrono::steady_clock;
 double seconds(Clock::time_point from) {
   return std::chrono::duration<double>(Clock::now() - from).count();
 }
+// The smallest volume of a crack chamber, relative to its coupled chamber's initial volume: a
+// closed crack keeps this much room for the gas its conduit then returns.
+constexpr double kCrackFloorShare = 1e-6;
 } // namespace
 
 struct CoupledSimulation::Loads {
   std::vector<double> chamber;  // Pa, on each coupled chamber's boundary
-  std::vector<int> faceChamber; // per crack face: the coupled chamber whose gas fills it, or -1
+  std::vector<int> faceChamber; // per crack face: the network chamber whose gas fills it, or -1
   std::vector<double> face;     // Pa, per crack face
 };
 
@@ -36,6 +39,8 @@ CoupledSimulation::CoupledSimulation(std::unique_ptr<solid::SolidModel> solid,
   settings_.crackUpdateInterval = std::max(1, settings_.crackUpdateInterval);
   const std::size_t n = couplings_.size();
   states_.resize(n);
+  crackChambers_.resize(n);
+  crackRates_.assign(n, 0.0);
   loads_->chamber.assign(n, 0.0);
   for (std::size_t c = 0; c < n; ++c) {
     auto &coupling = couplings_[c];
@@ -49,17 +54,17 @@ CoupledSimulation::CoupledSimulation(std::unique_ptr<solid::SolidModel> solid,
       }
     }
     enclosures_.emplace_back(*solid_, coupling.boundary);
-    if (coupling.atmosphere >= 0) {
-      if (coupling.atmosphere >= network_->chamberCount() ||
-          !network_->chamber(coupling.atmosphere).reservoir) {
-        throw Error("coupling: the cracks of chamber '" + network_->chamber(coupling.chamber).name +
-                    "' must vent to a reservoir");
-      }
+    if (coupling.atmosphere >= 0 && (coupling.atmosphere >= network_->chamberCount() ||
+                                     !network_->chamber(coupling.atmosphere).reservoir)) {
+      throw Error("coupling: the cracks of chamber '" + network_->chamber(coupling.chamber).name +
+                  "' must vent to a reservoir");
+    }
+    if (coupling.atmosphere >= 0 && coupling.cracks == CrackFlow::lumped) {
       gas::ConduitSpec vent;
       vent.name = network_->chamber(coupling.chamber).name + "_crack_vent";
       vent.from = coupling.chamber;
       vent.to = coupling.atmosphere;
-      vent.geometry = {0.0, 0.0, 1.0, 0.0, coupling.ventFriction}; // closed until a crack leaves the zone
+      vent.geometry = {0.0, 0.0, 1.0, 0.0, coupling.crackFriction}; // closed until a crack leaves the zone
       states_[c].ventConduit = network_->addConduit(vent);
       network_->setConduitOpen(states_[c].ventConduit, false);
     }
@@ -67,19 +72,23 @@ CoupledSimulation::CoupledSimulation(std::unique_ptr<solid::SolidModel> solid,
     solid_->addPressure({coupling.boundary, [loads = loads_, index](double /*t*/, int /*face*/) {
                            return loads->chamber[static_cast<std::size_t>(index)];
                          }});
+    driven_.push_back(coupling.chamber);
   }
   solid_->setCrackPressure([loads = loads_](double /*t*/, int face) {
     const auto i = static_cast<std::size_t>(face);
     return i < loads->face.size() ? loads->face[i] : 0.0;
   });
 
-  updateCracks();
   volumes_ = measureVolumes();
-  crackRates_.assign(n, 0.0);
   for (std::size_t c = 0; c < n; ++c) {
     // Throws unless the chamber takes its volume from outside.
     network_->setInitialVolume(couplings_[c].chamber, volumes_[c]);
     network_->setExternalVolume(couplings_[c].chamber, 0.0, volumes_[c], 0.0);
+    if (couplings_[c].cracks == CrackFlow::conduits) {
+      crackChambers_[c] = std::make_unique<CrackChambers>(
+          couplings_[c].chamber, enclosures_[c].group(), couplings_[c].atmosphere, couplings_[c].zone,
+          couplings_[c].crackFriction, kCrackFloorShare * volumes_[c], settings_.ventUpdateTolerance);
+    }
   }
   if (settings_.loading == Loading::held) {
     const auto &detonations = network_->detonations();
@@ -89,7 +98,7 @@ CoupledSimulation::CoupledSimulation(std::unique_ptr<solid::SolidModel> solid,
   }
   integrator_ = std::make_unique<gas::NetworkIntegrator>(*network_, integrator);
   time_ = integrator_->time();
-  setLoads(gasPressures());
+  loadSolid();
 }
 
 CoupledSimulation::~CoupledSimulation() = default;
@@ -106,34 +115,38 @@ bool CoupledSimulation::holding(double t) const {
   return settings_.loading == Loading::held && t < heldUntil_ * (1.0 - 1e-12);
 }
 
-std::vector<double> CoupledSimulation::gasPressures() {
-  std::vector<double> p(couplings_.size());
-  for (std::size_t c = 0; c < couplings_.size(); ++c) {
-    p[c] = network_->chamberState(couplings_[c].chamber, time_, integrator_->state()).pressure;
-    states_[c].pressure = p[c];
+void CoupledSimulation::loadSolid() {
+  const auto chambers = network_->chamberStates(time_, integrator_->state());
+  pressures_.resize(chambers.size());
+  for (std::size_t i = 0; i < chambers.size(); ++i) {
+    pressures_[i] = chambers[i].pressure;
   }
-  return p;
-}
-
-void CoupledSimulation::setLoads(std::span<const double> pressures) {
   const bool held = holding(time_);
   for (std::size_t c = 0; c < couplings_.size(); ++c) {
-    loads_->chamber[c] = held ? settings_.heldPressure : pressures[c];
-    states_[c].load = loads_->chamber[c];
+    auto &state = states_[c];
+    state.pressure = pressures_[static_cast<std::size_t>(couplings_[c].chamber)];
+    loads_->chamber[c] = held ? settings_.heldPressure : state.pressure;
+    state.load = loads_->chamber[c];
+    if (crackChambers_[c]) {
+      state.crackGasMass = 0.0;
+      for (const auto &crack : crackChambers_[c]->chambers()) {
+        state.crackGasMass += chambers[static_cast<std::size_t>(crack.chamber)].mass;
+      }
+    }
   }
   loads_->face.assign(loads_->faceChamber.size(), 0.0);
   for (std::size_t i = 0; i < loads_->faceChamber.size(); ++i) {
-    const int c = loads_->faceChamber[i];
+    const int chamber = loads_->faceChamber[i];
     // While the pressure is held, the gas is not in the cracks (ref. [15]'s algorithm).
-    if (c >= 0 && !held) {
-      loads_->face[i] = loads_->chamber[static_cast<std::size_t>(c)];
+    if (chamber >= 0 && !held) {
+      loads_->face[i] = pressures_[static_cast<std::size_t>(chamber)];
     }
   }
 }
 
-void CoupledSimulation::updateCracks() {
-  const bool anyCracks =
-      std::any_of(couplings_.begin(), couplings_.end(), [](const auto &c) { return c.cracks; });
+void CoupledSimulation::updateCracks(double t, double sinceLast) {
+  const bool anyCracks = std::any_of(couplings_.begin(), couplings_.end(),
+                                     [](const auto &c) { return c.cracks != CrackFlow::none; });
   if (!anyCracks || solid_->failedEdgeCount() == 0) {
     return;
   }
@@ -141,16 +154,27 @@ void CoupledSimulation::updateCracks() {
   loads_->faceChamber.assign(cracks.faces.size(), -1);
   for (std::size_t c = 0; c < couplings_.size(); ++c) {
     const auto &coupling = couplings_[c];
-    if (!coupling.cracks) {
+    auto &state = states_[c];
+    if (coupling.cracks == CrackFlow::conduits) {
+      auto &chambers = *crackChambers_[c];
+      chambers.update(*solid_, cracks, *network_, t, sinceLast, loads_->faceChamber);
+      state.crackVolume = chambers.totalVolume();
+      state.crackLength = chambers.reachedLength();
+      state.cracks = chambers.openCracks();
+      state.crackChambers = static_cast<int>(chambers.chambers().size());
+      state.vent.area = chambers.ventArea();
+      continue;
+    }
+    if (coupling.cracks == CrackFlow::none) {
       continue;
     }
     const auto gas = crackGas(*solid_, cracks, enclosures_[c].group(), coupling.zone);
     for (std::size_t i = 0; i < gas.reached.size(); ++i) {
       if (gas.reached[i] != 0 && loads_->faceChamber[i] < 0) {
-        loads_->faceChamber[i] = static_cast<int>(c);
+        loads_->faceChamber[i] = coupling.chamber;
       }
     }
-    auto &state = states_[c];
+    crackRates_[c] = sinceLast > 0.0 ? (gas.volume - state.crackVolume) / sinceLast : 0.0;
     state.crackVolume = gas.volume;
     state.crackLength = gas.length;
     state.cracks = gas.cracks;
@@ -173,36 +197,77 @@ void CoupledSimulation::updateCracks() {
       const double length = std::max(vent.length, vent.aperture);
       network_->setConduitGeometry(
           state.ventConduit,
-          {vent.area, vent.area, length, gas::slitHydraulicDiameter(vent.aperture), coupling.ventFriction});
+          {vent.area, vent.area, length, gas::slitHydraulicDiameter(vent.aperture), coupling.crackFriction});
       network_->setConduitOpen(state.ventConduit, true);
       state.vent = vent;
+    }
+  }
+  // The crack chambers added by this update join the driven chambers at their current volume.
+  for (std::size_t c = 0; c < couplings_.size(); ++c) {
+    if (!crackChambers_[c]) {
+      continue;
+    }
+    for (const auto &crack : crackChambers_[c]->chambers()) {
+      if (std::find(driven_.begin() + static_cast<std::ptrdiff_t>(couplings_.size()), driven_.end(),
+                    crack.chamber) == driven_.end()) {
+        driven_.push_back(crack.chamber);
+        volumes_.push_back(crack.volume);
+        if (!heldVolumes_.empty()) {
+          heldVolumes_.push_back(crack.volume);
+        }
+      }
     }
   }
 }
 
 std::vector<double> CoupledSimulation::measureVolumes() {
-  std::vector<double> v(couplings_.size());
+  std::vector<double> v(driven_.size());
   for (std::size_t c = 0; c < couplings_.size(); ++c) {
     const Enclosure e = enclosures_[c].measure(*solid_);
     states_[c].holeVolume = e.volume;
     states_[c].holeRate = e.rate;
-    v[c] = e.volume + states_[c].crackVolume;
+    v[c] = e.volume + (couplings_[c].cracks == CrackFlow::lumped ? states_[c].crackVolume : 0.0);
     if (!(v[c] > 0.0)) {
       throw SolverError("coupling: the gas volume of chamber '" +
                         network_->chamber(couplings_[c].chamber).name + "' is " + std::to_string(v[c]) +
                         " m^3 at t = " + std::to_string(solid_->time()) + " s (the solid has closed it)");
     }
   }
+  // Crack chambers: the volume of their last update.
+  std::size_t k = couplings_.size();
+  for (std::size_t c = 0; c < couplings_.size(); ++c) {
+    if (crackChambers_[c]) {
+      for (const auto &crack : crackChambers_[c]->chambers()) {
+        v[k++] = crack.volume;
+      }
+    }
+  }
   return v;
+}
+
+std::vector<double> CoupledSimulation::drivenRates() const {
+  std::vector<double> rate(driven_.size(), 0.0);
+  for (std::size_t c = 0; c < couplings_.size(); ++c) {
+    rate[c] = states_[c].holeRate + (couplings_[c].cracks == CrackFlow::lumped ? crackRates_[c] : 0.0);
+  }
+  std::size_t k = couplings_.size();
+  for (std::size_t c = 0; c < couplings_.size(); ++c) {
+    if (crackChambers_[c]) {
+      for (const auto &crack : crackChambers_[c]->chambers()) {
+        rate[k++] = crack.rate;
+      }
+    }
+  }
+  return rate;
 }
 
 void CoupledSimulation::advanceGas(double from, double to, std::span<const double> volumeFrom,
                                    std::span<const double> volumeTo) {
   const auto start = Clock::now();
   const double span = to - from;
-  for (std::size_t c = 0; c < couplings_.size(); ++c) {
-    network_->setExternalVolume(couplings_[c].chamber, from, volumeFrom[c],
-                                    span > 0.0 ? (volumeTo[c] - volumeFrom[c]) / span : 0.0);
+  for (std::size_t i = 0; i < driven_.size(); ++i) {
+    network_->setExternalVolume(driven_[i], from, volumeFrom[i],
+                                span > 0.0 ? (volumeTo[i] - volumeFrom[i]) / span : 0.0);
   }
   integrator_->restart();
   integrator_->advanceTo(to);
@@ -218,7 +283,6 @@ double CoupledSimulation::macroStep(double limit) {
   const double gasBefore = gasSeconds_;
   const double solidBefore = solidSeconds_;
   const double t0 = time_;
-  const std::size_t n = couplings_.size();
   // k whole solid steps, unless the limit is within reach: then land on it.
   const double dt = solid_->timeStep();
   const int k = settings_.solidStepsPerMacroStep;
@@ -236,7 +300,7 @@ double CoupledSimulation::macroStep(double limit) {
   }
   const double workBefore = gasWork();
   std::vector<double> start = heldBefore ? heldVolumes_ : volumes_;
-  std::vector<double> loadsUsed(n);
+  std::vector<double> measuredBefore = volumes_;
 
   const auto advanceSolid = [&] {
     const auto solidStart = Clock::now();
@@ -253,48 +317,63 @@ double CoupledSimulation::macroStep(double limit) {
     }
     solidSeconds_ += seconds(solidStart);
   };
-  // The wall at t1: the cracks the gas reaches (when due) and the volumes they enclose, so that
-  // the gas does its P dV work along every change of its volume.
-  std::vector<double> crackBefore(n);
-  for (std::size_t c = 0; c < n; ++c) {
-    crackBefore[c] = states_[c].crackVolume;
-  }
+  // The wall at t1: the cracks the gas reaches (when due; new crack chambers start at their
+  // volume) and the volumes, so that the gas does its P dV work along every change of its volume.
   const auto measureWall = [&] {
-    if ((macroSteps_ + 1) % settings_.crackUpdateInterval == 0) {
-      updateCracks();
+    // While the pressure is held, the gas stays out of the cracks (ref. [15]'s algorithm).
+    if ((macroSteps_ + 1) % settings_.crackUpdateInterval == 0 && !holding(t1)) {
+      updateCracks(t1, t1 - lastCrackUpdate_);
+      lastCrackUpdate_ = t1;
+      for (std::size_t i = start.size(); i < driven_.size(); ++i) {
+        start.push_back(volumes_[i]);
+        measuredBefore.push_back(volumes_[i]);
+      }
     }
     return measureVolumes();
   };
+  // The pressures each driven chamber's wall carries over the solid's advance.
+  std::vector<double> loadsUsed;
+  const auto pressuresNow = [&] {
+    loadsUsed.assign(driven_.size(), 0.0);
+    for (std::size_t i = 0; i < driven_.size(); ++i) {
+      loadsUsed[i] =
+          i < couplings_.size() ? loads_->chamber[i] : pressures_[static_cast<std::size_t>(driven_[i])];
+    }
+  };
   std::vector<double> end;
   if (settings_.splitting == Splitting::lie) {
-    setLoads(gasPressures());
+    loadSolid();
+    pressuresNow();
     advanceSolid();
     end = measureWall();
     advanceGas(t0, t1, start, heldBefore ? start : end);
   } else {
-    std::vector<double> half(n);
-    for (std::size_t c = 0; c < n; ++c) {
-      half[c] = heldBefore ? start[c] : start[c] + 0.5 * span * (states_[c].holeRate + crackRates_[c]);
+    const auto rate = drivenRates();
+    std::vector<double> half(driven_.size());
+    for (std::size_t i = 0; i < driven_.size(); ++i) {
+      half[i] = heldBefore ? start[i] : std::max(start[i] + 0.5 * span * rate[i], 0.5 * start[i]);
     }
     advanceGas(t0, t0 + 0.5 * span, start, half);
     time_ = t0 + 0.5 * span;
-    setLoads(gasPressures());
+    loadSolid();
+    pressuresNow();
     advanceSolid();
     end = measureWall();
-    advanceGas(t0 + 0.5 * span, t1, half, heldBefore ? start : end);
-  }
-  for (std::size_t c = 0; c < n; ++c) {
-    loadsUsed[c] = loads_->chamber[c];
+    half.resize(driven_.size());
+    for (std::size_t i = loadsUsed.size(); i < driven_.size(); ++i) {
+      half[i] = end[i]; // crack chambers added during this step: constant over it
+    }
+    advanceGas(t0 + 0.5 * span, t1, half,
+               heldBefore ? std::span<const double>(half) : std::span<const double>(end));
   }
   time_ = t1;
   ++macroSteps_;
 
-  // Work across the interface over this step.
+  // Work across the interface over this step (chambers added in it did no work yet).
   const double gasWorkStep = gasWork() - workBefore;
   double loadWorkStep = 0.0;
-  for (std::size_t c = 0; c < n; ++c) {
-    const double dv = end[c] - (heldBefore ? volumes_[c] : start[c]);
-    loadWorkStep += loadsUsed[c] * dv;
+  for (std::size_t i = 0; i < loadsUsed.size(); ++i) {
+    loadWorkStep += loadsUsed[i] * (end[i] - measuredBefore[i]);
   }
   if (heldBefore) {
     balance_.heldWork += loadWorkStep;
@@ -304,17 +383,13 @@ double CoupledSimulation::macroStep(double limit) {
         std::max(balance_.largestStepMismatch, std::abs(gasWorkStep - loadWorkStep));
   }
   balance_.gasWork += gasWorkStep;
-
-  for (std::size_t c = 0; c < n; ++c) {
-    crackRates_[c] = (states_[c].crackVolume - crackBefore[c]) / (span * settings_.crackUpdateInterval);
-  }
   volumes_ = std::move(end);
   if (!holding(t1)) {
-    for (std::size_t c = 0; c < n; ++c) {
-      network_->setExternalVolume(couplings_[c].chamber, t1, volumes_[c], 0.0);
+    for (std::size_t i = 0; i < driven_.size(); ++i) {
+      network_->setExternalVolume(driven_[i], t1, volumes_[i], 0.0);
     }
   }
-  setLoads(gasPressures());
+  loadSolid();
   couplingSeconds_ += seconds(stepStart) - (gasSeconds_ - gasBefore) - (solidSeconds_ - solidBefore);
   return span;
 }

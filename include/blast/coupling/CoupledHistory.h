@@ -24,7 +24,7 @@ private:
   io::HistoryWriter writer_;
   std::unique_ptr<gas::GasHistory> gas_;
   std::unique_ptr<solid::SolidHistory> solid_;
-  int holeVolume_, crackVolume_, crackLength_, cracks_, ventArea_, load_;
+  int holeVolume_, crackVolume_, crackLength_, cracks_, crackChambers_, crackMass_, ventArea_, load_;
   int gasWork_, loadWork_, heldWork_, mismatch_, mismatchError_, stepMismatch_;
 };
 

@@ -11,9 +11,11 @@
 //           volume.                                                                  Second order.
 //
 // Each coupled chamber is a chamber of the network with VolumeLaw::external bounded by a closed
-// boundary of the solid (ChamberEnclosure), plus the cracks its gas reaches within the effective
-// zone (CrackGas): their faces carry the chamber's pressure and their volume is gas volume; the
-// cracks that leave the zone vent through a conduit to an atmosphere reservoir.
+// boundary of the solid (ChamberEnclosure). The cracks that open on it take its gas up to the
+// effective zone's edge, in one of two ways (CrackFlow): `conduits` (default) makes each crack a
+// chamber of its own joined by a conduit through the crack (CrackChambers), added while the run
+// goes on; `lumped` adds the cracks' volume to the chamber's and loads them with its pressure
+// (CrackGas). Cracks that leave the zone vent to an atmosphere reservoir.
 //
 // Energy across the interface: the gas's work (the network's integral of P dV) and the work of
 // the pressure loads on the solid (the pressure the solid saw times the volume change of each
@@ -24,6 +26,7 @@
 // ends, the gas sees the undeformed volume until then, and the two are coupled only afterwards
 // (the gas then expands at once into the volume the wall has reached: a free expansion).
 #include "blast/coupling/ChamberEnclosure.h"
+#include "blast/coupling/CrackChambers.h"
 #include "blast/coupling/CrackGas.h"
 #include "blast/coupling/EffectiveZone.h"
 #include "blast/gas/ChamberNetwork.h"
@@ -38,15 +41,16 @@
 namespace blast::coupling {
 
 enum class Splitting { lie, strang };
+enum class CrackFlow { none, lumped, conduits };
 enum class Loading { coupled, held };
 
 struct ChamberCoupling {
   int chamber = -1;     // chamber of the network; its VolumeLaw must be external
   std::string boundary; // closed boundary of the solid that encloses it
   EffectiveZone zone = EffectiveZone::everywhere();
-  bool cracks = true;        // the gas enters the cracks that open on the boundary
-  int atmosphere = -1;       // reservoir that cracks leaving the zone vent to; -1: none
-  double ventFriction = 0.0; // Darcy f of the crack vent (Eq. 21)
+  CrackFlow cracks = CrackFlow::conduits; // how the gas enters the cracks opening on the boundary
+  int atmosphere = -1;                    // reservoir that cracks leaving the zone vent to; -1: none
+  double crackFriction = 0.0;             // Darcy f of the crack conduits and vents (Eq. 21)
 };
 
 struct CouplingSettings {
@@ -70,15 +74,17 @@ struct InterfaceBalance {
 
 // What the coupling knows of one chamber after the last macro step.
 struct CoupledChamberState {
-  double pressure = 0.0;    // Pa, the gas pressure (the load, unless held)
-  double load = 0.0;        // Pa, the pressure the solid carried over the last macro step
-  double holeVolume = 0.0;  // m^3, enclosed by the boundary up to the crack mouths
-  double holeRate = 0.0;    // m^3/s
-  double crackVolume = 0.0; // m^3, of the reached cracks inside the zone
-  double crackLength = 0.0; // m
-  int cracks = 0;           // cracks reached
-  CrackVent vent;
-  int ventConduit = -1; // conduit index in the network, or -1
+  double pressure = 0.0;     // Pa, the gas pressure (the load, unless held)
+  double load = 0.0;         // Pa, the pressure the solid carried over the last macro step
+  double holeVolume = 0.0;   // m^3, enclosed by the boundary up to the crack mouths
+  double holeRate = 0.0;     // m^3/s
+  double crackVolume = 0.0;  // m^3, of the reached cracks inside the zone
+  double crackLength = 0.0;  // m
+  int cracks = 0;            // cracks reached (conduits: crack conduits open)
+  int crackChambers = 0;     // crack chambers in the network (conduits)
+  double crackGasMass = 0.0; // kg, in the crack chambers (conduits)
+  CrackVent vent;            // lumped: the vent; conduits: vent.area sums the open crack vents
+  int ventConduit = -1;      // lumped: conduit index in the network, or -1
 };
 
 class CoupledSimulation {
@@ -118,12 +124,14 @@ private:
   struct Loads; // the pressures the solid's load callbacks read
 
   [[nodiscard]] bool holding(double t) const;
-  void updateCracks();
-  void setLoads(std::span<const double> pressures);
+  void updateCracks(double t, double sinceLast);
+  // Reads the pressure of every network chamber now and sets the loads the solid carries.
+  void loadSolid();
   void advanceGas(double from, double to, std::span<const double> volumeFrom,
                   std::span<const double> volumeTo);
-  [[nodiscard]] std::vector<double> gasPressures();
+  // Volumes of the driven chambers (the coupled ones, then the crack chambers) on the solid now.
   [[nodiscard]] std::vector<double> measureVolumes();
+  [[nodiscard]] std::vector<double> drivenRates() const;
   [[nodiscard]] double gasWork() const;
 
   std::unique_ptr<solid::SolidModel> solid_;
@@ -138,9 +146,13 @@ private:
   double time_ = 0.0;
   double heldUntil_ = -1.0;
   long macroSteps_ = 0;
-  std::vector<double> volumes_;     // gas volume of each coupled chamber at time_
-  std::vector<double> crackRates_;  // d(crack volume)/dt estimated over the last macro step
+  std::vector<std::unique_ptr<CrackChambers>> crackChambers_; // per coupling (CrackFlow::conduits)
+  std::vector<int> driven_;                                   // network chambers whose volume the solid gives
+  std::vector<double> volumes_;                               // their volume at time_
+  std::vector<double> pressures_;                             // Pa, of every network chamber at time_
+  std::vector<double> crackRates_;  // lumped: d(crack volume)/dt over the last update, per coupling
   std::vector<double> heldVolumes_; // Loading::held: the volume the gas keeps until coupling
+  double lastCrackUpdate_ = 0.0;    // s
   double solidSeconds_ = 0.0, gasSeconds_ = 0.0, couplingSeconds_ = 0.0;
 };
 

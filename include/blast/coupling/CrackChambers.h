@@ -1,0 +1,76 @@
+#pragma once
+// Cracks as conduits (the paper's Section 3: the gas flows from the borehole into the cracks as a
+// non-uniform 1D flow): every crack whose mouth opens on a coupled chamber's boundary becomes a
+// chamber of the gas network of its own (the crack's volume inside the effective zone, taken from
+// the solid) joined to the chamber by a conduit through the crack (inlet = the mouth's aperture,
+// outlet = the crack's mean aperture, both x the thickness; length = half the reached crack, the
+// way to its volume's centre; D = 2 w, Eq. 22 for a slit). A crack that leaves the zone vents its
+// chamber to the atmosphere through a slit of its aperture there. The faces a crack's gas reaches
+// carry that crack chamber's pressure. Cracks are recognised over time by their failed edges
+// (stable ids): a crack keeps its chamber as it grows; cracks that merge keep theirs; a crack whose
+// mouth closes closes its conduit. New crack chambers start with the atmosphere's state (booked as
+// gas added by the network's growth) and are added while the run goes on.
+#include "blast/coupling/EffectiveZone.h"
+#include "blast/gas/ChamberNetwork.h"
+#include "blast/solid/CrackNetwork.h"
+#include "blast/solid/SolidModel.h"
+
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+namespace blast::coupling {
+
+struct CrackChamber {
+  int chamber = -1;                  // in the gas network
+  int conduit = -1;                  // from the coupled chamber into the crack
+  int vent = -1;                     // from the crack to the atmosphere, or -1
+  double volume = 0.0;               // m^3 at the last update (at least the floor)
+  double rate = 0.0;                 // m^3/s over the last update
+  double length = 0.0;               // m, reached
+  double mouth = 0.0;                // m, aperture at the mouth
+  double aperture = 0.0;             // m, mean over the reached faces
+  double ventAperture = 0.0;         // m, where the crack leaves the zone (0: inside)
+  bool open = false;                 // the conduit from the chamber is open
+  bool ventOpen = false;             // the vent is open
+  gas::ConduitGeometry geometry;     // last geometry given to the conduit
+  gas::ConduitGeometry ventGeometry; // and to the vent
+};
+
+class CrackChambers {
+public:
+  // `floorVolume`: the smallest volume a crack chamber takes (a closed crack still holds a little
+  // gas, which the conduit then returns to the chamber), m^3.
+  CrackChambers(int chamber, int chamberGroup, int atmosphere, EffectiveZone zone, double friction,
+                double floorVolume, double updateTolerance);
+
+  // Reads the cracks, adds chambers and conduits for new ones (at time t), updates the conduits'
+  // geometry and the volumes the crack chambers should reach by now. `faceChamber` (per crack face
+  // of `cracks`, the network chamber whose pressure loads it, -1 none) is filled for this chamber's
+  // cracks.
+  void update(const solid::SolidModel &solid, const solid::CrackNetwork &cracks, gas::ChamberNetwork &network,
+              double t, double sinceLast, std::vector<int> &faceChamber);
+
+  [[nodiscard]] const std::vector<CrackChamber> &chambers() const { return chambers_; }
+  [[nodiscard]] double totalVolume() const;
+  [[nodiscard]] double reachedLength() const;
+  [[nodiscard]] int openCracks() const;
+  [[nodiscard]] double ventArea() const;
+
+private:
+  void setGeometry(gas::ChamberNetwork &network, int conduit, const gas::ConduitGeometry &geometry,
+                   gas::ConduitGeometry &last, bool &open, bool wantOpen) const;
+
+  int chamber_;
+  int group_;
+  int atmosphere_;
+  EffectiveZone zone_;
+  double friction_;
+  double floorVolume_;
+  double tolerance_;
+  std::vector<CrackChamber> chambers_;
+  std::unordered_map<int, int> owner_; // failed-edge id -> index into chambers_
+  double thicknessArea_ = 0.0;
+};
+
+} // namespace blast::coupling

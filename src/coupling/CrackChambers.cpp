@@ -1,0 +1,191 @@
+#include "blast/coupling/CrackChambers.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace blast::coupling {
+
+CrackChambers::CrackChambers(int chamber, int chamberGroup, int atmosphere, EffectiveZone zone,
+                             double friction, double floorVolume, double updateTolerance)
+    : chamber_(chamber), group_(chamberGroup), atmosphere_(atmosphere), zone_(std::move(zone)),
+      friction_(friction), floorVolume_(floorVolume), tolerance_(updateTolerance) {}
+
+double CrackChambers::totalVolume() const {
+  double v = 0.0;
+  for (const auto &c : chambers_) {
+    v += c.volume;
+  }
+  return v;
+}
+
+double CrackChambers::reachedLength() const {
+  double l = 0.0;
+  for (const auto &c : chambers_) {
+    l += c.length;
+  }
+  return l;
+}
+
+int CrackChambers::openCracks() const {
+  return static_cast<int>(
+      std::count_if(chambers_.begin(), chambers_.end(), [](const auto &c) { return c.open; }));
+}
+
+double CrackChambers::ventArea() const {
+  double a = 0.0;
+  for (const auto &c : chambers_) {
+    a += c.ventOpen ? c.ventGeometry.inletArea : 0.0;
+  }
+  return a;
+}
+
+void CrackChambers::setGeometry(gas::ChamberNetwork &network, int conduit,
+                                const gas::ConduitGeometry &geometry, gas::ConduitGeometry &last, bool &open,
+                                bool wantOpen) const {
+  if (!wantOpen) {
+    if (open) {
+      network.setConduitOpen(conduit, false);
+      open = false;
+    }
+    return;
+  }
+  const auto differs = [&](double a, double b) {
+    return std::abs(a - b) > tolerance_ * std::max(std::abs(b), 1e-300);
+  };
+  if (!open || differs(geometry.inletArea, last.inletArea) || differs(geometry.outletArea, last.outletArea) ||
+      differs(geometry.length, last.length)) {
+    network.setConduitGeometry(conduit, geometry);
+    network.setConduitOpen(conduit, true);
+    last = geometry;
+    open = true;
+  }
+}
+
+void CrackChambers::update(const solid::SolidModel &solid, const solid::CrackNetwork &cracks,
+                           gas::ChamberNetwork &network, double t, double sinceLast,
+                           std::vector<int> &faceChamber) {
+  const auto x = solid.positions();
+  const bool axisymmetric = solid.settings().analysis == solid::Analysis::Axisymmetric;
+  const double thickness = solid.settings().thickness;
+  const auto width = [&](double r) { return axisymmetric ? 2.0 * std::numbers::pi * r : thickness; };
+  struct Reach {
+    double volume = 0.0, length = 0.0, mouth = 0.0, apertureLength = 0.0, ventAperture = 0.0,
+           mouthWidth = 0.0, ventWidth = 0.0;
+  };
+  std::vector<Reach> reach(chambers_.size());
+  const auto aperture = [](const solid::CrackFace &f) {
+    return 0.5 * (std::max(f.opening[0], 0.0) + std::max(f.opening[1], 0.0));
+  };
+  const auto middle = [&](const solid::CrackFace &f) {
+    return std::array<double, 2>{
+        0.25 * (x[2 * f.sideA[0]] + x[2 * f.sideA[1]] + x[2 * f.sideB[0]] + x[2 * f.sideB[1]]),
+        0.25 *
+            (x[2 * f.sideA[0] + 1] + x[2 * f.sideA[1] + 1] + x[2 * f.sideB[0] + 1] + x[2 * f.sideB[1] + 1])};
+  };
+  for (const auto &crack : cracks.cracks) {
+    if (!crack.touches(group_) || crack.orderedFaces.empty()) {
+      continue;
+    }
+    int owner = -1;
+    for (int i : crack.faces) {
+      const auto found = owner_.find(cracks.faces[i].edge);
+      if (found != owner_.end()) {
+        owner = found->second;
+        break;
+      }
+    }
+    const auto &mouthFace = cracks.faces[crack.orderedFaces.front()];
+    const double mouth = aperture(mouthFace);
+    if (owner < 0) {
+      if (mouth <= 0.0) {
+        continue; // no gas gets in yet
+      }
+      // A new crack: its own chamber, with the atmosphere's state (or the ambient one).
+      gas::ChamberSpec spec;
+      spec.name = network.chamber(chamber_).name + "_crack_" + std::to_string(chambers_.size());
+      if (atmosphere_ >= 0) {
+        spec.pressure = network.chamber(atmosphere_).pressure;
+        spec.temperature = network.chamber(atmosphere_).temperature;
+      }
+      spec.volume = floorVolume_;
+      CrackChamber c;
+      c.chamber = network.addChamber(spec, gas::VolumeLaw::external);
+      network.setExternalVolume(c.chamber, t, floorVolume_, 0.0);
+      c.volume = floorVolume_;
+      gas::ConduitSpec conduit;
+      conduit.name = spec.name + "_mouth";
+      conduit.from = chamber_;
+      conduit.to = c.chamber;
+      conduit.geometry = {0.0, 0.0, 1.0, 0.0, friction_}; // closed until its geometry is set below
+      c.conduit = network.addConduit(conduit);
+      owner = static_cast<int>(chambers_.size());
+      chambers_.push_back(c);
+      reach.emplace_back();
+    }
+    for (int i : crack.faces) {
+      owner_.emplace(cracks.faces[i].edge, owner);
+    }
+    auto &r = reach[static_cast<std::size_t>(owner)];
+    r.mouth = std::max(r.mouth, mouth);
+    r.mouthWidth = width(middle(mouthFace)[0]);
+    bool left = false;
+    for (int i : crack.orderedFaces) {
+      const auto &f = cracks.faces[i];
+      const auto m = middle(f);
+      const double w = aperture(f);
+      if (!zone_.contains(m[0], m[1])) {
+        if (!left) {
+          left = true;
+          r.ventAperture = std::max(r.ventAperture, w);
+          r.ventWidth = width(m[0]);
+        }
+        continue;
+      }
+      faceChamber[static_cast<std::size_t>(i)] = chambers_[static_cast<std::size_t>(owner)].chamber;
+      r.length += f.length;
+      r.apertureLength += w * f.length;
+      r.volume += w * f.length * width(m[0]);
+    }
+  }
+  for (std::size_t k = 0; k < chambers_.size(); ++k) {
+    auto &c = chambers_[k];
+    const auto &r = reach[k];
+    const double volume = std::max(r.volume, floorVolume_);
+    c.rate = sinceLast > 0.0 ? (volume - c.volume) / sinceLast : 0.0;
+    c.volume = volume;
+    c.length = r.length;
+    c.mouth = r.mouth;
+    c.aperture = r.length > 0.0 ? r.apertureLength / r.length : 0.0;
+    c.ventAperture = r.ventAperture;
+    const double reachLength = std::max(0.5 * r.length, 2.0 * r.mouth);
+    const double meanAperture = 0.5 * (c.mouth + c.aperture);
+    // A slit of the mouth's aperture (constant area: the Fanno relations, whose characteristic is
+    // quick to rebuild as the crack opens), with the crack's mean hydraulic diameter.
+    const gas::ConduitGeometry mouthGeometry{c.mouth * r.mouthWidth, c.mouth * r.mouthWidth, reachLength,
+                                             gas::slitHydraulicDiameter(meanAperture), friction_};
+    setGeometry(network, c.conduit, mouthGeometry, c.geometry, c.open, c.mouth > 0.0 && r.length > 0.0);
+    if (atmosphere_ >= 0 && c.ventAperture > 0.0) {
+      const gas::ConduitGeometry ventGeometry{c.ventAperture * r.ventWidth, c.ventAperture * r.ventWidth,
+                                              reachLength, gas::slitHydraulicDiameter(c.ventAperture),
+                                              friction_};
+      if (c.vent < 0) {
+        gas::ConduitSpec vent;
+        vent.name = network.chamber(c.chamber).name + "_vent";
+        vent.from = c.chamber;
+        vent.to = atmosphere_;
+        vent.geometry = ventGeometry;
+        c.vent = network.addConduit(vent);
+        c.ventGeometry = ventGeometry;
+        c.ventOpen = true;
+      } else {
+        setGeometry(network, c.vent, ventGeometry, c.ventGeometry, c.ventOpen, true);
+      }
+    } else if (c.vent >= 0 && c.ventOpen) {
+      network.setConduitOpen(c.vent, false);
+      c.ventOpen = false;
+    }
+  }
+}
+
+} // namespace blast::coupling
