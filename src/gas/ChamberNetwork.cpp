@@ -188,9 +188,34 @@ void ChamberNetwork::addCharge(const ChargeSpec &charge) {
   if (charge.chamber < 0 || charge.chamber >= chamberCount() || chambers_[charge.chamber].slot < 0) {
     throw InputError("a charge must sit in a non-reservoir chamber");
   }
-  for (const auto &event : detonationSchedule(charge)) {
-    detonations_.push_back(event);
+  const int stated = (charge.specificEnergy > 0.0 ? 1 : 0) + (charge.temperature > 0.0 ? 1 : 0) +
+                     (charge.pressure > 0.0 ? 1 : 0);
+  if (stated != 1) {
+    throw InputError("a charge states its explosion state by exactly one of specific energy (J/kg), "
+                     "temperature (K) and pressure (Pa)");
   }
+  if (charge.pressure > 0.0 && !(charge.density > 0.0)) {
+    throw InputError("a charge that states its explosion pressure needs its density (kg/m^3, > 0)");
+  }
+  ChamberEntry &entry = chambers_[charge.chamber];
+  const double volume = charge.density > 0.0 ? charge.mass / charge.density : 0.0;
+  if (volume > 0.0) {
+    // At t = 0 a body has not moved: its chamber has its initial volume.
+    const std::vector<double> y0(stateSize(), 0.0);
+    double enclosure = 0.0;
+    double rate = 0.0;
+    volumeOf(entry, 0.0, y0, enclosure, rate);
+    const double free = enclosure - entry.initialChargeVolume;
+    if (!(volume < free)) {
+      throw InputError("the charge's explosive (mass / density = " + std::to_string(volume) +
+                       " m^3) does not fit in chamber '" + entry.spec.name + "' (" + std::to_string(free) +
+                       " m^3 free): the density must be > " + std::to_string(charge.mass / free) + " kg/m^3");
+    }
+  }
+  const auto events = detonationSchedule(charge, *eos_);
+  entry.initialChargeVolume += volume;
+  entry.chargeVolume += volume;
+  detonations_.insert(detonations_.end(), events.begin(), events.end());
   std::stable_sort(detonations_.begin(), detonations_.end(),
                    [](const DetonationEvent &a, const DetonationEvent &b) { return a.time < b.time; });
 }
@@ -232,6 +257,7 @@ std::vector<double> ChamberNetwork::initialState() const {
     double volume = 0.0;
     double rate = 0.0;
     volumeOf(entry, 0.0, y, volume, rate);
+    volume -= entry.initialChargeVolume; // the air fills what the explosive leaves
     const double rho = densityFromPressure(*eos_, entry.spec.pressure, entry.spec.temperature);
     y[entry.slot] = rho * volume;
     y[entry.slot + 1] = rho * volume * eos_->internalEnergy(rho, entry.spec.temperature);
@@ -315,6 +341,7 @@ void ChamberNetwork::updateChamberStates(double t, std::span<const double> y) co
       continue;
     }
     volumeOf(entry, t, y, a.volume[i], a.volumeRate[i]);
+    a.volume[i] -= entry.chargeVolume;
     a.mass[i] = y[static_cast<std::size_t>(entry.slot)];
     a.energy[i] = y[static_cast<std::size_t>(entry.slot) + 1];
     physical &= a.mass[i] > 0.0 && a.energy[i] > 0.0 && a.volume[i] > 0.0;
@@ -656,10 +683,16 @@ void ChamberNetwork::fireEvent(const std::string &event) {
 }
 
 void ChamberNetwork::applyDetonation(const DetonationEvent &event, std::span<double> y) {
-  const auto &entry = chambers_.at(event.chamber);
+  auto &entry = chambers_.at(event.chamber);
+  // The released volume joins the gas at once: no wall moves, so no work is done.
+  entry.chargeVolume -= event.volume;
+  if (entry.chargeVolume < 1e-12 * entry.initialChargeVolume) {
+    entry.chargeVolume = 0.0; // the last cell: no round-off residue of the sum
+  }
   double volume = 0.0;
   double rate = 0.0;
   volumeOf(entry, event.time, y, volume, rate);
+  volume -= entry.chargeVolume;
   const double mass = y[entry.slot] + event.mass;
   const double specificEnergy = event.specificEnergy > 0.0
                                     ? event.specificEnergy
@@ -668,6 +701,9 @@ void ChamberNetwork::applyDetonation(const DetonationEvent &event, std::span<dou
   y[entry.slot + 1] += event.mass * specificEnergy;
   detonatedMass_ += event.mass;
   detonatedEnergy_ += event.mass * specificEnergy;
+  if (!event.completes.empty()) {
+    fireEvent(event.completes);
+  }
 }
 
 NetworkBalance ChamberNetwork::balance(double /*t*/, std::span<const double> y) const {

@@ -2,6 +2,7 @@
 
 #include "blast/core/Error.h"
 
+#include <algorithm>
 #include <filesystem>
 
 #ifndef BLAST_INSTALLED_MODELS_DIR
@@ -124,20 +125,43 @@ void readBodies(const io::InputNode &root, ChamberNetwork &network) {
   }
 }
 
-void readCharges(const io::InputNode &root, ChamberNetwork &network) {
+// Returns the events the charges fire (`<name>_detonated`).
+std::vector<std::string> readCharges(const io::InputNode &root, ChamberNetwork &network) {
+  std::vector<std::string> events;
   for (const auto &node : root.optionalList("charges")) {
     ChargeSpec charge;
-    charge.chamber = chamberIndex(network, node, "chamber");
-    charge.mass = node.number("mass", Range::positive(), "kg");
-    const bool hasEnergy = node.has("specific_energy");
-    const bool hasTemperature = node.has("temperature");
-    if (hasEnergy == hasTemperature) {
-      node.fail("", "give exactly one of `specific_energy` (J/kg) and `temperature` (K) for the products");
+    charge.name = node.text("name", "");
+    if (!charge.name.empty()) {
+      const std::string event = charge.name + "_detonated";
+      if (std::find(events.begin(), events.end(), event) != events.end()) {
+        node.fail("name", "charge name '" + charge.name + "' is used twice");
+      }
+      events.push_back(event);
     }
-    if (hasEnergy) {
+    charge.chamber = chamberIndex(network, node, "chamber");
+    if (network.chamberSlot(charge.chamber) < 0) {
+      node.fail("chamber", "a charge must sit in a non-reservoir chamber");
+    }
+    charge.mass = node.number("mass", Range::positive(), "kg");
+    const int stated = (node.has("specific_energy") ? 1 : 0) + (node.has("temperature") ? 1 : 0) +
+                       (node.has("pressure") ? 1 : 0);
+    if (stated != 1) {
+      node.fail("", "give exactly one of `specific_energy` (J/kg), `temperature` (K) and `pressure` (Pa, "
+                    "with `density`) for the explosion state of the products");
+    }
+    if (node.has("density")) {
+      charge.density = node.number("density", Range::positive(), "kg/m^3");
+    }
+    if (node.has("specific_energy")) {
       charge.specificEnergy = node.number("specific_energy", Range::positive(), "J/kg");
-    } else {
+    } else if (node.has("temperature")) {
       charge.temperature = node.number("temperature", Range::positive(), "K");
+    } else {
+      if (!node.has("density")) {
+        node.fail("pressure",
+                  "an explosion pressure needs the explosive's `density` (kg/m^3, > 0) beside it");
+      }
+      charge.pressure = node.number("pressure", Range::positive(), "Pa");
     }
     charge.time = node.number("time", 0.0, Range::nonNegative(), "s");
     if (const auto column = node.optionalChild("column")) {
@@ -148,9 +172,11 @@ void readCharges(const io::InputNode &root, ChamberNetwork &network) {
     try {
       network.addCharge(charge);
     } catch (const InputError &e) {
-      node.fail("chamber", e.what());
+      // What is left to fail here is the explosive's volume or its state in the EOS.
+      node.fail(charge.density > 0.0 ? "density" : "chamber", e.what());
     }
   }
+  return events;
 }
 
 } // namespace
@@ -177,16 +203,16 @@ GasModel loadGasModel(const io::InputNode &root, const EosRegistry &registry) {
   readChambers(root, *model.network);
   readConduits(root, *model.network);
   readBodies(root, *model.network);
-  readCharges(root, *model.network);
+  const std::vector<std::string> chargeEvents = readCharges(root, *model.network);
   for (int k = 0; k < model.network->conduitCount(); ++k) {
     const std::string &event = model.network->conduit(k).opensOn;
-    bool known = false;
+    bool known = std::find(chargeEvents.begin(), chargeEvents.end(), event) != chargeEvents.end();
     for (int b = 0; b < model.network->bodyCount(); ++b) {
       known = known || model.network->body(b).exitEvent() == event;
     }
     if (!event.empty() && !known) {
       root.list("conduits")[static_cast<std::size_t>(k)].fail(
-          "opens_on", "no event '" + event + "'; events are <body name>_exit");
+          "opens_on", "no event '" + event + "'; events are <body name>_exit and <charge name>_detonated");
     }
   }
 

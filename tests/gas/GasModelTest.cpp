@@ -99,12 +99,44 @@ TEST_CASE("Bad model files end with one located message", "[gas][model][input]")
   CHECK_THAT(errorOf(kValid, {"conduits.n.frictin=1"}), Catch::Contains("conduits.n.frictin"));
 }
 
-TEST_CASE("Charges need exactly one of specific energy and temperature", "[gas][model][input]") {
+TEST_CASE("Charges need exactly one of specific energy, temperature and pressure", "[gas][model][input]") {
   const std::string base = std::string(kValid) + "charges:\n  - {chamber: v, mass: 0.1";
   CHECK_THAT(errorOf(base + "}\n"), Catch::Contains("exactly one of"));
   CHECK_THAT(errorOf(base + ", specific_energy: 1e6, temperature: 3000}\n"),
              Catch::Contains("exactly one of"));
+  CHECK_THAT(errorOf(base + ", density: 1600, pressure: 1e9, temperature: 3000}\n"),
+             Catch::Contains("exactly one of"));
   CHECK(errorOf(base + ", specific_energy: 1e6}\n").empty());
+  CHECK(errorOf(base + ", density: 1600, pressure: 1e9}\n").empty());
+  CHECK(errorOf(base + ", density: 1600, temperature: 3000}\n").empty());
+}
+
+TEST_CASE("A charge's pressure needs its density, and the explosive must fit in its chamber",
+          "[gas][model][input][charge]") {
+  const std::string base = std::string(kValid) + "charges:\n  - {chamber: v, mass: 0.1";
+  CHECK_THAT(errorOf(base + ", pressure: 1e9}\n"),
+             Catch::Contains("charges[0].pressure") && Catch::Contains("density"));
+  // 0.1 kg at 5 kg/m^3 is 0.02 m^3 in a chamber of 0.01 m^3: the density must exceed 10 kg/m^3.
+  CHECK_THAT(errorOf(base + ", density: 5.0, specific_energy: 1e6}\n"),
+             Catch::Contains("charges[0].density") && Catch::Contains("> 10"));
+  CHECK_THAT(errorOf(base + ", density: -1, specific_energy: 1e6}\n"),
+             Catch::Contains("charges[0].density") && Catch::Contains("(0, inf)"));
+  CHECK_THAT(errorOf(std::string(kValid) + "charges:\n  - {chamber: out, mass: 0.1, specific_energy: 1e6}\n"),
+             Catch::Contains("charges[0].chamber") && Catch::Contains("non-reservoir"));
+}
+
+TEST_CASE("A conduit can open when a named charge has detonated", "[gas][model][charge]") {
+  const std::string model =
+      replaced(kValid, "length: 0.01}", "length: 0.01, opens_on: main_detonated}") +
+      "charges:\n  - {name: main, chamber: v, mass: 0.001, density: 1000, specific_energy: 1e6,\n"
+      "     column: {length: 0.1, velocity: 1000, cells: 10}}\n";
+  CHECK(errorOf(model).empty());
+  CHECK_THAT(errorOf(replaced(model, "name: main,", "name: other,")),
+             Catch::Contains("conduits[0].opens_on") && Catch::Contains("<charge name>_detonated"));
+  CHECK_THAT(errorOf(replaced(model, "charges:\n",
+                              "charges:\n  - {name: main, chamber: v, mass: 0.001, "
+                              "specific_energy: 1e6}\n")),
+             Catch::Contains("charges[1].name") && Catch::Contains("used twice"));
 }
 
 TEST_CASE("Named EOS sets are found beside the model and in models/eos", "[gas][model][eos]") {

@@ -222,7 +222,7 @@ TEST_CASE("A column of explosion cells detonates in turn at the velocity of deto
   charge.detonationVelocity = 7580.0;
   net.addCharge(charge);
   REQUIRE(net.detonations().size() == 400);
-  // The column is consumed at L / VOD = 69.39 us (DESIGN.md).
+  // The column is consumed at L / VOD = 69.39 us.
   CHECK_THAT(net.detonations().back().time, WithinRel(0.526 / 7580.0, 1e-14));
   NetworkIntegrator integrator(net, tight());
   integrator.advanceTo(0.50125 * 0.526 / 7580.0); // between cells 200 and 201

@@ -1,5 +1,5 @@
 # Tests of the chamber network, its integrator and the model-file front end.
-blast_add_catch_test(test_gas_network SOURCES NetworkTest.cpp GasModelTest.cpp EosBatchTest.cpp
+blast_add_catch_test(test_gas_network SOURCES NetworkTest.cpp GasModelTest.cpp EosBatchTest.cpp ChargeTest.cpp
                      LIBS blastfdem::gas LABELS gas)
 
 # The `run` command end to end: exit statuses and messages.

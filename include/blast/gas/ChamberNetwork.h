@@ -2,7 +2,7 @@
 // The gas network as one ODE system (in the spirit of Cantera's ReactorNet): chambers carry
 // mass m_i and internal energy U_i,
 //   dm_i/dt = sum_in mdot - sum_out mdot + mdot_det,
-//   dU_i/dt = sum_in mdot h0_up - sum_out mdot h0_i - P_i dV_i/dt + Qdot_det   (DESIGN.md),
+//   dU_i/dt = sum_in mdot h0_up - sum_out mdot h0_i - P_i dV_i/dt + Qdot_det,
 // conduits carry steady quasi-1D flows, bodies move walls. The right-hand side is split for an
 // IMEX integrator: conduit exchange (stiff) is the implicit part with an analytic sparse
 // Jacobian; wall work and body motion are the explicit part; detonations are instantaneous
@@ -89,7 +89,12 @@ public:
   std::string fireRoot(int i, double t, std::span<double> y);
   // Scheduled events: every detonation cell in time order.
   [[nodiscard]] const std::vector<DetonationEvent> &detonations() const { return detonations_; }
+  // Adds the cell's mass and energy and gives its explosive's volume to the gas (a step of the
+  // gas volume, no P dV work: the products fill the space the solid explosive held); a
+  // charge's last cell fires its `<name>_detonated` event.
   void applyDetonation(const DetonationEvent &event, std::span<double> y);
+  // Volume of chamber i's explosive not yet detonated (m^3).
+  [[nodiscard]] double chargeVolume(int i) const { return chambers_.at(i).chargeVolume; }
   // Opens the conduits waiting on `event`.
   void fireEvent(const std::string &event);
 
@@ -101,6 +106,9 @@ private:
     int body = -1; // VolumeLaw::body: the body that moves its wall
     double externalVolume = 0.0;
     double externalRate = 0.0;
+    // Volume of the explosive not yet detonated (m^3): the gas holds the rest of the chamber.
+    double chargeVolume = 0.0;
+    double initialChargeVolume = 0.0;
     ChamberState fixed; // reservoirs: their constant state
   };
   struct ConduitEntry {
@@ -132,6 +140,7 @@ private:
   void updateChamberStates(double t, std::span<const double> y) const;
   [[nodiscard]] ChamberState stateAt(int i) const; // from thermo_
   [[noreturn]] void reportNonPhysical() const;
+  // The chamber's own volume and rate (m^3, m^3/s); the gas has `volume - chargeVolume`.
   void volumeOf(const ChamberEntry &entry, double t, std::span<const double> y, double &volume,
                 double &rate) const;
   [[nodiscard]] ChamberSensitivity sensitivity(int i) const;
