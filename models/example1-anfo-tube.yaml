@@ -1,6 +1,7 @@
 title: Example 1, ANFO in a rigid tube vented at its open end (paper Section 4.1)
 # Tube 1220 mm x 25.4 mm (volume 6.182e-4 m^3) filled with 0.148 kg ANFO (240 kg/m^3),
-# heat of explosion 3700 kJ/kg, detonated at once (the paper's assumption).
+# heat of explosion 3700 kJ/kg, detonated at once (the paper's assumption). The explosion state
+# is stated by its energy, u_exp = Q (the README's convention for `charges[]`, as in Example 2).
 # EOS: the paper gives no gamma for ANFO products. We take the ideal products of
 # oxygen-balanced ANFO (94.5/5.5), 3 NH4NO3 + CH2 -> CO2 + 7 H2O + 3 N2, as a perfect gas
 # (the paper's Eq. (13) with a = 0):

@@ -43,19 +43,32 @@ double worstRelativeMisfit(const std::string &file, double &fitted) {
 }
 } // namespace
 
+TEST_CASE("slow: Example 2, the explosion-state energy at gamma 1.15 fits Table 2's kinetic energies",
+          "[calib][example2]") {
+  double energy = 0.0;
+  const double worst = worstRelativeMisfit("example2-energy.yaml", energy);
+  // One parameter for three charges cannot be exact; the misfit left is ~1 % (at 5 g). 2 %
+  // keeps a margin for model refinements and is well below the ~10 % of u_exp = Q_exp.
+  CHECK(worst < 0.02);
+  // Between Table 1's two candidate energies: Q_exp = 6.28 MJ/kg (the model's, 10 % low) and
+  // Cv T_exp = 8.66 MJ/kg (24 % high), which bound the fit.
+  CHECK(energy > 6.28e6);
+  CHECK(energy < 264.0 * 4920.0 / 0.15);
+}
+
 TEST_CASE("slow: Example 2, the effective gamma fits Table 2's kinetic energies for all three charges",
           "[calib][example2]") {
   double gamma = 0.0;
   const double worst = worstRelativeMisfit("example2-gamma.yaml", gamma);
-  // One parameter for three charges cannot be exact; the misfit left is ~1 % (at 5 g). 2 %
-  // keeps a margin for model refinements and is an order below the ~24 % of Table 1's
-  // gamma = 1.15.
+  // As for the energy: ~1 % left at 5 g, 2 % for a margin.
   CHECK(worst < 0.02);
+  // With u_exp = Q_exp held the model is 10 % low at 1.15; a larger gamma turns more of the
+  // energy into work.
   CHECK(gamma > 1.15);
   CHECK(gamma < 1.6);
   // The alternative, the bullet's friction force, leaves a much larger misfit (the argument
-  // for gamma in example2-gamma.yaml): a constant loss F x travel cannot fit a misfit that is
-  // proportional to the charge.
+  // in example2-gamma.yaml): a constant loss F x travel cannot fit a misfit that is
+  // proportional to the charge, and the model is already below Table 2.
   double force = 0.0;
   CHECK(worstRelativeMisfit("example2-friction.yaml", force) > 5.0 * worst);
 }

@@ -33,18 +33,47 @@ for algorithm in ("bobyqa", "direct"):
                    why="reference made by the model at the known value")
     case.text(f"Twin experiment ({algorithm}): see `{case.name}/twin-{algorithm}/report.md`.\n")
 
-out, rows = calibrate("example2/example2-gamma.yaml", "example2-gamma")
-with open(os.path.join(out, "scalars.csv")) as f:
-    scalars = list(csv.DictReader(f))
-gamma = float(rows["eos.gamma"]["value"])
-case.text(f"Example 2: the products' effective gamma fitted to Table 2 is {gamma:.4f} "
-          f"(standard error {float(rows['eos.gamma']['standard_error']):.2g}); Table 1 gives 1.15. "
-          "The argument for fitting gamma is in `validation/calibration/example2/example2-gamma.yaml`.\n")
-for row in scalars:
-    # Table 2's energies have 3-4 digits; one parameter fits three charges: 2 % is what a
-    # model whose kinetic energy is proportional to the charge can reach against rounded data.
-    case.check(f"Example 2 fitted E_max, {row['case']}", float(row["fitted"]), float(row["reference"]), 2e-2, "J",
-               why="one parameter, three charges, 3-digit table")
+# Example 2: the explosion state's energy u_exp with gamma at Table 1's 1.15 (preferred), and
+# gamma with u_exp held at Table 1's Q_exp (the alternative), side by side.
+q_exp, cv_t_exp = 6.28e6, 264.0 * 4920.0 / 0.15  # J/kg: Table 1's Q_exp and Cv T_exp
+fits = {}
+for name, path in (("energy", "charges.0.specific_energy"), ("gamma", "eos.gamma")):
+    out, rows = calibrate(f"example2/example2-{name}.yaml", f"example2-{name}")
+    with open(os.path.join(out, "scalars.csv")) as f:
+        scalars = list(csv.DictReader(f))
+    fits[name] = (float(rows[path]["value"]), float(rows[path]["standard_error"]), scalars)
+    for row in scalars:
+        # Table 2's energies have 3-4 digits; one parameter fits three charges: 2 % is what a
+        # model whose kinetic energy is proportional to the charge can reach against rounded data.
+        case.check(f"Example 2 ({name} fit) E_max, {row['case']}", float(row["fitted"]), float(row["reference"]),
+                   2e-2, "J", why="one parameter, three charges, 3-digit table")
+for a, b in zip(fits["energy"][2], fits["gamma"][2]):
+    # Both parameters scale the work of every charge alike, so both optima give the same
+    # kinetic energies; each search stops at a relative tolerance of 1e-6.
+    case.check(f"Example 2: energy fit and gamma fit agree, {a['case']}", float(a["fitted"]), float(b["fitted"]),
+               1e-4, "J", why="both scale a misfit proportional to the charge; search tolerance 1e-6")
+energy, energy_error, energy_rows = fits["energy"]
+gamma, gamma_error, gamma_rows = fits["gamma"]
+
+
+def misfits(rows, column="fitted"):
+    return " / ".join(f"{(float(r[column]) - float(r['reference'])) / float(r['reference']):+.2%}" for r in rows)
+
+
+case.text(f"""### Example 2: two fits of Table 2's maximum kinetic energies
+
+The model states the explosion state by its energy, u_exp = Table 1's Q_exp = 6.28 MJ/kg (as Example 1
+takes its Q), and misses Table 2 by {misfits(energy_rows, 'initial')} at the initial values. Either one
+parameter fits:
+
+| fit | held | fitted | standard error | misfit 5 / 10 / 15 g | note |
+|---|---|---|---|---|---|
+| u_exp (`example2-energy.yaml`, preferred) | gamma = 1.15 (Table 1) | {energy / 1e6:.4f} MJ/kg | {energy_error / 1e6:.2g} MJ/kg | {misfits(energy_rows)} | {energy / q_exp:.3f} x Q_exp, {energy / cv_t_exp:.3f} x Cv T_exp |
+| gamma (`example2-gamma.yaml`, alternative) | u_exp = 6.28 MJ/kg | {gamma:.4f} | {gamma_error:.2g} | {misfits(gamma_rows)} | nitroglycerin's products: ~1.18 |
+
+Holding T_exp = 4920 K instead of the energy, the gamma fit gives 1.405, because the energy
+R T_exp / (gamma-1) then falls as gamma rises (see `validation/calibration/example2/example2-gamma.yaml`).
+""")
 for image in sorted(os.listdir(case.out_dir)):
     if image.endswith(".png"):
         case.sections.append(f"![{image}]({case.name}/{image})\n")

@@ -16,6 +16,9 @@ gamma, R, a, b = 1.15, 264.0, 10.99e-10, 4.0
 V0, V1, bore, p_back = 295.0e-6, 1913.0e-6, 7.854e-3, 101325.0
 travel = 0.2060
 cv = R / (gamma - 1.0)
+# The explosion state: u_exp = Table 1's Q_exp; Table 2's P_exp follow T_exp = 4920 K instead.
+q_exp, t_exp = 6.28e6, 4920.0
+datum_ratio = q_exp / (cv * t_exp)  # 0.725: P_exp = rho R u_exp / Cv scales with u_exp
 
 with open(os.path.join(case.case_dir, "table2.csv")) as f:
     rows = [r for r in csv.reader(line for line in f if not line.startswith("#"))][1:]
@@ -52,11 +55,10 @@ for ref in paper:
     # 0.5 %: the paper's 3-digit rounding (0.3 %) plus the 1 kPa initial fill (<= 0.08 %).
     case.check(f"rho_exp, {ref['me']:.0f} g", rho_exp, ref["rho"], 5e-3, "kg/m^3", why="3-digit table + 1 kPa fill")
     # 1 %: R = 264 vs the table's 264.4-264.9 (0.3 %), the a-term of Eq. 13 (< 0.02 %), rounding.
-    case.check(f"P_exp, {ref['me']:.0f} g", p_exp, ref["p"], 1e-2, "Pa", why="R rounded to 264; 3-digit table")
+    case.check(f"P_exp vs Table 2 x Q_exp / (Cv T_exp), {ref['me']:.0f} g", p_exp, ref["p"] * datum_ratio, 1e-2,
+               "Pa", why="R rounded to 264; 3-digit table")
     case.check(f"E_max equals the lossless isentropic work, {ref['me']:.0f} g", ke_max, bound, 1e-5, "J",
                why="no friction, no leak before exit: only integrator error (rtol 1e-8)")
-    case.check_true(f"paper's E_max below the lossless bound, {ref['me']:.0f} g", ref["ke"] * 1e3 <= bound,
-                    f"{ref['ke']:.2f} kJ <= {bound / 1e3:.2f} kJ", why="DESIGN.md: lossless expansion bounds V_max")
     mass = hc.series("mass", "gun")
     t = hc.time
     exit_index = np.argmax(hc.series("position", "bullet") >= travel - 1e-12)
@@ -83,21 +85,23 @@ for ref in paper:
 case.text("""### Table 2 reproduced
 
 Assumptions (not printed in the paper): bore 100 mm (area 78.54 cm^2), so the bullet leaves after
-0.206 m; gas constant 264 J/(kg K) from Table 2 itself (P_exp read in reverse order, DESIGN.md);
-products at T_exp = 4920 K (Table 1; its Q_exp = 6.28 MJ/kg is not consistent with T_exp, which
-with Cv = R/(gamma-1) = 1760 J/(kg K) holds 8.66 MJ/kg); the compartment's air neglected (1 kPa fill);
-no bore friction, no gas leak before the bullet leaves.
+0.206 m; gas constant 264 J/(kg K) from Table 2 itself (its P_exp column read in reverse order);
+the explosion state stated by its energy, u_exp = Table 1's Q_exp = 6.28 MJ/kg, the convention of
+every shipped model (Example 1 takes its Q the same way). Table 1's T_exp = 4920 K is not
+consistent with Q_exp: with Cv = R/(gamma-1) = 1760 J/(kg K) it holds 8.66 MJ/kg, and Table 2's
+P_exp follow it, so ours are 0.725 of them. The compartment's air is neglected (1 kPa fill); no
+bore friction, no gas leak before the bullet leaves.
 
 """ + "\n".join(table) + """
 
-Our lossless model lands about 25 % above the paper's kinetic energies for all three charges, i.e.
-the paper's values are about 80 % of the lossless isentropic work: the paper's model loses energy
-it does not describe (bore friction, leakage, heat). The calibration case
-(`validation/calibration/`) fits one such loss parameter to Table 2. The paper's statement that
-the internal energy "remains almost unchanged" until the bullet leaves does not hold for an
-isentropic expansion from 295 to 1913 cm^3: U falls by 1 - (295/1913)^0.15 = 24 % (Fig. 13).
-The flow mode only matters once the muzzle opens: the maximum kinetic energy is the same in both
-modes; the venting differs (last column).
+With u_exp = Q_exp our lossless model lands about 10 % below the paper's kinetic energies, with
+u_exp = Cv T_exp it would land 24 % above, at all three charges alike: a misfit proportional to
+the charge, which is what a different u_exp does. The calibration case (`validation/calibration/`)
+fits u_exp with Table 1's gamma = 1.15 (the preferred fit) and, as the alternative, gamma with u_exp
+held. The paper's statement that the internal energy "remains almost unchanged" until the bullet
+leaves does not hold for an isentropic expansion from 295 to 1913 cm^3: U falls by
+1 - (295/1913)^0.15 = 24 % (Fig. 13). The flow mode only matters once the muzzle opens: the
+maximum kinetic energy is the same in both modes; the venting differs (last column).
 """)
 
 labels = {"pressure": ("Fig. 12: gas pressure in the gun", "pressure (Pa)", "gun"),

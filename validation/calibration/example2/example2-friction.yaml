@@ -1,6 +1,8 @@
-# Example 2 with the other candidate parameter, the bullet's friction force, for comparison
-# with example2-gamma.yaml (see the argument there): a constant force removes the same work
-# from every charge, so it cannot fit a misfit proportional to the charge.
+# Example 2 with another candidate parameter, the bullet's friction force, for comparison
+# with example2-energy.yaml and example2-gamma.yaml: a constant force removes the same work
+# from every charge, so it cannot fit a misfit proportional to the charge; and with the
+# model's u_exp = Q_exp the lossless model is already 10 % below Table 2, so the fit ends at
+# F = 0 (lower bound) with -11 %, -10 %, -9.8 % left.
 # Run: blastfdem calibrate validation/calibration/example2/example2-friction.yaml -o OUT
 model: ../../../models/example2-projectile.yaml
 parameters:

@@ -1,21 +1,24 @@
-# The paper's Example 2 (projectile test): fit one parameter so that the bullet's maximum
-# kinetic energy matches Table 2 (8.44, 16.88, 25.35 kJ for 5, 10, 15 g of nitroglycerin),
-# one model run per charge.
+# The paper's Example 2 (projectile test), the alternative fit: the products' effective gamma,
+# with the explosion state's energy u_exp held at the model's Table 1 Q_exp = 6.28 MJ/kg, so
+# that the bullet's maximum kinetic energy matches Table 2 (8.44, 16.88, 25.35 kJ for 5, 10,
+# 15 g of nitroglycerin), one model run per charge. The preferred fit is example2-energy.yaml
+# (u_exp with gamma at Table 1's 1.15).
 #
-# Why gamma. With Table 1's gamma = 1.15 our model gives about 10.4, 21.0, 31.6 kJ: about
-# 24 % too much for every charge, i.e. a misfit proportional to the charge. What the bullet
-# receives is the expansion work of the products, ~ m R T_exp f(gamma, V0/V1), with
-# f = (1 - (V0/V1)^(gamma-1)) / (gamma-1) for an isentrope, since at fixed T_exp the specific
-# internal energy R T_exp / (gamma-1) falls as gamma rises faster than the expansion
-# efficiency grows. So gamma scales the work in proportion to the charge, which is the shape
-# of the misfit. It is also the least certain constant of the products: one effective
-# isentropic exponent stands for products whose exponent changes along the expansion, and
-# 1.15 gives 264 x 4920 / 0.15 = 8.7 MJ/kg, well above nitroglycerin's heat of explosion
-# (about 6.3 MJ/kg), so a larger effective gamma is also the physically plausible direction.
+# Why gamma can stand in for the energy. What the bullet receives is the expansion work of the
+# products, ~ m u_exp f(gamma, V0/V1) with f = 1 - (V0/V1)^(gamma-1) on an ideal isentrope; a
+# larger gamma turns more of the same energy into work, for every charge alike, so it fits a
+# misfit proportional to the charge as well as u_exp does (the same -1.0 %, -0.06 %, +0.14 %
+# for 5, 10, 15 g). Fitted: gamma = 1.169 +- 0.0004, near the ~1.18 of nitroglycerin's
+# products and Table 1's 1.15. One effective exponent stands for products whose exponent
+# changes along the expansion.
+#
+# Holding the temperature instead of the energy changes the answer: with `temperature: 4920.0`
+# in the model (Table 1's T_exp) the same fit gives gamma = 1.405 +- 0.003, because at fixed T
+# the energy R T_exp / (gamma-1) falls from 8.66 to 3.2 MJ/kg as gamma rises: that fit moves
+# the energy through gamma, far from the products' exponent.
 # The other candidate, the bullet's friction force F, removes the same work F x travel from
-# every charge: a constant offset, which cannot fit a proportional misfit
-# (example2-friction.yaml shows it: F = 20 kN leaves -26 % at 5 g and +8 % at 15 g, against
-# -1.0 %, -0.06 %, +0.14 % with the fitted gamma = 1.405 +- 0.003).
+# every charge: a constant offset, which cannot fit a proportional misfit, and with u_exp = Q
+# the model is already below Table 2 (example2-friction.yaml).
 #
 # Run: blastfdem calibrate validation/calibration/example2/example2-gamma.yaml -o OUT
 model: ../../../models/example2-projectile.yaml
