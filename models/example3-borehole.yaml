@@ -10,7 +10,7 @@ title: Example 3's borehole, gas only, rigid walls (paper Section 4.3, Table 4)
 # explosive held, at the explosion state, and reach the gap only when the column is consumed
 # (the conduit `column_top` opens on the charge's event `nitroglycerin_detonated`). Their
 # expansion into the gap is the pressure drop at the end of detonation (paper Fig. 22). The
-# column chamber has a clearance of 1e-6 of its volume (5.3 cm^3 of air at 1 atm) because a
+# column chamber has a clearance of 1e-6 of its volume (5.3 mm^3 of air at 1 atm) because a
 # chamber needs some gas before its first cell; it lowers the first cell's density by 4e-4.
 #
 # Explosion state: stated by density and pressure, rho_exp = 1600 kg/m^3 and P_exp = 10 GPa,

@@ -1,6 +1,6 @@
 // Speed of the gas network: the split right-hand side and the sparse Jacobian per conduit for
 // N = 10 ... 10000 conduits (target <= 30 ns per conduit per right-hand side, flat in N), whole
-// runs of a chain of N chambers vented to the atmosphere, and a full Example 2 run.
+// runs of a chain of N chambers vented to the atmosphere, full Example 2 and Example 3 borehole runs.
 #include "blast/gas/ChamberNetwork.h"
 #include "blast/gas/GasModel.h"
 #include "blast/gas/IdealGas.h"
@@ -120,6 +120,23 @@ void BM_Example2Run(benchmark::State &state) {
   state.counters["steps"] = static_cast<double>(stats.steps);
   state.counters["newton_iters"] = static_cast<double>(stats.newtonIterations);
 }
+
+// Example 3's borehole, gas only: 400 detonation cells (an integrator restart each), then the
+// products filling the gap above the column.
+void BM_Example3BoreholeRun(benchmark::State &state) {
+  const std::string model = std::string(BLAST_SOURCE_DIR) + "/models/example3-borehole.yaml";
+  IntegratorStatistics stats;
+  for (auto _ : state) {
+    const auto root = blast::io::InputNode::loadFile(model);
+    GasModel loaded = loadGasModel(root, EosRegistry::withBuiltins());
+    NetworkIntegrator integrator(*loaded.network, loaded.integrator);
+    integrator.advanceTo(loaded.endTime);
+    stats = integrator.statistics();
+  }
+  state.counters["steps"] = static_cast<double>(stats.steps);
+  state.counters["restarts"] = static_cast<double>(stats.restarts);
+  state.counters["newton_iters"] = static_cast<double>(stats.newtonIterations);
+}
 } // namespace
 
 BENCHMARK(BM_NetworkImplicitRhs)->Arg(10)->Arg(100)->Arg(1000)->Arg(10000);
@@ -127,3 +144,4 @@ BENCHMARK(BM_NetworkExplicitRhs)->Arg(10)->Arg(100)->Arg(1000)->Arg(10000);
 BENCHMARK(BM_NetworkJacobian)->Arg(10)->Arg(100)->Arg(1000)->Arg(10000);
 BENCHMARK(BM_ChainRun)->Arg(100)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(BM_Example2Run)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Example3BoreholeRun)->Unit(benchmark::kMillisecond);
