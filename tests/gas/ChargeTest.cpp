@@ -204,7 +204,7 @@ TEST_CASE("A gap beyond the column fills when the front reaches the column's end
   CHECK(c.pressure < 0.3 * peak);
   CHECK(g.mass > 100.0 * y0[2]);
   // 1e-3: the pressures settle through a choked then subsonic outflow within ~0.2 ms; 1 ms later
-  // they agree to better than this (measured 1e-6).
+  // they agree to better than this (measured 2e-16 in models/example3-borehole.yaml).
   CHECK_THAT(c.pressure, WithinRel(g.pressure, 1e-3));
   const NetworkBalance b = net.balance(integrator.time(), y);
   // Tolerances: the accumulators are integrated with the chambers; round-off.
