@@ -1,6 +1,7 @@
 // Speed of the gas network: the split right-hand side and the sparse Jacobian per conduit for
 // N = 10 ... 10000 conduits (target <= 30 ns per conduit per right-hand side, flat in N), whole
-// runs of a chain of N chambers vented to the atmosphere, and a full Example 2 run.
+// runs of a chain of N chambers vented to the atmosphere, a chamber and conduit added to a running
+// chain (one change of a growing network), and a full Example 2 run.
 #include "blast/gas/ChamberNetwork.h"
 #include "blast/gas/GasModel.h"
 #include "blast/gas/IdealGas.h"
@@ -107,6 +108,37 @@ void BM_ChainRun(benchmark::State &state) {
   state.counters["implicit_rhs"] = static_cast<double>(stats.implicitRhsEvaluations);
 }
 
+// A crack chamber and its conduit added to a running chain of N chambers: the state carried over,
+// the pattern, the KLU solver and ARKODE's memory resized (O(N) per change), plus one short step.
+void BM_NetworkGrowth(benchmark::State &state) {
+  const auto conduits = static_cast<int>(state.range(0));
+  auto net = chain(conduits);
+  IntegratorOptions options;
+  options.relativeTolerance = 1e-6;
+  options.absoluteTolerance = 1e-8;
+  NetworkIntegrator integrator(*net, options);
+  double t = 1e-6;
+  integrator.advanceTo(t);
+  int added = 0;
+  for (auto _ : state) {
+    ChamberSpec crack;
+    crack.name = "crack" + std::to_string(added);
+    crack.volume = 1e-6;
+    crack.temperature = 1500.0;
+    const int chamber = net->addChamber(crack, VolumeLaw::external);
+    ConduitSpec mouth;
+    mouth.name = "mouth" + std::to_string(added++);
+    mouth.from = 0;
+    mouth.to = chamber;
+    mouth.geometry = {2e-5, 2e-5, 0.05, 2e-3, 0.03};
+    net->addConduit(mouth);
+    integrator.restart();
+    t += 1e-7;
+    integrator.advanceTo(t);
+  }
+  state.counters["resizes"] = static_cast<double>(integrator.statistics().resizes);
+}
+
 void BM_Example2Run(benchmark::State &state) {
   const std::string model = std::string(BLAST_SOURCE_DIR) + "/models/example2-projectile.yaml";
   IntegratorStatistics stats;
@@ -126,4 +158,5 @@ BENCHMARK(BM_NetworkImplicitRhs)->Arg(10)->Arg(100)->Arg(1000)->Arg(10000);
 BENCHMARK(BM_NetworkExplicitRhs)->Arg(10)->Arg(100)->Arg(1000)->Arg(10000);
 BENCHMARK(BM_NetworkJacobian)->Arg(10)->Arg(100)->Arg(1000)->Arg(10000);
 BENCHMARK(BM_ChainRun)->Arg(100)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_NetworkGrowth)->Arg(100)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond)->Iterations(20);
 BENCHMARK(BM_Example2Run)->Unit(benchmark::kMillisecond);

@@ -16,7 +16,6 @@
 #include <vector>
 
 using namespace blast::gas;
-using Catch::Matchers::WithinAbs;
 using Catch::Matchers::WithinRel;
 
 namespace {
