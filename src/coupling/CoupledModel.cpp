@@ -118,6 +118,21 @@ CoupledModel loadCoupledModel(const io::InputNode &root) {
     c.cracks = cracks == "conduits" ? CrackFlow::conduits
                : cracks == "lumped" ? CrackFlow::lumped
                                     : CrackFlow::none;
+    if (const auto front = node.optionalChild("front")) {
+      c.front.axis = front->choice("axis", {"x", "y"}) == "x" ? 0 : 1;
+      c.front.from = front->number("from", Range::any(), "m");
+      c.front.to = front->number("to", Range::any(), "m");
+      c.front.velocity = front->number("velocity", Range::positive(), "m/s");
+      c.front.time = front->number("time", 0.0, Range::nonNegative(), "s");
+    }
+    if (const auto part = node.optionalChild("part")) {
+      c.part.axis = part->choice("axis", {"x", "y"}) == "x" ? 0 : 1;
+      c.part.min = part->number("min", c.part.min, Range::any(), "m");
+      c.part.max = part->number("max", c.part.max, Range::any(), "m");
+      if (!(c.part.max > c.part.min)) {
+        part->fail("max", "must be > min (m)");
+      }
+    }
     if (node.has("vent_to")) {
       const std::string vent = node.text("vent_to");
       c.atmosphere = gas.network->findChamber(vent);

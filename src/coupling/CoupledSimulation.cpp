@@ -48,12 +48,11 @@ CoupledSimulation::CoupledSimulation(std::unique_ptr<solid::SolidModel> solid,
       throw Error("coupling: chamber index out of range");
     }
     for (std::size_t d = 0; d < c; ++d) {
-      if (couplings_[d].chamber == coupling.chamber || couplings_[d].boundary == coupling.boundary) {
-        throw Error("coupling: chamber '" + network_->chamber(coupling.chamber).name + "' or boundary '" +
-                    coupling.boundary + "' is coupled twice");
+      if (couplings_[d].chamber == coupling.chamber) {
+        throw Error("coupling: chamber '" + network_->chamber(coupling.chamber).name + "' is coupled twice");
       }
     }
-    enclosures_.emplace_back(*solid_, coupling.boundary);
+    enclosures_.emplace_back(*solid_, coupling.boundary, coupling.part);
     if (coupling.atmosphere >= 0 && (coupling.atmosphere >= network_->chamberCount() ||
                                      !network_->chamber(coupling.atmosphere).reservoir)) {
       throw Error("coupling: the cracks of chamber '" + network_->chamber(coupling.chamber).name +
@@ -68,11 +67,52 @@ CoupledSimulation::CoupledSimulation(std::unique_ptr<solid::SolidModel> solid,
       states_[c].ventConduit = network_->addConduit(vent);
       network_->setConduitOpen(states_[c].ventConduit, false);
     }
-    const auto index = static_cast<int>(c);
-    solid_->addPressure({coupling.boundary, [loads = loads_, index](double /*t*/, int /*face*/) {
-                           return loads->chamber[static_cast<std::size_t>(index)];
-                         }});
     driven_.push_back(coupling.chamber);
+  }
+  // One pressure load per boundary; each face carries the pressure of the chamber whose part owns it.
+  for (std::size_t c = 0; c < n; ++c) {
+    const std::string &boundary = couplings_[c].boundary;
+    bool first = true;
+    for (std::size_t d = 0; d < c; ++d) {
+      first = first && couplings_[d].boundary != boundary;
+    }
+    if (!first) {
+      continue;
+    }
+    const auto faces = solid_->boundaryFaces(boundary);
+    const auto reference = solid_->referencePositions();
+    std::vector<int> owner(faces.size(), -1);
+    std::vector<double> along(faces.size(), 0.0); // reference midpoint on the front's axis
+    for (std::size_t d = c; d < n; ++d) {
+      if (couplings_[d].boundary != boundary) {
+        continue;
+      }
+      for (std::size_t k = 0; k < owner.size(); ++k) {
+        if (enclosures_[d].ownsFace(k)) {
+          if (owner[k] >= 0) {
+            throw Error("coupling: the parts of boundary '" + boundary + "' overlap");
+          }
+          owner[k] = static_cast<int>(d);
+          const int axis = couplings_[d].front.axis;
+          if (axis >= 0) {
+            along[k] = 0.5 * (reference[2 * faces[k][0] + axis] + reference[2 * faces[k][1] + axis]);
+          }
+        }
+      }
+    }
+    std::vector<DetonationFront> fronts;
+    for (const auto &coupling : couplings_) {
+      fronts.push_back(coupling.front);
+    }
+    solid_->addPressure({boundary, [loads = loads_, owner = std::move(owner), along = std::move(along),
+                                    fronts = std::move(fronts)](double t, int face) {
+                           const auto k = static_cast<std::size_t>(face);
+                           const int c = owner[k];
+                           if (c < 0 || !fronts[static_cast<std::size_t>(c)].reached(along[k], t)) {
+                             return 0.0;
+                           }
+                           return loads->chamber[static_cast<std::size_t>(c)];
+                         }});
   }
   solid_->setCrackPressure([loads = loads_](double /*t*/, int face) {
     const auto i = static_cast<std::size_t>(face);
@@ -86,8 +126,9 @@ CoupledSimulation::CoupledSimulation(std::unique_ptr<solid::SolidModel> solid,
     network_->setExternalVolume(couplings_[c].chamber, 0.0, volumes_[c], 0.0);
     if (couplings_[c].cracks == CrackFlow::conduits) {
       crackChambers_[c] = std::make_unique<CrackChambers>(
-          couplings_[c].chamber, enclosures_[c].group(), couplings_[c].atmosphere, couplings_[c].zone,
-          couplings_[c].crackFriction, kCrackFloorShare * volumes_[c], settings_.ventUpdateTolerance);
+          couplings_[c].chamber, enclosures_[c].group(), couplings_[c].part, couplings_[c].atmosphere,
+          couplings_[c].zone, couplings_[c].crackFriction, kCrackFloorShare * volumes_[c],
+          settings_.ventUpdateTolerance);
     }
   }
   if (settings_.loading == Loading::held) {
@@ -168,7 +209,7 @@ void CoupledSimulation::updateCracks(double t, double sinceLast) {
     if (coupling.cracks == CrackFlow::none) {
       continue;
     }
-    const auto gas = crackGas(*solid_, cracks, enclosures_[c].group(), coupling.zone);
+    const auto gas = crackGas(*solid_, cracks, enclosures_[c].group(), coupling.part, coupling.zone);
     for (std::size_t i = 0; i < gas.reached.size(); ++i) {
       if (gas.reached[i] != 0 && loads_->faceChamber[i] < 0) {
         loads_->faceChamber[i] = coupling.chamber;

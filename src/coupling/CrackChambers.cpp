@@ -6,9 +6,9 @@
 
 namespace blast::coupling {
 
-CrackChambers::CrackChambers(int chamber, int chamberGroup, int atmosphere, EffectiveZone zone,
-                             double friction, double floorVolume, double updateTolerance)
-    : chamber_(chamber), group_(chamberGroup), atmosphere_(atmosphere), zone_(std::move(zone)),
+CrackChambers::CrackChambers(int chamber, int chamberGroup, BoundaryPart part, int atmosphere,
+                             EffectiveZone zone, double friction, double floorVolume, double updateTolerance)
+    : chamber_(chamber), group_(chamberGroup), part_(part), atmosphere_(atmosphere), zone_(std::move(zone)),
       friction_(friction), floorVolume_(floorVolume), tolerance_(updateTolerance) {}
 
 double CrackChambers::totalVolume() const {
@@ -96,6 +96,10 @@ void CrackChambers::update(const solid::SolidModel &solid, const solid::CrackNet
       }
     }
     const auto &mouthFace = cracks.faces[crack.orderedFaces.front()];
+    const auto mouthPoint = middle(mouthFace);
+    if (!part_.contains(mouthPoint[0], mouthPoint[1])) {
+      continue; // another part's crack
+    }
     const double mouth = aperture(mouthFace);
     if (owner < 0) {
       if (mouth <= 0.0) {

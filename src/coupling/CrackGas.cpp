@@ -7,7 +7,7 @@
 namespace blast::coupling {
 
 CrackGasState crackGas(const solid::SolidModel &solid, const solid::CrackNetwork &network, int chamberGroup,
-                       const EffectiveZone &zone) {
+                       const BoundaryPart &part, const EffectiveZone &zone) {
   CrackGasState state;
   state.reached.assign(network.faces.size(), 0);
   const auto x = solid.positions();
@@ -22,6 +22,11 @@ CrackGasState crackGas(const solid::SolidModel &solid, const solid::CrackNetwork
     // Gas enters only through an open mouth.
     const auto &mouth = network.faces[crack.orderedFaces.front()];
     if (std::max(mouth.opening[0], mouth.opening[1]) <= 0.0) {
+      continue;
+    }
+    const double mouthX = 0.5 * (x[2 * mouth.sideA[0]] + x[2 * mouth.sideA[1]]);
+    const double mouthY = 0.5 * (x[2 * mouth.sideA[0] + 1] + x[2 * mouth.sideA[1] + 1]);
+    if (!part.contains(mouthX, mouthY)) {
       continue;
     }
     ++state.cracks;

@@ -11,6 +11,7 @@
 // Plane strain: area x thickness. Axisymmetric (x = r): the revolved volume 2 pi \int r dA, by
 // Green's theorem -2 pi \oint r^2/2 dz over the chain; a chain whose two ends lie on the axis is
 // closed along it (a chamber on the axis, e.g. a gun's).
+#include "blast/coupling/BoundaryPart.h"
 #include "blast/solid/SolidModel.h"
 
 #include <string>
@@ -27,18 +28,24 @@ class ChamberEnclosure {
 public:
   // Orders the boundary's faces into one chain; throws blast::Error when the boundary does not
   // exist or is not a closed chain (or, axisymmetric, a chain from the axis to the axis).
-  ChamberEnclosure(const solid::SolidModel &solid, std::string boundary);
+  // With a `part`, the enclosure is the boundary's closed chain cut to that part (BoundaryPart).
+  ChamberEnclosure(const solid::SolidModel &solid, std::string boundary, BoundaryPart part = {});
 
   [[nodiscard]] Enclosure measure(const solid::SolidModel &solid) const;
   [[nodiscard]] const std::string &boundary() const { return boundary_; }
   [[nodiscard]] int group() const { return group_; }
   // The chain's faces in order, as indices into SolidModel::boundaryFaces(boundary()).
   [[nodiscard]] const std::vector<int> &order() const { return order_; }
+  [[nodiscard]] const BoundaryPart &part() const { return part_; }
+  // Whether face k of boundaryFaces(boundary()) belongs to the part (its reference midpoint).
+  [[nodiscard]] bool ownsFace(std::size_t k) const { return owned_[k] != 0; }
 
 private:
   std::string boundary_;
   int group_ = -1;
+  BoundaryPart part_;
   std::vector<int> order_;
+  std::vector<char> owned_;
 };
 
 } // namespace blast::coupling

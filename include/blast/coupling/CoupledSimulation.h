@@ -45,8 +45,10 @@ enum class CrackFlow { none, lumped, conduits };
 enum class Loading { coupled, held };
 
 struct ChamberCoupling {
-  int chamber = -1;     // chamber of the network; its VolumeLaw must be external
-  std::string boundary; // closed boundary of the solid that encloses it
+  int chamber = -1;      // chamber of the network; its VolumeLaw must be external
+  std::string boundary;  // closed boundary of the solid that encloses it
+  BoundaryPart part;     // the part of that boundary (several chambers may share one boundary)
+  DetonationFront front; // faces are loaded once the front has passed them (an explosive column)
   EffectiveZone zone = EffectiveZone::everywhere();
   CrackFlow cracks = CrackFlow::conduits; // how the gas enters the cracks opening on the boundary
   int atmosphere = -1;                    // reservoir that cracks leaving the zone vent to; -1: none

@@ -10,6 +10,7 @@
 // (stable ids): a crack keeps its chamber as it grows; cracks that merge keep theirs; a crack whose
 // mouth closes closes its conduit. New crack chambers start with the atmosphere's state (booked as
 // gas added by the network's growth) and are added while the run goes on.
+#include "blast/coupling/BoundaryPart.h"
 #include "blast/coupling/EffectiveZone.h"
 #include "blast/gas/ChamberNetwork.h"
 #include "blast/solid/CrackNetwork.h"
@@ -41,8 +42,9 @@ class CrackChambers {
 public:
   // `floorVolume`: the smallest volume a crack chamber takes (a closed crack still holds a little
   // gas, which the conduit then returns to the chamber), m^3.
-  CrackChambers(int chamber, int chamberGroup, int atmosphere, EffectiveZone zone, double friction,
-                double floorVolume, double updateTolerance);
+  // `part`: the part of the boundary whose cracks this chamber feeds (by the crack's mouth).
+  CrackChambers(int chamber, int chamberGroup, BoundaryPart part, int atmosphere, EffectiveZone zone,
+                double friction, double floorVolume, double updateTolerance);
 
   // Reads the cracks, adds chambers and conduits for new ones (at time t), updates the conduits'
   // geometry and the volumes the crack chambers should reach by now. `faceChamber` (per crack face
@@ -63,6 +65,7 @@ private:
 
   int chamber_;
   int group_;
+  BoundaryPart part_;
   int atmosphere_;
   EffectiveZone zone_;
   double friction_;

@@ -8,6 +8,7 @@
 //
 // The gas in the reached cracks is taken at the chamber's pressure (lumped): the crack volume is
 // small and the gas there follows the chamber within the time the flow takes to cross it.
+#include "blast/coupling/BoundaryPart.h"
 #include "blast/coupling/EffectiveZone.h"
 #include "blast/solid/CrackNetwork.h"
 #include "blast/solid/SolidModel.h"
@@ -31,8 +32,9 @@ struct CrackGasState {
   CrackVent vent;
 };
 
-// The cracks of `network` reached from boundary group `chamberGroup` within `zone`.
+// The cracks of `network` reached from boundary group `chamberGroup` (whose mouth lies in `part`)
+// within `zone`.
 [[nodiscard]] CrackGasState crackGas(const solid::SolidModel &solid, const solid::CrackNetwork &network,
-                                     int chamberGroup, const EffectiveZone &zone);
+                                     int chamberGroup, const BoundaryPart &part, const EffectiveZone &zone);
 
 } // namespace blast::coupling
