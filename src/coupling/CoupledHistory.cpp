@@ -38,6 +38,8 @@ CoupledHistory::CoupledHistory(const std::string &path, const CoupledSimulation 
                         "coupled_chamber");
   load_ = writer_.addSeries("wall_pressure", "Pa", "pressure the solid carries on the chamber's faces",
                             "coupled_chamber");
+  solidError_ = writer_.addSeries("solid_energy_error_of_explosion", "1",
+                                  "|solid energy residual| / (initial gas energy + energy detonated)");
   gasWork_ = writer_.addSeries("interface_gas_work", "J", "P dV work of the coupled chambers' gas");
   loadWork_ = writer_.addSeries("interface_load_work", "J", "work of the gas pressure loads on the solid");
   heldWork_ = writer_.addSeries("interface_held_work", "J", "work of the held pressure (loading: held)");
@@ -47,6 +49,14 @@ CoupledHistory::CoupledHistory(const std::string &path, const CoupledSimulation 
   stepMismatch_ = writer_.addSeries("interface_step_mismatch", "J",
                                     "largest |gas work - load work| of one macro step so far");
   writer_.endDefinition();
+}
+
+double CoupledHistory::solidEnergyError() const {
+  const auto e = simulation_.solid().energies();
+  const auto gas = simulation_.network().balance(simulation_.time(), simulation_.gasState());
+  const double scale = std::max({std::abs(e.externalWork), e.kinetic + e.strain + e.cohesiveStored,
+                                 gas.initialEnergy + gas.detonatedEnergy, 1e-300});
+  return std::abs(e.residual()) / scale;
 }
 
 void CoupledHistory::record() {
@@ -76,6 +86,7 @@ void CoupledHistory::record() {
   writer_.write(load_, load);
   const auto &b = sim.interfaceBalance();
   const auto gas = sim.network().balance(sim.time(), sim.gasState());
+  writer_.write(solidError_, solidEnergyError());
   writer_.write(gasWork_, b.gasWork);
   writer_.write(loadWork_, b.loadWork);
   writer_.write(heldWork_, b.heldWork);

@@ -27,12 +27,14 @@ CoupledRunSummary runCoupledModel(const io::InputNode &root, const CoupledRunOpt
   Progress progress("coupled", sim.time(), model.endTime, options.quiet ? nullptr : stderr);
 
   const auto record = [&] {
-    const double error = sim.solid().energies().relativeError();
+    // The solid's residual against the energy the explosion has put in so far: the solid's own
+    // scale is ~0 until the first cells have pushed the wall, and a pressure that jumps at a cell
+    // leaves a bounded offset of the leapfrog's full-step kinetic energy.
+    const double error = history.solidEnergyError();
     if (error > 0.5) {
-      // Half of the solid's energy unaccounted for: the explicit integration has become unstable.
-      throw SolverError("coupled: the solid's energy balance is violated by " +
-                        std::to_string(100.0 * error) + " % at t = " + std::to_string(sim.time()) +
-                        " s (unstable run)");
+      // Half of the energy unaccounted for: the explicit integration has become unstable.
+      throw SolverError("coupled: the solid's energy balance is violated by " + std::to_string(100.0 * error) +
+                        " % of the energy released at t = " + std::to_string(sim.time()) + " s (unstable run)");
     }
     history.record();
   };

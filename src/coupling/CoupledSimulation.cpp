@@ -12,9 +12,13 @@ using Clock = std::chrono::steady_clock;
 double seconds(Clock::time_point from) {
   return std::chrono::duration<double>(Clock::now() - from).count();
 }
-// The smallest volume of a crack chamber, relative to its coupled chamber's initial volume: a
-// closed crack keeps this much room for the gas its conduit then returns.
-constexpr double kCrackFloorShare = 1e-6;
+// The smallest volume of a crack chamber, relative to its coupled chamber's initial enclosure. The
+// gas in a crack is a spring on the crack's faces of stiffness ~ gamma P A^2 / V that the explicit
+// splitting sees once per macro step: a crack chamber of volume V is stable while
+// sqrt(gamma P A^2 / (V m)) x macro step < 2 (m the mass of the face's nodes). At Example 3's GPa
+// pressures and centimetre faces that needs V >~ 1e-7 m^3; 1e-4 of the borehole (5e-7 m^3) keeps a
+// margin of 6 and holds ~1e-4 of the gas.
+constexpr double kCrackFloorShare = 1e-4;
 } // namespace
 
 struct CoupledSimulation::Loads {

@@ -17,6 +17,8 @@ class CoupledHistory {
 public:
   CoupledHistory(const std::string &path, const CoupledSimulation &simulation, const std::string &title);
   void record();
+  // |solid energy residual| / max(the solid's energy scale, initial gas energy + energy detonated).
+  [[nodiscard]] double solidEnergyError() const;
   [[nodiscard]] std::size_t records() const { return writer_.records(); }
 
 private:
@@ -25,7 +27,7 @@ private:
   std::unique_ptr<gas::GasHistory> gas_;
   std::unique_ptr<solid::SolidHistory> solid_;
   int holeVolume_, crackVolume_, crackLength_, cracks_, crackChambers_, crackMass_, ventArea_, load_;
-  int gasWork_, loadWork_, heldWork_, mismatch_, mismatchError_, stepMismatch_;
+  int solidError_, gasWork_, loadWork_, heldWork_, mismatch_, mismatchError_, stepMismatch_;
 };
 
 } // namespace blast::coupling
