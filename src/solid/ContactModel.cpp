@@ -217,6 +217,7 @@ ContactModel::Candidate ContactModel::openedPair(const Candidate &pair) {
   opened.ownFace = pair.ownFace;
   opened.initialDepth = pair.initialDepth;
   opened.isNew = pair.isNew;
+  opened.previousDepth = pair.previousDepth;
   return opened;
 }
 
@@ -535,10 +536,17 @@ void ContactModel::processNode(std::size_t begin, std::size_t end, std::span<con
     // first call, whose overlaps are the given initial state (pushed apart in full).
     const double hiddenDepth = hiddenDepthRatio * g.length;
     const bool tracked = called_ && depth > hiddenDepth;
-    if (tracked && behind && !candidate.wasActive && candidate.isNew) {
-      candidate.initialDepth = depth;
+    if (tracked && behind && !candidate.wasActive) {
+      if (candidate.isNew) {
+        candidate.initialDepth = depth;
+      } else if (candidate.previousDepth > hiddenDepth) {
+        // Behind the face's line already at the previous call, yet not in contact: beside the
+        // face (foot outside it) or deeper than the cap. Only the depth gained since is resisted.
+        candidate.initialDepth = std::max(candidate.initialDepth, std::min(depth, candidate.previousDepth));
+      }
     }
     candidate.isNew = false;
+    candidate.previousDepth = depth;
     candidate.initialDepth = std::clamp(depth, 0.0, candidate.initialDepth);
     hit.depth = depth - candidate.initialDepth;
     hit.penetrated = behind && hit.depth > 0.0;

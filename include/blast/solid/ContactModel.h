@@ -118,7 +118,8 @@ private:
     // surface). Only deeper penetration is resisted, and the allowance shrinks as the node backs
     // out: a spring born compressed would create energy from nothing (Example 3's spikes).
     double initialDepth = 0.0;
-    bool isNew = true; // not evaluated yet (its node or face may have just come onto the surface)
+    double previousDepth = 0.0; // m: depth behind the face's line at the previous call
+    bool isNew = true;          // not evaluated yet (its node or face may have just come onto the surface)
   };
   struct Hit {
     double distanceSquared = 0.0; // to the face segment, m^2
