@@ -421,3 +421,74 @@ TEST_CASE("a pair exposed already deep inside a face stores no energy from nothi
   CHECK(f[2 * static_cast<std::size_t>(scene.tip) + 1] == Approx(expected).epsilon(1.0e-9));
   CHECK(contact.penaltyEnergy() == Approx(0.5 * expected * further).epsilon(1.0e-9));
 }
+
+TEST_CASE("a node sliding onto a face from beside it, already behind its line, stores no energy "
+          "from nothing",
+          "[solid][contact]") {
+  // A: one face from (1, 0) to (0, 0), material below. B: a small triangle whose tip lies 50 mm
+  // behind the line of A's face (5 % of it, 500x a penalty penetration here) but beside the face,
+  // so not in contact. B then slides along x under the face at that depth (a corner that got
+  // behind a face where that face's neighbour does not see it). Only the depth the tip gains after
+  // entering is resisted: a spring born 50 mm deep would store ~1e6 J from nothing.
+  const double penalty = 2.0e10;
+  std::vector<double> positions{1.0, 0.0, 0.0, 0.0, -0.05, -0.05, -0.03, -0.04, -0.07, -0.04};
+  const std::vector<Face> faces{{0, 1}, {2, 3}, {3, 4}, {4, 2}};
+  const std::vector<int> fragment{0, 1, 1, 1};
+  const int tip = 2;
+  std::vector<double> velocities(positions.size(), 0.0);
+  ContactModel contact(parameters(penalty));
+  contact.setSurface(faces, fragment, positions.size() / 2);
+  std::vector<double> f(positions.size(), 0.0);
+  contact.addForces(positions, velocities, 1.0e-6, f);
+  REQUIRE(contact.activeContacts() == 0);
+  for (int step = 0; step < 30; ++step) {
+    for (int n = 2; n < 5; ++n) {
+      positions[2 * static_cast<std::size_t>(n)] += 0.005; // 5 mm a step: below the search buffer
+    }
+    std::fill(f.begin(), f.end(), 0.0);
+    contact.addForces(positions, velocities, 1.0e-6, f);
+    CHECK(contact.penaltyEnergy() == 0.0);
+    CHECK(std::all_of(f.begin(), f.end(), [](double x) { return x == 0.0; }));
+  }
+  REQUIRE(positions[2 * tip] > 0.05); // the whole of B is now under the face
+
+  const double further = 1.0e-4;
+  positions[2 * tip + 1] -= further;
+  std::fill(f.begin(), f.end(), 0.0);
+  contact.addForces(positions, velocities, 1.0e-6, f);
+  const auto length = [&](int m, int n) {
+    return std::hypot(positions[2 * static_cast<std::size_t>(m)] - positions[2 * static_cast<std::size_t>(n)],
+                      positions[2 * static_cast<std::size_t>(m) + 1] -
+                          positions[2 * static_cast<std::size_t>(n) + 1]);
+  };
+  const double tributary = 0.5 * (length(2, 3) + length(2, 4));
+  const double expected = penalty * further / 1.0 * tributary;
+  // As in the exposed-pair case above: 1e-9 is loose for the round-off of a 1e-4 difference of
+  // O(1e-2) coordinates, yet fails if any of the 50 mm counted (500x the force).
+  CHECK(contact.activeContacts() == 1);
+  CHECK(f[2 * tip + 1] == Approx(expected).epsilon(1.0e-9));
+  CHECK(contact.penaltyEnergy() == Approx(0.5 * expected * further).epsilon(1.0e-9));
+}
+
+TEST_CASE("a node deeper than the penetration cap stores no energy when the face stretches past it",
+          "[solid][contact]") {
+  // The tip is 0.31 of the face length behind it: beyond maxPenetrationRatio (0.3), i.e. taken as
+  // the face's own body. The face then stretches by 10 % (a fragment's face lengthening as it
+  // strains), so the cap grows past the tip's depth: the pair must not be born 0.31 m compressed.
+  const double penalty = 2.0e10;
+  const double depth = 0.31;
+  Scene scene({0.0, 1.0}, 0.5, depth);
+  ContactModel contact(parameters(penalty));
+  REQUIRE(contact.parameters().maxPenetrationRatio == 0.3);
+  contact.setSurface(scene.faces, scene.fragment, scene.nodeCount());
+  scene.forces(contact);
+  REQUIRE(contact.activeContacts() == 0);
+  // Node 1 is A's node at x = 0 (the faces of A run in -x); pull node 0 (x = 1) out in 1 mm steps.
+  for (int step = 0; step < 100; ++step) {
+    scene.positions[0] += 0.001;
+    const auto f = scene.forces(contact);
+    CHECK(contact.penaltyEnergy() == 0.0);
+    CHECK(std::all_of(f.begin(), f.end(), [](double x) { return x == 0.0; }));
+  }
+  REQUIRE(depth < contact.parameters().maxPenetrationRatio * scene.distance(0, 1));
+}
