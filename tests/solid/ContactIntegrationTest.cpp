@@ -1,8 +1,10 @@
 // Contact inside the whole FEM/DEM solver: a block sliding down an incline and two colliding bodies.
+#include <blast/io/InputNode.h>
 #include <blast/solid/ContactModel.h>
 #include <blast/solid/Fragments.h>
 #include <blast/solid/Mesh.h>
 #include <blast/solid/SolidModel.h>
+#include <blast/solid/SolidRun.h>
 
 #include <catch2/catch.hpp>
 
@@ -348,4 +350,49 @@ TEST_CASE("crack faces pushed back together do not interpenetrate", "[solid][con
   // crack branch (corner contact, resolved by one node). A thousandth of an element allows 2.5x
   // that and fails if crack faces passed through each other (opening ~ -h).
   CHECK(worstClosure > -1.0e-3 * h);
+}
+
+TEST_CASE("a small block shattered by a borehole pulse keeps its energy balance with contact",
+          "[solid][contact][integration]") {
+  // Example 3 scaled down (a 0.6 m block, a 0.3 m x 1 cm slot, ~1000 triangles) under the same
+  // pulse to 300 MPa in 20 us: by 0.3 ms it has hundreds of failed edges and many fragments of one
+  // or two triangles, whose corners get behind the line of a face beside it or deeper than the
+  // penetration cap. When such a pair came into contact at that depth (its spring born up to 0.3
+  // face lengths compressed), this run missed the balance by ~150 % by 0.3 ms (0.04 % now).
+  const std::string model = R"(
+solid:
+  analysis: plane_strain
+  thickness: 1.0
+  mesh:
+    block:
+      origin: [0.0, 0.0]
+      width: 0.6
+      height: 0.6
+      size: 0.04
+      slots:
+        - {name: borehole, center: [0.3, 0.3], width: 0.01, height: 0.3, size: 0.01}
+  material: {density: 2400.0, youngs_modulus: 2.0e10, poisson_ratio: 0.1}
+  fracture: {tensile_strength: 1.0e6, fracture_energy: 110.0, softening: bilinear, initiation: principal_stress}
+  contact: {enabled: true, penalty_factor: 10.0, friction: 0.6}
+  boundary_conditions:
+    - {boundary: bottom, type: roller, normal: y}
+    - boundary: borehole
+      type: pressure
+      pressure: {time: [0.0, 2.0e-5, 1.0e-3], value: [0.0, 3.0e8, 5.0e7]}
+)";
+  const auto root = blast::io::InputNode::fromString(model, "shattered-block.yaml");
+  const auto solid = buildSolidModel(root.child("solid"));
+  double worst = 0.0;
+  const double interval = 1.0e-5;
+  for (int k = 1; k <= 30; ++k) {
+    solid->advanceTo(k * interval);
+    worst = std::max(worst, solid->energies().relativeError());
+  }
+  // The run must have shattered the block, or it would not test contact between fragments.
+  CHECK(solid->failedEdgeCount() > 1000);
+  CHECK(solid->fragments().size() > 200);
+  CHECK(solid->contact()->activeContacts() > 0);
+  // Central differences with penalty contact and cohesive softening keep the balance to ~0.1 %
+  // here (the errors are O((omega dt)^2) per impact); 1 % is the solver's bound for a stable run.
+  CHECK(worst < 0.01);
 }
