@@ -510,6 +510,16 @@ void ContactModel::processNode(std::size_t begin, std::size_t end, std::span<con
   // face with its foot inside the face. Being merely behind some face's line is not enough: next to
   // a sharp corner a node outside the body is behind the far flank.
   hits.resize(count);
+  // Whether the node was in contact at the previous call with a face joined to `face`.
+  auto contactNextTo = [&](int face) {
+    for (std::size_t c = begin; c < end; ++c) {
+      if (candidates_[c].wasActive && candidates_[c].face != face &&
+          facesShareNode(candidates_[c].face, face)) {
+        return true;
+      }
+    }
+    return false;
+  };
   bool anyPenetrated = false;
   bool anyActive = false;
   for (std::size_t i = 0; i < count; ++i) {
@@ -539,9 +549,10 @@ void ContactModel::processNode(std::size_t begin, std::size_t end, std::span<con
     if (tracked && behind && !candidate.wasActive) {
       if (candidate.isNew) {
         candidate.initialDepth = depth;
-      } else if (candidate.previousDepth > hiddenDepth) {
+      } else if (candidate.previousDepth > hiddenDepth && !contactNextTo(candidate.face)) {
         // Behind the face's line already at the previous call, yet not in contact: beside the
         // face (foot outside it) or deeper than the cap. Only the depth gained since is resisted.
+        // Not for a node passing on from the adjacent face: its depth was being resisted there.
         candidate.initialDepth = std::max(candidate.initialDepth, std::min(depth, candidate.previousDepth));
       }
     }

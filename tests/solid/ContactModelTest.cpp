@@ -492,3 +492,28 @@ TEST_CASE("a node deeper than the penetration cap stores no energy when the face
   }
   REQUIRE(depth < contact.parameters().maxPenetrationRatio * scene.distance(0, 1));
 }
+
+TEST_CASE("a node pressed deep into a face keeps its normal force when it slides onto the next face",
+          "[solid][contact]") {
+  // The tip is 5 mm deep (above the depth from which a pair already behind a face gets an
+  // allowance) in A's face [0, 1] and slides across the joint at x = 1 onto the face [1, 2]: it was
+  // behind that face's line before, but its depth was being resisted by the face it came from.
+  const double penalty = 2.0e10;
+  const double depth = 5.0e-3;
+  Scene scene({0.0, 1.0, 2.0}, 0.91, depth);
+  ContactModel contact(parameters(penalty));
+  contact.setSurface(scene.faces, scene.fragment, scene.nodeCount());
+  const double tributary =
+      0.5 * (scene.distance(scene.tip, scene.tip + 1) + scene.distance(scene.tip, scene.tip + 2));
+  const double expected = penalty * depth / 1.0 * tributary;
+  for (int step = 0; step < 6; ++step) {
+    // 20 mm a step: the tip goes 0.91, ..., 1.01, 1.03, never within 2.5 mm of the joint, where
+    // A's node at x = 1 would be inside the thin wedge.
+    const auto f = scene.forces(contact);
+    CHECK(contact.activeContacts() == 1);
+    // Exact geometry (y = 0 faces of length 1, a translated wedge): round-off only.
+    CHECK(f[2 * static_cast<std::size_t>(scene.tip) + 1] == Approx(expected).epsilon(1.0e-9));
+    scene.moveWedge(0.02, 0.0);
+  }
+  REQUIRE(scene.x(scene.tip) > 1.0);
+}
