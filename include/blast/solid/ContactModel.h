@@ -114,9 +114,11 @@ private:
     std::array<double, 2> contactForce{};  // total force on the node now (reaction on the face), N
     double contactParameter = 0.0;         // foot of the node on the face now
     // m: depth the pair had, far deeper than a penalty penetration, when it was hidden (a nearer
-    // face of its patch, a vee rule) or new (a crack just brought its node or face onto the
-    // surface). Only deeper penetration is resisted, and the allowance shrinks as the node backs
-    // out: a spring born compressed would create energy from nothing (Example 3's spikes).
+    // face of its patch, a vee rule), new (a crack just brought its node or face onto the
+    // surface), or already behind the face's line at the previous call while beside the face or
+    // beyond maxPenetrationRatio (a fragment's corner turning under a face, a face stretching).
+    // Only deeper penetration is resisted, and the allowance shrinks as the node backs out: a
+    // spring born compressed would create energy from nothing (Example 3's spikes).
     double initialDepth = 0.0;
     double previousDepth = 0.0; // m: depth behind the face's line at the previous call
     bool isNew = true;          // not evaluated yet (its node or face may have just come onto the surface)
