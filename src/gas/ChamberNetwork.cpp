@@ -82,6 +82,34 @@ ConduitSolution regularised(const ConduitCharacteristic &characteristic, double 
   at.choked = false;
   return at;
 }
+
+// The same regularisation for a real gas's characteristic at the upstream non-ideality v.
+RealGasCharacteristic::Flux regularisedRealFlux(const RealGasCharacteristic &characteristic, double ratio,
+                                                double v) {
+  const double deficit = 1.0 - ratio;
+  if (deficit >= kLinearFlowDeficit) {
+    return characteristic.evaluateFlux(ratio, v);
+  }
+  const RealGasCharacteristic::Flux matched = characteristic.evaluateFlux(1.0 - kLinearFlowDeficit, v);
+  const double scale = std::max(deficit, 0.0) / kLinearFlowDeficit;
+  return {matched.massFlux * scale, -matched.massFlux / kLinearFlowDeficit,
+          matched.massFluxNonIdealitySlope * scale};
+}
+
+ConduitSolution regularisedReal(const RealGasCharacteristic &characteristic, double ratio, double v) {
+  const double deficit = 1.0 - ratio;
+  if (deficit >= kLinearFlowDeficit) {
+    return characteristic.evaluate(ratio, v);
+  }
+  ConduitSolution at = characteristic.evaluate(1.0 - kLinearFlowDeficit, v);
+  const double scale = std::max(deficit, 0.0) / kLinearFlowDeficit;
+  at.massFluxSlope = -at.massFlux / kLinearFlowDeficit;
+  at.massFlux *= scale;
+  at.machIn *= scale;
+  at.machOut *= scale;
+  at.choked = false;
+  return at;
+}
 } // namespace
 
 ChamberNetwork::ChamberNetwork(std::shared_ptr<const EquationOfState> eos, FlowMode mode)
@@ -89,6 +117,7 @@ ChamberNetwork::ChamberNetwork(std::shared_ptr<const EquationOfState> eos, FlowM
   if (!eos_) {
     throw Error("ChamberNetwork needs an equation of state");
   }
+  realGas_ = !eos_->isPerfectGas();
 }
 
 int ChamberNetwork::addChamber(const ChamberSpec &spec, VolumeLaw law) {
@@ -134,6 +163,13 @@ void ChamberNetwork::buildCharacteristics(ConduitEntry &entry) const {
   if (entry.spec.geometry.closed()) {
     entry.forward.reset();
     entry.reverse.reset();
+    entry.realForward.reset();
+    entry.realReverse.reset();
+    return;
+  }
+  if (realGas_) {
+    entry.realForward = std::make_unique<RealGasCharacteristic>(entry.spec.geometry, eos_, mode_);
+    entry.realReverse.reset();
     return;
   }
   entry.forward = std::make_unique<ConduitCharacteristic>(entry.spec.geometry, eos_->gamma(), mode_);
@@ -330,6 +366,13 @@ void ChamberNetwork::updateChamberStates(double t, std::span<const double> y) co
     a.soundSpeed[i] = std::sqrt(gammaR * a.temperature[i]);
     a.enthalpy[i] = a.specificEnergy[i] + a.pressure[i] / a.density[i];
   }
+  if (realGas_) {
+    a.nonIdeality.resize(n);
+    const double r = eos_->gasConstant();
+    for (std::size_t i = 0; i < n; ++i) {
+      a.nonIdeality[i] = RealGasCharacteristic::nonIdeality(a.density[i], a.temperature[i], a.pressure[i], r);
+    }
+  }
 }
 
 void ChamberNetwork::reportNonPhysical() const {
@@ -394,6 +437,9 @@ ChamberNetwork::ChamberSensitivity ChamberNetwork::sensitivity(int i) const {
     d.dPressure[j] = pRho * dRho[j] + pT * dT;
     d.dDensitySound[j] = s.soundSpeed * dRho[j] + s.density * s.soundSpeed / (2.0 * s.temperature) * dT;
     d.dEnthalpy[j] = dU[j] + d.dPressure[j] / s.density - s.pressure / (s.density * s.density) * dRho[j];
+    if (realGas_ && thermo_.nonIdeality[static_cast<std::size_t>(i)] > 0.0) {
+      d.dNonIdeality[j] = d.dPressure[j] / s.pressure - dRho[j] / s.density - dT / s.temperature;
+    }
   }
   return d;
 }
@@ -401,6 +447,9 @@ ChamberNetwork::ChamberSensitivity ChamberNetwork::sensitivity(int i) const {
 ChamberNetwork::ConduitEvaluation ChamberNetwork::evaluateConduit(int k, bool withDerivatives) const {
   ConduitEvaluation result;
   const ConduitEntry &entry = conduits_[k];
+  if (entry.realForward) {
+    return evaluateRealGasConduit(k, withDerivatives);
+  }
   if (!entry.open || !entry.forward) {
     return result;
   }
@@ -457,6 +506,10 @@ void ChamberNetwork::conduitMassFlow(int k, double &massFlow, double &energyFlow
   const ConduitEntry &entry = conduits_[static_cast<std::size_t>(k)];
   massFlow = 0.0;
   energyFlow = 0.0;
+  if (entry.realForward) {
+    realGasMassFlow(k, massFlow, energyFlow);
+    return;
+  }
   if (!entry.open || !entry.forward) {
     return;
   }
@@ -688,6 +741,94 @@ NetworkBalance ChamberNetwork::balance(double /*t*/, std::span<const double> y) 
   b.ventedEnergy = y[vented + 1];
   b.work = y[vented + 2];
   return b;
+}
+
+const RealGasCharacteristic &ChamberNetwork::realGasReverse(const ConduitEntry &entry) const {
+  if (!entry.realReverse) {
+    entry.realReverse = std::make_unique<RealGasCharacteristic>(entry.spec.geometry.reversed(), eos_, mode_);
+  }
+  return *entry.realReverse;
+}
+
+// mdot = A rho0 sqrt(gamma R T0) Phi(Pb/P0, v0): with v = ln Z0 of the upstream chamber, Phi
+// carries the real-gas isentrope and duct flow; d(mdot) gains the term dPhi/dv dv.
+ChamberNetwork::ConduitEvaluation ChamberNetwork::evaluateRealGasConduit(int k, bool withDerivatives) const {
+  ConduitEvaluation result;
+  const ConduitEntry &entry = conduits_[static_cast<std::size_t>(k)];
+  if (!entry.open) {
+    return result;
+  }
+  const int from = entry.spec.from;
+  const int to = entry.spec.to;
+  const bool forward =
+      thermo_.pressure[static_cast<std::size_t>(from)] >= thermo_.pressure[static_cast<std::size_t>(to)];
+  const int up = forward ? from : to;
+  const int down = forward ? to : from;
+  const ChamberState su = stateAt(up);
+  const ChamberState sd = stateAt(down);
+  const double v = thermo_.nonIdeality[static_cast<std::size_t>(up)];
+  const RealGasCharacteristic &characteristic = forward ? *entry.realForward : realGasReverse(entry);
+  const double area = forward ? entry.spec.geometry.inletArea : entry.spec.geometry.outletArea;
+  const double sign = forward ? 1.0 : -1.0;
+  const double ratio = sd.pressure / su.pressure;
+  const double densitySound = su.density * su.soundSpeed;
+  if (!withDerivatives) {
+    const ConduitSolution solution = regularisedReal(characteristic, ratio, v);
+    result.flow.massFlow = sign * area * densitySound * solution.massFlux;
+    result.flow.energyFlow = result.flow.massFlow * su.enthalpy;
+    result.flow.machIn = solution.machIn;
+    result.flow.machOut = solution.machOut;
+    result.flow.choked = solution.choked;
+    return result;
+  }
+  const RealGasCharacteristic::Flux solution = regularisedRealFlux(characteristic, ratio, v);
+  result.flow.massFlow = sign * area * densitySound * solution.massFlux;
+  result.flow.energyFlow = result.flow.massFlow * su.enthalpy;
+  const ChamberSensitivity &du = sensitivities_[static_cast<std::size_t>(up)];
+  const ChamberSensitivity &dd = sensitivities_[static_cast<std::size_t>(down)];
+  double dFup[2];
+  double dFdown[2];
+  double dEup[2];
+  double dEdown[2];
+  for (int j = 0; j < 2; ++j) {
+    const double dRatioUp = -ratio / su.pressure * du.dPressure[j];
+    const double dRatioDown = dd.dPressure[j] / su.pressure;
+    dFup[j] = sign * area *
+              (du.dDensitySound[j] * solution.massFlux +
+               densitySound * (solution.massFluxSlope * dRatioUp +
+                               solution.massFluxNonIdealitySlope * du.dNonIdeality[j]));
+    dFdown[j] = sign * area * densitySound * solution.massFluxSlope * dRatioDown;
+    dEup[j] = dFup[j] * su.enthalpy + result.flow.massFlow * du.dEnthalpy[j];
+    dEdown[j] = dFdown[j] * su.enthalpy;
+  }
+  for (int j = 0; j < 2; ++j) {
+    result.dMassFlowFrom[j] = forward ? dFup[j] : dFdown[j];
+    result.dMassFlowTo[j] = forward ? dFdown[j] : dFup[j];
+    result.dEnergyFlowFrom[j] = forward ? dEup[j] : dEdown[j];
+    result.dEnergyFlowTo[j] = forward ? dEdown[j] : dEup[j];
+  }
+  return result;
+}
+
+void ChamberNetwork::realGasMassFlow(int k, double &massFlow, double &energyFlow) const {
+  const ConduitEntry &entry = conduits_[static_cast<std::size_t>(k)];
+  massFlow = 0.0;
+  energyFlow = 0.0;
+  if (!entry.open) {
+    return;
+  }
+  const auto from = static_cast<std::size_t>(entry.spec.from);
+  const auto to = static_cast<std::size_t>(entry.spec.to);
+  const ChamberArrays &a = thermo_;
+  const bool forward = a.pressure[from] >= a.pressure[to];
+  const std::size_t up = forward ? from : to;
+  const std::size_t down = forward ? to : from;
+  const RealGasCharacteristic &characteristic = forward ? *entry.realForward : realGasReverse(entry);
+  const double area = forward ? entry.spec.geometry.inletArea : entry.spec.geometry.outletArea;
+  const double flux =
+      regularisedRealFlux(characteristic, a.pressure[down] / a.pressure[up], a.nonIdeality[up]).massFlux;
+  massFlow = (forward ? area : -area) * a.density[up] * a.soundSpeed[up] * flux;
+  energyFlow = massFlow * a.enthalpy[up];
 }
 
 } // namespace blast::gas

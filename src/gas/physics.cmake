@@ -11,4 +11,8 @@ set(BLAST_GAS_PHYSICS_SOURCES
     GeneralizedFlow.cpp
     ConduitGeometry.cpp
     ConduitSolver.cpp
-    ConduitCharacteristic.cpp)
+    ConduitCharacteristic.cpp
+    RealGasIsentrope.cpp
+    RealGasDuctFlow.cpp
+    RealGasConduit.cpp
+    RealGasCharacteristic.cpp)

@@ -1,6 +1,8 @@
 # Gas physics tests (EOS, compressible-flow relations, conduit solver) and `blastfdem flow`.
 blast_add_catch_test(test_gas_physics SOURCES EosTest.cpp FlowRelationsTest.cpp ConduitTest.cpp
                      LIBS blastfdem::gas LABELS gas)
+# Real-gas conduits (isentrope, duct flow, the Phi(Pb/P0, ln Z) table).
+blast_add_catch_test(test_gas_realgas SOURCES RealGasConduitTest.cpp LIBS blastfdem::gas LABELS gas)
 
 if(TARGET blastfdem)
   # name; expected exit status; regex the output must match; arguments after `flow`.

@@ -18,6 +18,7 @@
 #include "blast/gas/EquationOfState.h"
 #include "blast/gas/MovingBody.h"
 #include "blast/gas/NetworkBalance.h"
+#include "blast/gas/RealGasCharacteristic.h"
 
 #include <cstdint>
 #include <functional>
@@ -108,6 +109,9 @@ private:
     bool open = true;
     std::unique_ptr<ConduitCharacteristic> forward;
     mutable std::unique_ptr<ConduitCharacteristic> reverse; // built on first use
+    // A real gas (EOS not isPerfectGas()): Phi(Pb/P0, ln Z0) instead of the two above.
+    std::unique_ptr<RealGasCharacteristic> realForward;
+    mutable std::unique_ptr<RealGasCharacteristic> realReverse;
   };
   struct BodyEntry {
     BodySpec spec;
@@ -119,6 +123,7 @@ private:
     double dPressure[2] = {0, 0};
     double dDensitySound[2] = {0, 0}; // d(rho c0)
     double dEnthalpy[2] = {0, 0};
+    double dNonIdeality[2] = {0, 0}; // d ln Z (real gas)
   };
   struct ConduitEvaluation {
     ConduitFlow flow;
@@ -138,6 +143,10 @@ private:
   [[nodiscard]] ConduitEvaluation evaluateConduit(int k, bool withDerivatives) const;
   // The right-hand side's hot path: mass and energy flow only.
   void conduitMassFlow(int k, double &massFlow, double &energyFlow) const;
+  // The same two for a real gas: the flux also depends on the upstream chamber's ln Z.
+  [[nodiscard]] ConduitEvaluation evaluateRealGasConduit(int k, bool withDerivatives) const;
+  void realGasMassFlow(int k, double &massFlow, double &energyFlow) const;
+  [[nodiscard]] const RealGasCharacteristic &realGasReverse(const ConduitEntry &entry) const;
   void buildCharacteristics(ConduitEntry &entry) const;
   [[nodiscard]] const ConduitCharacteristic &reverseCharacteristic(const ConduitEntry &entry) const;
   void buildPattern() const;
@@ -146,6 +155,7 @@ private:
 
   std::shared_ptr<const EquationOfState> eos_;
   FlowMode mode_;
+  bool realGas_ = false; // conduits follow the EOS's own isentrope (not the perfect-gas forms)
   std::vector<ChamberEntry> chambers_;
   std::vector<ConduitEntry> conduits_;
   std::vector<BodyEntry> bodies_;
@@ -159,6 +169,7 @@ private:
   struct ChamberArrays {
     std::vector<double> mass, energy, volume, volumeRate, density, specificEnergy, temperature, pressure,
         soundSpeed, enthalpy;
+    std::vector<double> nonIdeality; // ln Z = ln(P / (rho R T)), real gas only
   };
   mutable ChamberArrays thermo_;
   mutable SparsePattern pattern_;

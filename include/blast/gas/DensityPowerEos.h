@@ -13,6 +13,7 @@ public:
   [[nodiscard]] std::string name() const override { return "density-power"; }
   [[nodiscard]] double gamma() const override { return gamma_; }
   [[nodiscard]] double gasConstant() const override { return gasConstant_; }
+  [[nodiscard]] bool isPerfectGas() const override { return a_ == 0.0; }
   [[nodiscard]] double coefficient() const { return a_; }
   [[nodiscard]] double exponent() const { return b_; }
   [[nodiscard]] double pressure(double density, double temperature) const override;

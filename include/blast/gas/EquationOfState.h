@@ -33,6 +33,9 @@ public:
   [[nodiscard]] virtual double pressureTemperatureDerivative(double density, double temperature) const = 0;
   // Largest density where the model is valid (kg/m^3); +inf if none.
   [[nodiscard]] virtual double maxDensity() const;
+  // True when P = rho R T exactly (no correction term): the conduits then use the perfect-gas
+  // closed forms instead of integrating the real-gas relations.
+  [[nodiscard]] virtual bool isPerfectGas() const { return false; }
 
   // Temperature T(rho, u) and pressure P(rho, T) of many states at once: the network's hot
   // path makes one virtual call per right-hand side instead of two per chamber. The default

@@ -12,6 +12,7 @@ public:
   [[nodiscard]] std::string name() const override { return "ideal-gas"; }
   [[nodiscard]] double gamma() const override { return gamma_; }
   [[nodiscard]] double gasConstant() const override { return gasConstant_; }
+  [[nodiscard]] bool isPerfectGas() const override { return true; }
   [[nodiscard]] double pressure(double density, double temperature) const override;
   [[nodiscard]] double internalEnergy(double density, double temperature) const override;
   [[nodiscard]] double temperature(double density, double internalEnergy) const override;

@@ -14,6 +14,7 @@ public:
   [[nodiscard]] std::string name() const override { return "noble-abel"; }
   [[nodiscard]] double gamma() const override { return gamma_; }
   [[nodiscard]] double gasConstant() const override { return gasConstant_; }
+  [[nodiscard]] bool isPerfectGas() const override { return covolume_ == 0.0; }
   [[nodiscard]] double covolume() const { return covolume_; }
   [[nodiscard]] double pressure(double density, double temperature) const override;
   [[nodiscard]] double internalEnergy(double density, double temperature) const override;

@@ -1,0 +1,67 @@
+#pragma once
+// A conduit's flux characteristic for a real gas, Phi(Pb/P0, v), tabulated so that the network
+// right-hand side evaluates it in a few tens of nanoseconds. For an EOS with u = Cv T and P
+// linear in T (every model of the registry) the isentrope and the duct equations in units of
+// R T0 depend on the chamber density alone, not on T0; the chamber enters through its
+// non-ideality v = ln Z0, Z = P/(rho R T) the compressibility factor: 0 for a perfect gas,
+// ln(1 + a rho0^(b-1)) for Eq. (13), -ln(1 - b rho0) for Noble-Abel, increasing with rho0.
+// Phi = mdot / (A_in rho0 sqrt(gamma R T0)) as for the perfect gas. (In v the flux is close to
+// exponential: far smoother than in rho0.)
+//
+// Columns at v_j = j dv (j = 0 the perfect-gas solver) hold a table in Pb/P0 each, built on first
+// use from RealGasConduit at the density where v = v_j (a conduit whose chamber stays near one
+// state builds four). Each uses ConduitCharacteristic's abscissa u = 1 - sqrt(1 - s/s_c),
+// s = sqrt(1 - Pb/P0), with exact flux slopes, Fritsch-Carlson limited cubic Hermite
+// interpolation and the exact choked plateau; alongside it dPhi/dv at the same nodes by central
+// differences of the neighbouring columns. Between columns Phi is cubic Hermite in v (error
+// O(dv^3), ~5e-6 at dv = 1/32), which gives dPhi/dv for the Jacobian.
+#include "blast/gas/ConduitGeometry.h"
+#include "blast/gas/ConduitSolver.h"
+#include "blast/gas/EquationOfState.h"
+
+#include <memory>
+#include <vector>
+
+namespace blast::gas {
+
+class RealGasCharacteristic {
+public:
+  // spacing dv in (0, 1], intervals >= 8 per column.
+  RealGasCharacteristic(const ConduitGeometry &geometry, std::shared_ptr<const EquationOfState> eos,
+                        FlowMode mode, double spacing = 1.0 / 32.0, int intervals = 128);
+  ~RealGasCharacteristic();
+  RealGasCharacteristic(const RealGasCharacteristic &) = delete;
+  RealGasCharacteristic &operator=(const RealGasCharacteristic &) = delete;
+
+  struct Flux {
+    double massFlux = 0.0;
+    double massFluxSlope = 0.0;           // dPhi/d(Pb/P0)
+    double massFluxNonIdealitySlope = 0.0; // dPhi/dv
+  };
+  // r = Pb/P0 (r >= 1: no flow), v >= 0 the upstream chamber's nonIdeality().
+  [[nodiscard]] Flux evaluateFlux(double backPressureRatio, double nonIdeality) const;
+  [[nodiscard]] ConduitSolution evaluate(double backPressureRatio, double nonIdeality) const;
+
+  // v = ln(P / (rho R T)), clamped to >= 0 against round-off.
+  [[nodiscard]] static double nonIdeality(double density, double temperature, double pressure,
+                                          double gasConstant);
+  // The chamber density whose non-ideality is v > 0 (kg/m^3).
+  [[nodiscard]] double densityAt(double nonIdeality) const;
+
+  [[nodiscard]] const ConduitGeometry &geometry() const { return geometry_; }
+  [[nodiscard]] int builtColumns() const; // columns tabulated so far
+
+private:
+  class Column;
+  [[nodiscard]] Column &values(std::size_t j) const;   // column j with its flux table
+  [[nodiscard]] const Column &column(std::size_t j) const; // ... and its dPhi/dv
+
+  ConduitGeometry geometry_;
+  std::shared_ptr<const EquationOfState> eos_;
+  FlowMode mode_;
+  int intervals_;
+  double spacing_; // dv
+  mutable std::vector<std::unique_ptr<Column>> columns_;
+};
+
+} // namespace blast::gas

@@ -1,0 +1,258 @@
+// Conduits carrying a real gas: the isentropic expansion, choking and duct flow against
+// independent integrations, the perfect-gas limit, and the tabulated characteristic Phi(r, ln Z).
+#include "blast/gas/ConduitSolver.h"
+#include "blast/gas/DensityPowerEos.h"
+#include "blast/gas/IdealGas.h"
+#include "blast/gas/NobleAbelEos.h"
+#include "blast/gas/RealGasCharacteristic.h"
+#include "blast/gas/RealGasConduit.h"
+#include "blast/gas/RealGasDuctFlow.h"
+#include "blast/gas/RealGasIsentrope.h"
+
+#include <boost/math/quadrature/gauss_kronrod.hpp>
+#include <boost/math/tools/minima.hpp>
+#include <boost/math/tools/roots.hpp>
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+using namespace blast::gas;
+
+namespace {
+
+// Eq. (13) with Example 3's constants (Table 1's gamma, a, b; R = 344 J/(kg K) so that 10 GPa
+// at 1600 kg/m^3 and 3300 K satisfies it).
+std::shared_ptr<const EquationOfState> nitroglycerin() {
+  return std::make_shared<DensityPowerEos>(1.15, 344.0, 10.99e-10, 4.0);
+}
+// Noble-Abel with a covolume that makes b rho = 0.64 at 1600 kg/m^3.
+std::shared_ptr<const EquationOfState> nobleAbel() {
+  return std::make_shared<NobleAbelEos>(1.25, 300.0, 4e-4);
+}
+
+const std::vector<double> densities = {1.0, 200.0, 800.0, 1600.0};
+
+// The largest mass flux rho V over the isentrope, found independently of RealGasIsentrope:
+// T(rho) by Gauss-Kronrod quadrature of Eq. (12) (Cv d ln T = P(rho, 1)/rho^2 drho since P is
+// linear in T), V = sqrt(2 (h0 - h)), and the maximum by Brent's method.
+struct Maximum {
+  double massFlux;
+  double pressureRatio;
+};
+Maximum maximumFlux(const EquationOfState &eos, double rho0, double t0) {
+  using boost::math::quadrature::gauss_kronrod;
+  const double cv = eos.specificHeatVolume();
+  const auto temperature = [&](double rho) {
+    const double logRatio = gauss_kronrod<double, 61>::integrate(
+        [&](double x) { return eos.pressure(x, 1.0) / (cv * x * x); }, rho0, rho, 15, 1e-14);
+    return t0 * std::exp(logRatio);
+  };
+  const double p0 = eos.pressure(rho0, t0);
+  const double h0 = eos.internalEnergy(rho0, t0) + p0 / rho0;
+  const auto negativeFlux = [&](double rho) {
+    const double t = temperature(rho);
+    const double h = eos.internalEnergy(rho, t) + eos.pressure(rho, t) / rho;
+    return -rho * std::sqrt(std::max(2.0 * (h0 - h), 0.0));
+  };
+  std::uintmax_t iterations = 500;
+  const auto [rho, value] =
+      boost::math::tools::brent_find_minima(negativeFlux, 0.05 * rho0, rho0, 60, iterations);
+  return {-value, eos.pressure(rho, temperature(rho)) / p0};
+}
+
+ConduitGeometry orifice() {
+  return {1e-4, 1e-4, 0.0, 0.0, 0.0};
+}
+
+} // namespace
+
+TEST_CASE("real-gas isentrope: the choked flux and critical pressure ratio are the maximum of rho V",
+          "[gas][conduit][real-gas]") {
+  for (const auto &[name, eos] : {std::make_pair("density-power", nitroglycerin()),
+                                  std::make_pair("noble-abel", nobleAbel())}) {
+    for (const double rho0 : densities) {
+      const double t0 = 3300.0;
+      const Maximum reference = maximumFlux(*eos, rho0, t0);
+      const RealGasConduit conduit(orifice(), *eos, rho0, t0, FlowMode::consistent);
+      const RealGasIsentrope &isentrope = conduit.isentrope();
+      INFO(name << " at " << rho0 << " kg/m^3");
+      // Brent locates the maximum to ~1e-8 relative in rho (sqrt of the precision of rho V);
+      // rho V is flat there, so its value is good to ~1e-15 and P*/P0 to ~1e-8: 1e-6 is the brief's bound.
+      CHECK_THAT(conduit.choking().massFlux * isentrope.referenceMassFlux(),
+                 Catch::Matchers::WithinRel(reference.massFlux, 1e-6));
+      CHECK_THAT(conduit.choking().backPressureRatio, Catch::Matchers::WithinRel(reference.pressureRatio, 1e-6));
+      // Choking is where V reaches the EOS's sound speed (to the root finder's 2^-50).
+      CHECK(isentrope.sonic().mach() == Approx(1.0).epsilon(1e-12));
+      CHECK(conduit.choking().inletMach == 1.0);
+    }
+  }
+}
+
+TEST_CASE("real-gas isentrope: Example 3's nitroglycerin state", "[gas][conduit][real-gas]") {
+  const auto eos = nitroglycerin();
+  const double gamma = 1.15;
+  const double idealFlux = conduitChoking(orifice(), gamma, FlowMode::consistent).massFlux;
+  const auto ratioAt = [&](double rho) {
+    return RealGasConduit(orifice(), *eos, rho, 3300.0, FlowMode::consistent).choking().massFlux / idealFlux;
+  };
+  const RealGasConduit dense(orifice(), *eos, 1600.0, 3300.0, FlowMode::consistent);
+  // The values quoted to three digits for this state: c/sqrt(gamma R T) ~ 4.5, P*/P0 = 0.331
+  // (0.574 for the perfect gas), the choked flux 3.37x, 1.48x at 800 kg/m^3, 1.0001x at 50.
+  CHECK(dense.isentrope().stagnation().soundSpeed / std::sqrt(gamma * 344.0 * 3300.0) == Approx(4.52).margin(0.01));
+  CHECK(dense.choking().backPressureRatio == Approx(0.331).margin(5e-4));
+  CHECK(ratioAt(1600.0) == Approx(3.37).margin(5e-3));
+  CHECK(ratioAt(800.0) == Approx(1.48).margin(5e-3));
+  CHECK(ratioAt(50.0) == Approx(1.0001).margin(5e-5));
+  CHECK(eos->pressure(1600.0, 3300.0) == Approx(1.0e10).epsilon(2e-3));
+}
+
+TEST_CASE("real-gas conduit: a perfect gas reproduces the closed-form solver", "[gas][conduit][real-gas]") {
+  const IdealGas gas(1.25, 300.0);
+  CHECK(gas.isPerfectGas());
+  CHECK(DensityPowerEos(1.25, 300.0, 0.0, 4.0).isPerfectGas());
+  CHECK(NobleAbelEos(1.25, 300.0, 0.0).isPerfectGas());
+  CHECK_FALSE(nitroglycerin()->isPerfectGas());
+  const std::vector<ConduitGeometry> geometries = {orifice(),
+                                                   {2e-4, 1e-4, 0.1, 0.01, 0.0},
+                                                   {1e-4, 3e-4, 0.1, 0.01, 0.0},
+                                                   {1e-4, 1e-4, 1.0, 0.01, 0.02},
+                                                   {2e-4, 1e-4, 1.0, 0.01, 0.02}};
+  for (const auto &geometry : geometries) {
+    for (const FlowMode mode : {FlowMode::consistent, FlowMode::paper}) {
+      const RealGasConduit conduit(geometry, gas, 5.0, 2000.0, mode);
+      const ConduitChoking closed = conduitChoking(geometry, 1.25, mode);
+      INFO("A2/A1 " << geometry.outletArea / geometry.inletArea << " fL/D " << geometry.frictionParameter());
+      // The duct ODE stops 1e-7 short of M = 1 (as the perfect-gas integrator does): the choking
+      // flux is then exact to ~1e-11 and the choking pressure ratio to ~1e-6.
+      CHECK_THAT(conduit.choking().massFlux, Catch::Matchers::WithinRel(closed.massFlux, 1e-10));
+      CHECK_THAT(conduit.choking().backPressureRatio, Catch::Matchers::WithinRel(closed.backPressureRatio, 2e-6));
+      for (const double r : {0.2, 0.6, 0.8, 0.95, 0.999, 0.99999}) {
+        const ConduitSolution real = conduit.solve(r);
+        const ConduitSolution exact = solveConduit(geometry, 1.25, r, mode);
+        INFO("r = " << r);
+        // Both sides integrate ODEs to 1e-11 and lose ~1e-16/(1 - r) relative digits next to r = 1:
+        // 1e-9 up to r = 0.999. Closer, the perfect-gas area+friction path differs by up to 1.04e-7
+        // (measured at r = 0.99999) while the Fanno closed form agrees to 6e-10: 2e-7 there.
+        CHECK_THAT(real.massFlux, Catch::Matchers::WithinRel(exact.massFlux, r <= 0.999 ? 1e-9 : 2e-7));
+        CHECK_THAT(real.massFluxSlope, Catch::Matchers::WithinRel(exact.massFluxSlope, 1e-5));
+        CHECK(real.machIn == Approx(exact.machIn).epsilon(r <= 0.999 ? 1e-8 : 2e-7));
+        // A choked diverging nozzle's exit state depends on shocks the real-gas solver does not model.
+        if (!(exact.choked && geometry.outletArea > geometry.inletArea)) {
+          CHECK(real.machOut == Approx(exact.machOut).epsilon(1e-6));
+        }
+      }
+    }
+  }
+}
+
+TEST_CASE("real-gas Fanno duct: the choking flow's friction length matches a quadrature of the Fanno line",
+          "[gas][conduit][real-gas]") {
+  // Independent of the ODE shooting: along a constant-area duct G = rho V is constant and
+  // dx/drho = -(2D/(f G^2)) K (c^2 - V^2), K = rho - P_T/h_T, so fL*/D is a quadrature in rho
+  // from the inlet density to the sonic point of the Fanno line.
+  const ConduitGeometry pipe{1e-4, 1e-4, 1.0, 0.01, 0.02};
+  for (const auto &eos : {nitroglycerin(), nobleAbel()}) {
+    for (const double rho0 : {200.0, 1600.0}) {
+      const double t0 = 3300.0;
+      const RealGasConduit conduit(pipe, *eos, rho0, t0, FlowMode::consistent);
+      const ConduitChoking &choking = conduit.choking();
+      const RealGasIsentrope &isentrope = conduit.isentrope();
+      const double g = choking.massFlux * isentrope.referenceMassFlux();
+      const RealGasIsentrope::State inlet = isentrope.atMassFlux(g, Branch::subsonic);
+      const RealGasDuctFlow line(*eos, pipe, isentrope.stagnation().enthalpy, g * pipe.inletArea);
+      const auto excess = [&](double rho) {
+        const RealGasDuctFlow::State s = line.stateAt(rho, 0.0);
+        return s.velocity * s.velocity - s.soundSpeed * s.soundSpeed;
+      };
+      boost::math::tools::eps_tolerance<double> tolerance(50);
+      std::uintmax_t iterations = 200;
+      // Below rho = G / sqrt(2 h0) the kinetic energy would exceed h0; just above it T ~ 0 and V > c.
+      const double lowest = g / std::sqrt(2.0 * isentrope.stagnation().enthalpy) * (1.0 + 1e-6);
+      const auto [a, b] = boost::math::tools::toms748_solve(excess, lowest, inlet.density, tolerance, iterations);
+      const double sonic = 0.5 * (a + b);
+      const double cv = eos->specificHeatVolume();
+      const double integral = boost::math::quadrature::gauss_kronrod<double, 61>::integrate(
+          [&](double rho) {
+            const RealGasDuctFlow::State s = line.stateAt(rho, 0.0);
+            const double pt = eos->pressureTemperatureDerivative(rho, s.temperature);
+            const double kappa = rho - pt / (cv + pt / rho);
+            return kappa * (s.soundSpeed * s.soundSpeed - s.velocity * s.velocity);
+          },
+          sonic, inlet.density, 15, 1e-13);
+      INFO(eos->name() << " at " << rho0 << " kg/m^3");
+      // The shooting stops 1e-7 short of M = 1 at the exit: the missing length is O(1e-7) of it.
+      CHECK(2.0 * integral / (g * g) == Approx(pipe.frictionParameter()).epsilon(1e-6));
+      CHECK(choking.exitMach == Approx(1.0).epsilon(1e-6));
+    }
+  }
+}
+
+TEST_CASE("real-gas conduit: the dimensionless flux does not depend on the chamber temperature",
+          "[gas][conduit][real-gas]") {
+  // What lets one table in (Pb/P0, ln Z0) serve every chamber state.
+  const auto eos = nitroglycerin();
+  for (const auto &geometry : {orifice(), ConduitGeometry{2e-4, 1e-4, 1.0, 0.01, 0.02}}) {
+    const RealGasConduit cold(geometry, *eos, 900.0, 800.0, FlowMode::consistent);
+    const RealGasConduit hot(geometry, *eos, 900.0, 4000.0, FlowMode::consistent);
+    for (const double r : {0.1, 0.5, 0.9}) {
+      // Round-off and the ODE's 1e-11.
+      CHECK_THAT(cold.solve(r).massFlux, Catch::Matchers::WithinRel(hot.solve(r).massFlux, 1e-9));
+    }
+  }
+}
+
+TEST_CASE("real-gas characteristic: interpolation error in Pb/P0 and ln Z", "[gas][conduit][real-gas]") {
+  const double t0 = 3300.0;
+  for (const auto &eos : {nitroglycerin(), nobleAbel()}) {
+    for (const auto &geometry : {orifice(), ConduitGeometry{1e-4, 3e-4, 0.1, 0.01, 0.0}}) {
+      const RealGasCharacteristic table(geometry, eos, FlowMode::consistent);
+      double worst = 0.0;
+      double previous = 0.0;
+      for (const double rho0 : {1.0, 130.0, 450.0, 1000.0, 1500.0}) {
+        const double p0 = eos->pressure(rho0, t0);
+        const double v = RealGasCharacteristic::nonIdeality(rho0, t0, p0, eos->gasConstant());
+        const RealGasConduit exact(geometry, *eos, rho0, t0, FlowMode::consistent);
+        for (int i = 0; i <= 40; ++i) {
+          const double r = i / 40.0 - 1e-9 * (i % 3);
+          const auto fast = table.evaluateFlux(r, v);
+          const auto direct = exact.solve(r);
+          INFO(eos->name() << " rho0 " << rho0 << " r " << r);
+          CHECK(std::isfinite(fast.massFlux));
+          if (r < 1.0 - 1e-6) {
+            worst = std::max(worst, std::abs(fast.massFlux - direct.massFlux) / direct.massFlux);
+          }
+        }
+        // Phi grows with the density at a fixed ratio (the real gas is stiffer).
+        const double choked = table.evaluateFlux(0.05, v).massFlux;
+        CHECK(choked > previous);
+        previous = choked;
+      }
+      INFO(eos->name() << " A2/A1 " << geometry.outletArea / geometry.inletArea << " worst " << worst);
+      // Cubic Hermite in ln Z at spacing 1/32 with central-difference slopes: O(dv^3), measured
+      // <= 9e-6 (worst next to the choking kink, which moves with ln Z); 2e-5 leaves 2x.
+      CHECK(worst < 2e-5);
+    }
+  }
+}
+
+TEST_CASE("real-gas characteristic: slopes are the derivatives of the interpolant", "[gas][conduit][real-gas]") {
+  // The network's analytic Jacobian uses dPhi/dr and dPhi/dv.
+  const auto eos = nitroglycerin();
+  const RealGasCharacteristic table(ConduitGeometry{2e-4, 1e-4, 0.1, 0.01, 0.0}, eos, FlowMode::consistent);
+  for (const double v : {0.3, 0.9, 1.5}) {
+    for (const double r : {0.4, 0.7, 0.9, 0.99}) {
+      const double h = 1e-7;
+      const auto at = table.evaluateFlux(r, v);
+      const double dr = (table.evaluateFlux(r + h, v).massFlux - table.evaluateFlux(r - h, v).massFlux) / (2 * h);
+      const double dv = (table.evaluateFlux(r, v + h).massFlux - table.evaluateFlux(r, v - h).massFlux) / (2 * h);
+      INFO("v " << v << " r " << r);
+      // Central differences of a piecewise cubic: truncation ~h^2, round-off ~1e-16/h ~ 1e-9.
+      CHECK(at.massFluxSlope == Approx(dr).epsilon(1e-6));
+      CHECK(at.massFluxNonIdealitySlope == Approx(dv).epsilon(1e-6));
+    }
+  }
+}
