@@ -38,16 +38,39 @@ void limitSlopes(double delta, double &slopeLeft, double &slopeRight) {
   slopeRight = beta * delta;
 }
 
+
+// Cubic Hermite basis on [0, 1] (h10, h11 already times the spacing h) and its derivative.
+struct Hermite {
+  double h00, h10, h01, h11, d00, d10, d11; // d00 = d/dt h00 / h (d01 = -d00)
+  Hermite(double t, double h) {
+    const double t2 = t * t;
+    const double t3 = t2 * t;
+    h00 = 2.0 * t3 - 3.0 * t2 + 1.0;
+    h10 = (t3 - 2.0 * t2 + t) * h;
+    h01 = -2.0 * t3 + 3.0 * t2;
+    h11 = (t3 - t2) * h;
+    d00 = (6.0 * t2 - 6.0 * t) / h;
+    d10 = 3.0 * t2 - 4.0 * t + 1.0;
+    d11 = 3.0 * t2 - 2.0 * t;
+  }
+  [[nodiscard]] double value(double a, double da, double b, double db) const {
+    return h00 * a + h10 * da + h01 * b + h11 * db;
+  }
+  [[nodiscard]] double slope(double a, double da, double b, double db) const {
+    return d00 * (a - b) + d10 * da + d11 * db;
+  }
+};
+
 } // namespace
 
-// One column: Phi(Pb/P0) and dPhi/dv at a fixed non-ideality.
+// One column: Phi on the nodes u_i = i/N at a fixed non-ideality v, with dPhi/dv there.
 class RealGasCharacteristic::Column {
 public:
-  struct Value {
-    double massFlux = 0.0;
-    double massFluxSlope = 0.0;   // dPhi/dr
-    double nonIdeality = 0.0;     // D = dPhi/dv
-    double nonIdealitySlope = 0.0; // dD/dr
+  struct Node {
+    double flux = 0.0;      // Phi
+    double fluxSlope = 0.0; // dPhi/du
+    double slope = 0.0;     // D = dPhi/dv at fixed u
+    double slopeRate = 0.0; // dD/du
   };
 
   Column(const ConduitChoking &choking, const std::function<ConduitSolution(double)> &solve, int intervals)
@@ -90,114 +113,56 @@ public:
   }
 
   [[nodiscard]] const ConduitChoking &choking() const { return choking_; }
+  [[nodiscard]] double chokeRoot() const { return chokeRoot_; }
+  [[nodiscard]] double chokeRootSlope() const { return chokeRootSlope_; }
+  [[nodiscard]] double chokeRootRate() const { return chokeRootRate_; }
   [[nodiscard]] bool hasNonIdealitySlopes() const { return slopesBuilt_; }
+  [[nodiscard]] double spacing() const { return spacing_; }
+  [[nodiscard]] std::size_t intervals() const { return nodes_.size() - 1; }
+  [[nodiscard]] const Node &node(std::size_t i) const { return nodes_[i]; }
 
-  // D = dPhi/dv at this column's nodes from the columns at v - dv and v + dv (lower and upper;
-  // weights (-1, 1)/(2 dv)), or one-sided at v = 0 from v + dv and v + 2 dv.
-  void setNonIdealitySlopes(const Column *lower, const Column &upper, const Column &further, double dv) {
-    const std::size_t count = nodes_.size() - 1;
-    const auto slopeOf = [&](double r) {
-      const Value b = upper.at(r);
-      if (lower != nullptr) {
-        const Value a = lower->at(r);
-        return std::make_pair((b.massFlux - a.massFlux) / (2.0 * dv), (b.massFluxSlope - a.massFluxSlope) / (2.0 * dv));
-      }
-      const Value a = at(r);
-      const Value c = further.at(r);
-      return std::make_pair((-3.0 * a.massFlux + 4.0 * b.massFlux - c.massFlux) / (2.0 * dv),
-                            (-3.0 * a.massFluxSlope + 4.0 * b.massFluxSlope - c.massFluxSlope) / (2.0 * dv));
+  // d/dv at fixed u by central differences of the columns at v -/+ dv (a, b), or one-sided at
+  // v = 0 from this one and those at dv, 2 dv (a = nullptr): every column shares the u nodes.
+  void setNonIdealitySlopes(const Column *a, const Column &b, const Column &c, double dv) {
+    const auto slopeOf = [&](double own, double first, double second, double previous) {
+      return a != nullptr ? (first - previous) / (2.0 * dv) : (-3.0 * own + 4.0 * first - second) / (2.0 * dv);
     };
-    for (std::size_t i = 0; i <= count; ++i) {
-      const double u = static_cast<double>(i) * spacing_;
-      Node &node = nodes_[i];
-      if (i == 0) {
-        // Phi ~ K(v) s at s -> 0: D ~ K'(v) s, so dD/du = K'(v) ds/du.
-        const auto limit = [](const Column &c) { return c.nodes_[0].fluxSlope / c.rootRate(0.0); };
-        const double k = lower != nullptr ? (limit(upper) - limit(*lower)) / (2.0 * dv)
-                                          : (-3.0 * limit(*this) + 4.0 * limit(upper) - limit(further)) / (2.0 * dv);
-        node.slope = 0.0;
-        node.slopeRate = k * rootRate(0.0);
-        continue;
-      }
-      if (i == count) {
-        // On the choked plateau D is the slope of the choked flux; the choking node takes it too,
-        // so that D stays continuous in r (next to choking a neighbour's flux may still rise
-        // like sqrt(r_c - r), which a difference at r_c would pick up instead).
-        const double own = choking_.massFlux;
-        node.slope = lower != nullptr
-                         ? (upper.choking_.massFlux - lower->choking_.massFlux) / (2.0 * dv)
-                         : (-3.0 * own + 4.0 * upper.choking_.massFlux - further.choking_.massFlux) / (2.0 * dv);
-        node.slopeRate = 0.0;
-        continue;
-      }
-      const double s = rootAt(u);
-      const auto [d, dr] = slopeOf(1.0 - s * s);
-      node.slope = d;
-      node.slopeRate = dr * (-2.0 * s) * rootRate(u); // dD/du = dD/dr dr/ds ds/du
+    for (std::size_t i = 0; i < nodes_.size(); ++i) {
+      Node &n = nodes_[i];
+      const double previousFlux = a != nullptr ? a->nodes_[i].flux : 0.0;
+      const double previousRate = a != nullptr ? a->nodes_[i].fluxSlope : 0.0;
+      n.slope = slopeOf(n.flux, b.nodes_[i].flux, c.nodes_[i].flux, previousFlux);
+      n.slopeRate = slopeOf(n.fluxSlope, b.nodes_[i].fluxSlope, c.nodes_[i].fluxSlope, previousRate);
     }
+    chokeRootRate_ = slopeOf(chokeRoot_, b.chokeRoot_, c.chokeRoot_, a != nullptr ? a->chokeRoot_ : 0.0);
     slopesBuilt_ = true;
   }
 
-  // r in [0, 1).
-  [[nodiscard]] Value at(double r) const {
-    if (r <= choking_.backPressureRatio) {
-      return {choking_.massFlux, 0.0, nodes_.back().slope, 0.0};
-    }
-    const double s = std::sqrt(1.0 - r);
-    const double remaining = std::sqrt(std::max(1.0 - s / chokeRoot_, 0.0)); // 1 - u
-    const double position = (1.0 - remaining) / spacing_;
-    const std::size_t i = std::min(static_cast<std::size_t>(position), nodes_.size() - 2);
-    const double t = position - static_cast<double>(i);
+  // Phi, dPhi/du, D, dD/du at u in interval i with local coordinate t.
+  void at(std::size_t i, const Hermite &basis, double &flux, double &fluxRate, double &slope,
+          double &slopeRate) const {
     const Node &a = nodes_[i];
     const Node &b = nodes_[i + 1];
-    // Cubic Hermite basis on [0, 1] and its derivative.
-    const double t2 = t * t;
-    const double t3 = t2 * t;
-    const double h = spacing_;
-    const double h00 = 2.0 * t3 - 3.0 * t2 + 1.0;
-    const double h10 = (t3 - 2.0 * t2 + t) * h;
-    const double h01 = -2.0 * t3 + 3.0 * t2;
-    const double h11 = (t3 - t2) * h;
-    const double d00 = (6.0 * t2 - 6.0 * t) / h;
-    const double d10 = 3.0 * t2 - 4.0 * t + 1.0;
-    const double d11 = 3.0 * t2 - 2.0 * t;
-    Value out;
-    out.massFlux = h00 * a.flux + h10 * a.fluxSlope + h01 * b.flux + h11 * b.fluxSlope;
-    out.nonIdeality = h00 * a.slope + h10 * a.slopeRate + h01 * b.slope + h11 * b.slopeRate;
-    const double fluxRate = d00 * (a.flux - b.flux) + d10 * a.fluxSlope + d11 * b.fluxSlope;
-    const double slopeRate = d00 * (a.slope - b.slope) + d10 * a.slopeRate + d11 * b.slopeRate;
-    // Next to choking d/du and ds/du both vanish: use the exact limit there.
-    const double rate = 2.0 * chokeRoot_ * remaining; // ds/du
-    const bool nearChoke = remaining <= 1e-6;
-    const double rootSlope = nearChoke ? chokeRootSlope_ : std::max(fluxRate / rate, 0.0);
-    out.massFluxSlope = -rootSlope / (2.0 * s);
-    out.nonIdealitySlope = nearChoke ? 0.0 : -slopeRate / rate / (2.0 * s);
-    return out;
+    flux = basis.value(a.flux, a.fluxSlope, b.flux, b.fluxSlope);
+    fluxRate = basis.slope(a.flux, a.fluxSlope, b.flux, b.fluxSlope);
+    slope = basis.value(a.slope, a.slopeRate, b.slope, b.slopeRate);
+    slopeRate = basis.slope(a.slope, a.slopeRate, b.slope, b.slopeRate);
   }
 
   // Mach numbers linear between nodes (observers only).
-  void machNumbers(double r, double &machIn, double &machOut) const {
-    const double s = std::sqrt(1.0 - r);
-    const double position = (1.0 - std::sqrt(std::max(1.0 - s / chokeRoot_, 0.0))) / spacing_;
-    const std::size_t i = std::min(static_cast<std::size_t>(position), machIn_.size() - 2);
-    const double t = position - static_cast<double>(i);
+  void machNumbers(std::size_t i, double t, double &machIn, double &machOut) const {
     machIn = (1.0 - t) * machIn_[i] + t * machIn_[i + 1];
     machOut = (1.0 - t) * machOut_[i] + t * machOut_[i + 1];
   }
 
 private:
-  struct Node {
-    double flux = 0.0;      // Phi
-    double fluxSlope = 0.0; // dPhi/du
-    double slope = 0.0;     // D = dPhi/dv
-    double slopeRate = 0.0; // dD/du
-  };
   [[nodiscard]] double rootAt(double u) const { return chokeRoot_ * u * (2.0 - u); }
   [[nodiscard]] double rootRate(double u) const { return 2.0 * chokeRoot_ * (1.0 - u); } // ds/du
 
   ConduitChoking choking_;
   double chokeRoot_ = 0.0;      // s_c
   double chokeRootSlope_ = 0.0; // dPhi/ds just above the choking back pressure
+  double chokeRootRate_ = 0.0;  // ds_c/dv
   double spacing_ = 1.0;        // in u
   bool slopesBuilt_ = false;
   std::vector<Node> nodes_;
@@ -291,6 +256,45 @@ const RealGasCharacteristic::Column &RealGasCharacteristic::column(std::size_t j
   return c;
 }
 
+// Phi(r, v) = F(u(r, v), v) with u = 1 - sqrt(1 - s/s_c(v)): along u = const the choking point
+// stays at u = 1, so F is smooth in v even where Phi has its choking kink in r. F and s_c are
+// cubic Hermite in v between columns j and j + 1.
+RealGasCharacteristic::Evaluation RealGasCharacteristic::locate(double r, double v) const {
+  Evaluation e;
+  const double position = std::max(v, 0.0) / spacing_;
+  e.column = static_cast<std::size_t>(position);
+  const Column &a = column(e.column);
+  const Column &b = column(e.column + 1);
+  const Hermite across(position - static_cast<double>(e.column), spacing_);
+  e.weight = position - static_cast<double>(e.column);
+  const double chokeRoot = across.value(a.chokeRoot(), a.chokeRootRate(), b.chokeRoot(), b.chokeRootRate());
+  const double chokeRootRate = across.slope(a.chokeRoot(), a.chokeRootRate(), b.chokeRoot(), b.chokeRootRate());
+  const double s = std::sqrt(1.0 - r);
+  const std::size_t last = a.intervals();
+  const double remaining = std::sqrt(std::max(1.0 - s / chokeRoot, 0.0)); // 1 - u
+  e.choked = !(remaining > 0.0);
+  const double position_u = (1.0 - remaining) * static_cast<double>(last);
+  e.node = std::min(static_cast<std::size_t>(position_u), last - 1);
+  e.local = position_u - static_cast<double>(e.node);
+  const Hermite along(e.local, a.spacing());
+  double fluxA = 0.0, rateA = 0.0, slopeA = 0.0, slopeRateA = 0.0;
+  double fluxB = 0.0, rateB = 0.0, slopeB = 0.0, slopeRateB = 0.0;
+  a.at(e.node, along, fluxA, rateA, slopeA, slopeRateA);
+  b.at(e.node, along, fluxB, rateB, slopeB, slopeRateB);
+  e.flux.massFlux = across.value(fluxA, slopeA, fluxB, slopeB);
+  const double fluxRate = across.value(rateA, slopeRateA, rateB, slopeRateB); // dF/du
+  const double fluxV = across.slope(fluxA, slopeA, fluxB, slopeB);           // dF/dv at fixed u
+  // dPhi/ds = F_u / (ds/du); next to choking both vanish: the columns' exact limit there.
+  const bool nearChoke = remaining <= 1e-6;
+  const double rootSlope =
+      nearChoke ? (1.0 - e.weight) * a.chokeRootSlope() + e.weight * b.chokeRootSlope()
+                : std::max(fluxRate / (2.0 * chokeRoot * remaining), 0.0);
+  e.flux.massFluxSlope = e.choked ? 0.0 : -rootSlope / (2.0 * s);
+  // dPhi/dv = F_v + F_u du/ds_c ds_c/dv with F_u du/ds_c = -(dPhi/ds) s/s_c.
+  e.flux.massFluxNonIdealitySlope = fluxV - (e.choked ? 0.0 : rootSlope * s / chokeRoot * chokeRootRate);
+  return e;
+}
+
 RealGasCharacteristic::Flux RealGasCharacteristic::evaluateFlux(double backPressureRatio,
                                                                 double nonIdeality) const {
   if (geometry_.closed() || !(backPressureRatio < 1.0)) {
@@ -299,28 +303,7 @@ RealGasCharacteristic::Flux RealGasCharacteristic::evaluateFlux(double backPress
     }
     return {};
   }
-  const double r = std::max(backPressureRatio, 0.0);
-  const double position = std::max(nonIdeality, 0.0) / spacing_;
-  const auto j = static_cast<std::size_t>(position);
-  const double t = position - static_cast<double>(j);
-  const Column::Value a = column(j).at(r);
-  const Column::Value b = column(j + 1).at(r);
-  // Cubic Hermite in v between the two columns.
-  const double t2 = t * t;
-  const double t3 = t2 * t;
-  const double h = spacing_;
-  const double h00 = 2.0 * t3 - 3.0 * t2 + 1.0;
-  const double h10 = (t3 - 2.0 * t2 + t) * h;
-  const double h01 = -2.0 * t3 + 3.0 * t2;
-  const double h11 = (t3 - t2) * h;
-  Flux out;
-  out.massFlux = h00 * a.massFlux + h10 * a.nonIdeality + h01 * b.massFlux + h11 * b.nonIdeality;
-  out.massFluxSlope =
-      h00 * a.massFluxSlope + h10 * a.nonIdealitySlope + h01 * b.massFluxSlope + h11 * b.nonIdealitySlope;
-  out.massFluxNonIdealitySlope = ((6.0 * t2 - 6.0 * t) * (a.massFlux - b.massFlux)) / h +
-                                 (3.0 * t2 - 4.0 * t + 1.0) * a.nonIdeality +
-                                 (3.0 * t2 - 2.0 * t) * b.nonIdeality;
-  return out;
+  return locate(std::max(backPressureRatio, 0.0), nonIdeality).flux;
 }
 
 ConduitSolution RealGasCharacteristic::evaluate(double backPressureRatio, double nonIdeality) const {
@@ -331,31 +314,21 @@ ConduitSolution RealGasCharacteristic::evaluate(double backPressureRatio, double
     }
     return out;
   }
-  const Flux flux = evaluateFlux(backPressureRatio, nonIdeality);
   const double r = std::max(backPressureRatio, 0.0);
-  const double position = std::max(nonIdeality, 0.0) / spacing_;
-  const auto j = static_cast<std::size_t>(position);
-  const double t = position - static_cast<double>(j);
-  const Column &a = column(j);
-  const Column &b = column(j + 1);
-  out.massFlux = flux.massFlux;
-  out.massFluxSlope = flux.massFluxSlope;
-  out.massFluxRootSlope = -2.0 * std::sqrt(1.0 - r) * flux.massFluxSlope;
-  const double chokeRatio = (1.0 - t) * a.choking().backPressureRatio + t * b.choking().backPressureRatio;
-  out.choked = r <= chokeRatio;
-  double inA = a.choking().inletMach;
-  double outA = a.choking().exitMach;
-  double inB = b.choking().inletMach;
-  double outB = b.choking().exitMach;
-  if (r > a.choking().backPressureRatio) {
-    a.machNumbers(r, inA, outA);
-  }
-  if (r > b.choking().backPressureRatio) {
-    b.machNumbers(r, inB, outB);
-  }
-  out.machIn = (1.0 - t) * inA + t * inB;
-  out.machOut = (1.0 - t) * outA + t * outB;
-  out.exitPressureRatio = out.choked ? chokeRatio : r;
+  const Evaluation e = locate(r, nonIdeality);
+  const Column &a = column(e.column);
+  const Column &b = column(e.column + 1);
+  out.massFlux = e.flux.massFlux;
+  out.massFluxSlope = e.flux.massFluxSlope;
+  out.massFluxRootSlope = -2.0 * std::sqrt(1.0 - r) * e.flux.massFluxSlope;
+  out.choked = e.choked;
+  double inA = 0.0, outA = 0.0, inB = 0.0, outB = 0.0;
+  a.machNumbers(e.node, e.local, inA, outA);
+  b.machNumbers(e.node, e.local, inB, outB);
+  out.machIn = (1.0 - e.weight) * inA + e.weight * inB;
+  out.machOut = (1.0 - e.weight) * outA + e.weight * outB;
+  out.exitPressureRatio =
+      e.choked ? (1.0 - e.weight) * a.choking().backPressureRatio + e.weight * b.choking().backPressureRatio : r;
   return out;
 }
 

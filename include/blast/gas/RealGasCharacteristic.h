@@ -12,9 +12,10 @@
 // use from RealGasConduit at the density where v = v_j (a conduit whose chamber stays near one
 // state builds four). Each uses ConduitCharacteristic's abscissa u = 1 - sqrt(1 - s/s_c),
 // s = sqrt(1 - Pb/P0), with exact flux slopes, Fritsch-Carlson limited cubic Hermite
-// interpolation and the exact choked plateau; alongside it dPhi/dv at the same nodes by central
-// differences of the neighbouring columns. Between columns Phi is cubic Hermite in v (error
-// O(dv^3), ~5e-6 at dv = 1/32), which gives dPhi/dv for the Jacobian.
+// interpolation and the exact choked plateau at u = 1. All columns share the u nodes; dPhi/dv at
+// fixed u comes from central differences of the neighbouring columns, and Phi and s_c are cubic
+// Hermite in v between columns (error O(dv^3), <= 1e-5 at dv = 1/32). Interpolating at fixed u
+// keeps the choking kink, which moves with v, exactly at u = 1.
 #include "blast/gas/ConduitGeometry.h"
 #include "blast/gas/ConduitSolver.h"
 #include "blast/gas/EquationOfState.h"
@@ -53,8 +54,17 @@ public:
 
 private:
   class Column;
-  [[nodiscard]] Column &values(std::size_t j) const;   // column j with its flux table
+  struct Evaluation {
+    Flux flux;
+    bool choked = false;
+    std::size_t column = 0; // between columns `column` and `column + 1`, at `weight` in [0, 1)
+    double weight = 0.0;
+    std::size_t node = 0; // in the u interval `node`, at `local` in [0, 1]
+    double local = 0.0;
+  };
+  [[nodiscard]] Column &values(std::size_t j) const;       // column j with its flux table
   [[nodiscard]] const Column &column(std::size_t j) const; // ... and its dPhi/dv
+  [[nodiscard]] Evaluation locate(double r, double v) const;
 
   ConduitGeometry geometry_;
   std::shared_ptr<const EquationOfState> eos_;
