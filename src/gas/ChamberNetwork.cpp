@@ -168,7 +168,7 @@ void ChamberNetwork::buildCharacteristics(ConduitEntry &entry) const {
     return;
   }
   if (realGas_) {
-    entry.realForward = std::make_unique<RealGasCharacteristic>(entry.spec.geometry, eos_, mode_);
+    entry.realForward = realGasTable(entry.spec.geometry);
     entry.realReverse.reset();
     return;
   }
@@ -745,9 +745,22 @@ NetworkBalance ChamberNetwork::balance(double /*t*/, std::span<const double> y) 
 
 const RealGasCharacteristic &ChamberNetwork::realGasReverse(const ConduitEntry &entry) const {
   if (!entry.realReverse) {
-    entry.realReverse = std::make_unique<RealGasCharacteristic>(entry.spec.geometry.reversed(), eos_, mode_);
+    entry.realReverse = realGasTable(entry.spec.geometry.reversed());
   }
   return *entry.realReverse;
+}
+
+std::shared_ptr<const RealGasCharacteristic> ChamberNetwork::realGasTable(const ConduitGeometry &geometry) const {
+  const std::pair<double, double> key{geometry.outletArea / geometry.inletArea, geometry.frictionParameter()};
+  if (auto shared = realGasTables_[key].lock()) {
+    return shared;
+  }
+  auto table = std::make_shared<const RealGasCharacteristic>(geometry, eos_, mode_);
+  realGasTables_[key] = table;
+  if (realGasTables_.size() > 2 * conduits_.size() + 16) {
+    std::erase_if(realGasTables_, [](const auto &item) { return item.second.expired(); });
+  }
+  return table;
 }
 
 // mdot = A rho0 sqrt(gamma R T0) Phi(Pb/P0, v0): with v = ln Z0 of the upstream chamber, Phi

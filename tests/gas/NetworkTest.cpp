@@ -1,12 +1,17 @@
 // The chamber network and its integrator against closed forms and conservation laws.
 #include "blast/gas/ChamberNetwork.h"
+#include "blast/gas/ConduitSolver.h"
+#include "blast/gas/DensityPowerEos.h"
 #include "blast/gas/IdealGas.h"
 #include "blast/gas/NetworkIntegrator.h"
+#include "blast/gas/RealGasConduit.h"
 
 #include <catch2/catch.hpp>
 
 #include <cmath>
 #include <memory>
+#include <span>
+#include <vector>
 
 using namespace blast::gas;
 using Catch::Matchers::WithinRel;
@@ -132,24 +137,15 @@ TEST_CASE("A closed conduit carries nothing and a zero-area one is never NaN", "
   CHECK(std::isfinite(flow.machIn));
 }
 
-TEST_CASE("The analytic Jacobian matches finite differences of the implicit right-hand side",
-          "[gas][network][jacobian]") {
-  ChamberNetwork net(air(), FlowMode::consistent);
-  const int a = vessel(net, "a", 0.002, 4e5, 500.0);
-  const int b = vessel(net, "b", 0.001, 3.8e5, 300.0); // subsonic between a and b
-  const int c = vessel(net, "c", 0.001, 1e5, 300.0);
-  connect(net, a, b, duct(1e-5, 0.05, 0.03));
-  connect(net, b, c, duct(2e-5));                     // choked
-  connect(net, c, reservoir(net, 1.2e5), duct(1e-5)); // reversed, subsonic
-  const auto y = net.initialState();
+namespace {
+// Every entry of the analytic Jacobian against central differences of the implicit right-hand side.
+void checkJacobian(const ChamberNetwork &net, std::span<const double> state) {
+  const std::vector<double> y(state.begin(), state.end());
   const SparsePattern &pattern = net.jacobianPattern();
   std::vector<double> values(pattern.rowIndex.size());
   net.implicitJacobian(0.0, y, values);
   const std::size_t n = y.size();
   std::vector<double> plus(n), minus(n);
-  CHECK_FALSE(net.conduitFlow(0, 0.0, y).choked);
-  CHECK(net.conduitFlow(1, 0.0, y).choked);
-  CHECK(net.conduitFlow(2, 0.0, y).massFlow < 0.0);
   for (std::size_t column = 0; column < n; ++column) {
     auto yp = y;
     auto ym = y;
@@ -179,6 +175,23 @@ TEST_CASE("The analytic Jacobian matches finite differences of the implicit righ
       CHECK(std::fabs(analytic[row] - fd[row]) <= 1e-4 * columnScale + floor);
     }
   }
+}
+} // namespace
+
+TEST_CASE("The analytic Jacobian matches finite differences of the implicit right-hand side",
+          "[gas][network][jacobian]") {
+  ChamberNetwork net(air(), FlowMode::consistent);
+  const int a = vessel(net, "a", 0.002, 4e5, 500.0);
+  const int b = vessel(net, "b", 0.001, 3.8e5, 300.0); // subsonic between a and b
+  const int c = vessel(net, "c", 0.001, 1e5, 300.0);
+  connect(net, a, b, duct(1e-5, 0.05, 0.03));
+  connect(net, b, c, duct(2e-5));                     // choked
+  connect(net, c, reservoir(net, 1.2e5), duct(1e-5)); // reversed, subsonic
+  const auto y = net.initialState();
+  CHECK_FALSE(net.conduitFlow(0, 0.0, y).choked);
+  CHECK(net.conduitFlow(1, 0.0, y).choked);
+  CHECK(net.conduitFlow(2, 0.0, y).massFlow < 0.0);
+  checkJacobian(net, y);
 }
 
 TEST_CASE("A projectile driven by an isentropic expansion gets the isentropic work", "[gas][network][body]") {
@@ -234,4 +247,67 @@ TEST_CASE("A column of explosion cells detonates in turn at the velocity of deto
   CHECK_THAT(all.detonatedEnergy, WithinRel(0.4 * 4e6, 1e-12));
   CHECK(all.massError() < 1e-13);
   CHECK(all.energyError() < 1e-13);
+}
+
+namespace {
+// Eq. (13) with Example 3's nitroglycerin constants (R = 344 J/(kg K): 10 GPa at 1600 kg/m^3, 3300 K).
+std::shared_ptr<const EquationOfState> nitroglycerin() {
+  return std::make_shared<DensityPowerEos>(1.15, 344.0, 10.99e-10, 4.0);
+}
+int hotReservoir(ChamberNetwork &net, double pressure, double temperature) {
+  ChamberSpec spec;
+  spec.name = "hot-outside";
+  spec.reservoir = true;
+  spec.pressure = pressure;
+  spec.temperature = temperature;
+  return net.addChamber(spec);
+}
+} // namespace
+
+TEST_CASE("The analytic Jacobian matches finite differences for a real gas", "[gas][network][jacobian][real-gas]") {
+  ChamberNetwork net(nitroglycerin(), FlowMode::consistent);
+  const int a = vessel(net, "a", 0.002, 8e9, 3300.0);
+  const int b = vessel(net, "b", 0.001, 7.6e9, 3000.0); // subsonic between a and b
+  const int c = vessel(net, "c", 0.001, 1e9, 3000.0);
+  connect(net, a, b, duct(1e-5, 0.05, 0.03));
+  connect(net, b, c, duct(2e-5));                                  // choked
+  connect(net, c, hotReservoir(net, 1.3e9, 3000.0), duct(1e-5)); // reversed, subsonic
+  const auto y = net.initialState();
+  CHECK(net.chamberState(a, 0.0, y).density > 1000.0); // a rho^3 > 1: far from the perfect gas
+  CHECK_FALSE(net.conduitFlow(0, 0.0, y).choked);
+  CHECK(net.conduitFlow(1, 0.0, y).choked);
+  CHECK(net.conduitFlow(2, 0.0, y).massFlow < 0.0);
+  CHECK_FALSE(net.conduitFlow(2, 0.0, y).choked);
+  // The flux now also depends on the upstream ln Z, whose derivative enters d(mdot)/d(m, U).
+  checkJacobian(net, y);
+}
+
+TEST_CASE("A real-gas vessel vents at the real-gas solver's flux and conserves mass and energy",
+          "[gas][network][real-gas]") {
+  const auto eos = nitroglycerin();
+  ChamberNetwork net(eos, FlowMode::consistent);
+  const double area = 1e-6;
+  const int v = vessel(net, "borehole", 1e-3, 1e10, 3300.0);
+  connect(net, v, reservoir(net, 101325.0), duct(area));
+  const auto y0 = net.initialState();
+  const ChamberState s = net.chamberState(v, 0.0, y0);
+  const RealGasConduit direct(duct(area), *eos, s.density, s.temperature, FlowMode::consistent);
+  const ConduitFlow flow = net.conduitFlow(0, 0.0, y0);
+  CHECK(flow.choked);
+  // The table's interpolation error in ln Z (<= 1e-5, RealGasConduitTest) with 2x margin.
+  CHECK_THAT(flow.massFlow,
+             WithinRel(area * direct.isentrope().referenceMassFlux() * direct.choking().massFlux, 2e-5));
+  // 3.37x the perfect-gas choked flux of the same chamber (Example 3's state).
+  CHECK(flow.massFlow / (area * s.density * s.soundSpeed * conduitChoking(duct(area), 1.15, FlowMode::consistent).massFlux) ==
+        Approx(3.37).margin(5e-3));
+  IntegratorOptions options;
+  options.relativeTolerance = 1e-8;
+  options.absoluteTolerance = 1e-10;
+  NetworkIntegrator integrator(net, options);
+  integrator.advanceTo(0.5);
+  const NetworkBalance b = net.balance(integrator.time(), integrator.state());
+  CHECK(net.chamberState(v, integrator.time(), integrator.state()).density < 1000.0); // from 1600: through ~30 columns of ln Z
+  // Mass and energy leave only through the vent accumulators: linear invariants, round-off.
+  CHECK(b.massError() < 1e-12);
+  CHECK(b.energyError() < 1e-12);
 }

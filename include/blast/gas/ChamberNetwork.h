@@ -22,6 +22,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <memory>
 #include <span>
 #include <string>
@@ -109,9 +110,10 @@ private:
     bool open = true;
     std::unique_ptr<ConduitCharacteristic> forward;
     mutable std::unique_ptr<ConduitCharacteristic> reverse; // built on first use
-    // A real gas (EOS not isPerfectGas()): Phi(Pb/P0, ln Z0) instead of the two above.
-    std::unique_ptr<RealGasCharacteristic> realForward;
-    mutable std::unique_ptr<RealGasCharacteristic> realReverse;
+    // A real gas (EOS not isPerfectGas()): Phi(Pb/P0, ln Z0) instead of the two above, shared by
+    // every conduit of the same A2/A1 and fL/D (the dimensionless flux depends on nothing else).
+    std::shared_ptr<const RealGasCharacteristic> realForward;
+    mutable std::shared_ptr<const RealGasCharacteristic> realReverse;
   };
   struct BodyEntry {
     BodySpec spec;
@@ -147,6 +149,7 @@ private:
   [[nodiscard]] ConduitEvaluation evaluateRealGasConduit(int k, bool withDerivatives) const;
   void realGasMassFlow(int k, double &massFlow, double &energyFlow) const;
   [[nodiscard]] const RealGasCharacteristic &realGasReverse(const ConduitEntry &entry) const;
+  [[nodiscard]] std::shared_ptr<const RealGasCharacteristic> realGasTable(const ConduitGeometry &geometry) const;
   void buildCharacteristics(ConduitEntry &entry) const;
   [[nodiscard]] const ConduitCharacteristic &reverseCharacteristic(const ConduitEntry &entry) const;
   void buildPattern() const;
@@ -156,6 +159,8 @@ private:
   std::shared_ptr<const EquationOfState> eos_;
   FlowMode mode_;
   bool realGas_ = false; // conduits follow the EOS's own isentrope (not the perfect-gas forms)
+  // Real-gas tables by (A2/A1, fL/D), kept while a conduit uses them.
+  mutable std::map<std::pair<double, double>, std::weak_ptr<const RealGasCharacteristic>> realGasTables_;
   std::vector<ChamberEntry> chambers_;
   std::vector<ConduitEntry> conduits_;
   std::vector<BodyEntry> bodies_;
