@@ -838,8 +838,13 @@ void ChamberNetwork::realGasMassFlow(int k, double &massFlow, double &energyFlow
   const std::size_t down = forward ? to : from;
   const RealGasCharacteristic &characteristic = forward ? *entry.realForward : realGasReverse(entry);
   const double area = forward ? entry.spec.geometry.inletArea : entry.spec.geometry.outletArea;
-  const double flux =
-      regularisedRealFlux(characteristic, a.pressure[down] / a.pressure[up], a.nonIdeality[up]).massFlux;
+  const double ratio = a.pressure[down] / a.pressure[up];
+  const double deficit = 1.0 - ratio;
+  // regularisedRealFlux() without the slopes.
+  const double flux = deficit >= kLinearFlowDeficit
+                          ? characteristic.massFlux(ratio, a.nonIdeality[up])
+                          : characteristic.massFlux(1.0 - kLinearFlowDeficit, a.nonIdeality[up]) *
+                                std::max(deficit, 0.0) / kLinearFlowDeficit;
   massFlow = (forward ? area : -area) * a.density[up] * a.soundSpeed[up] * flux;
   energyFlow = massFlow * a.enthalpy[up];
 }

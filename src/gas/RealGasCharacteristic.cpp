@@ -39,7 +39,23 @@ void limitSlopes(double delta, double &slopeLeft, double &slopeRight) {
 }
 
 
-// Cubic Hermite basis on [0, 1] (h10, h11 already times the spacing h) and its derivative.
+// Cubic Hermite basis on [0, 1], h10 and h11 already times the spacing h.
+struct HermiteValue {
+  double h00, h10, h01, h11;
+  HermiteValue(double t, double h) {
+    const double t2 = t * t;
+    const double t3 = t2 * t;
+    h00 = 2.0 * t3 - 3.0 * t2 + 1.0;
+    h10 = (t3 - 2.0 * t2 + t) * h;
+    h01 = -2.0 * t3 + 3.0 * t2;
+    h11 = (t3 - t2) * h;
+  }
+  [[nodiscard]] double value(double a, double da, double b, double db) const {
+    return h00 * a + h10 * da + h01 * b + h11 * db;
+  }
+};
+
+// The same with its derivative.
 struct Hermite {
   double h00, h10, h01, h11, d00, d10, d11; // d00 = d/dt h00 / h (d01 = -d00)
   Hermite(double t, double h) {
@@ -147,6 +163,14 @@ public:
     fluxRate = basis.slope(a.flux, a.fluxSlope, b.flux, b.fluxSlope);
     slope = basis.value(a.slope, a.slopeRate, b.slope, b.slopeRate);
     slopeRate = basis.slope(a.slope, a.slopeRate, b.slope, b.slopeRate);
+  }
+
+  // Phi and D alone (the right-hand side's hot path).
+  void values(std::size_t i, const HermiteValue &basis, double &flux, double &slope) const {
+    const Node &a = nodes_[i];
+    const Node &b = nodes_[i + 1];
+    flux = basis.value(a.flux, a.fluxSlope, b.flux, b.fluxSlope);
+    slope = basis.value(a.slope, a.slopeRate, b.slope, b.slopeRate);
   }
 
   // Mach numbers linear between nodes (observers only).
@@ -273,9 +297,9 @@ RealGasCharacteristic::Evaluation RealGasCharacteristic::locate(double r, double
   const std::size_t last = a.intervals();
   const double remaining = std::sqrt(std::max(1.0 - s / chokeRoot, 0.0)); // 1 - u
   e.choked = !(remaining > 0.0);
-  const double position_u = (1.0 - remaining) * static_cast<double>(last);
-  e.node = std::min(static_cast<std::size_t>(position_u), last - 1);
-  e.local = position_u - static_cast<double>(e.node);
+  const double positionU = (1.0 - remaining) * static_cast<double>(last);
+  e.node = std::min(static_cast<std::size_t>(positionU), last - 1);
+  e.local = positionU - static_cast<double>(e.node);
   const Hermite along(e.local, a.spacing());
   double fluxA = 0.0, rateA = 0.0, slopeA = 0.0, slopeRateA = 0.0;
   double fluxB = 0.0, rateB = 0.0, slopeB = 0.0, slopeRateB = 0.0;
@@ -293,6 +317,31 @@ RealGasCharacteristic::Evaluation RealGasCharacteristic::locate(double r, double
   // dPhi/dv = F_v + F_u du/ds_c ds_c/dv with F_u du/ds_c = -(dPhi/ds) s/s_c.
   e.flux.massFluxNonIdealitySlope = fluxV - (e.choked ? 0.0 : rootSlope * s / chokeRoot * chokeRootRate);
   return e;
+}
+
+double RealGasCharacteristic::massFlux(double backPressureRatio, double nonIdeality) const {
+  if (!(backPressureRatio < 1.0) || geometry_.closed()) {
+    if (std::isnan(backPressureRatio)) {
+      throw SolverError("conduit: back pressure ratio Pb/P0 is NaN");
+    }
+    return 0.0;
+  }
+  // locate() without the derivatives.
+  const double position = std::max(nonIdeality, 0.0) / spacing_;
+  const auto j = static_cast<std::size_t>(position);
+  const Column &a = column(j);
+  const Column &b = column(j + 1);
+  const HermiteValue across(position - static_cast<double>(j), spacing_);
+  const double chokeRoot = across.value(a.chokeRoot(), a.chokeRootRate(), b.chokeRoot(), b.chokeRootRate());
+  const double s = std::sqrt(1.0 - std::max(backPressureRatio, 0.0));
+  const std::size_t last = a.intervals();
+  const double positionU = (1.0 - std::sqrt(std::max(1.0 - s / chokeRoot, 0.0))) * static_cast<double>(last);
+  const std::size_t i = std::min(static_cast<std::size_t>(positionU), last - 1);
+  const HermiteValue along(positionU - static_cast<double>(i), a.spacing());
+  double fluxA = 0.0, slopeA = 0.0, fluxB = 0.0, slopeB = 0.0;
+  a.values(i, along, fluxA, slopeA);
+  b.values(i, along, fluxB, slopeB);
+  return across.value(fluxA, slopeA, fluxB, slopeB);
 }
 
 RealGasCharacteristic::Flux RealGasCharacteristic::evaluateFlux(double backPressureRatio,

@@ -2,6 +2,7 @@
 // N = 10 ... 10000 conduits (target <= 30 ns per conduit per right-hand side, flat in N), whole
 // runs of a chain of N chambers vented to the atmosphere, and a full Example 2 run.
 #include "blast/gas/ChamberNetwork.h"
+#include "blast/gas/DensityPowerEos.h"
 #include "blast/gas/GasModel.h"
 #include "blast/gas/IdealGas.h"
 #include "blast/gas/NetworkIntegrator.h"
@@ -120,6 +121,76 @@ void BM_Example2Run(benchmark::State &state) {
   state.counters["steps"] = static_cast<double>(stats.steps);
   state.counters["newton_iters"] = static_cast<double>(stats.newtonIterations);
 }
+
+// A chain at explosion pressures (8 GPa down to 1 GPa, 3000 K) joined by orifices. range(1):
+// 0 the perfect gas; 1 Eq. (13) with Example 3's constants (the real-gas hot path: Phi(Pb/P0,
+// ln Z) between two tabulated columns, ln Z per chamber); 2 Eq. (13) with a = 0, i.e. the
+// perfect-gas flux path with the same EOS cost as 1 (its pow per chamber): 1 vs 2 is the cost of
+// the real-gas flux evaluation alone.
+std::unique_ptr<ChamberNetwork> denseChain(int conduits, int variant) {
+  std::shared_ptr<const EquationOfState> eos;
+  if (variant == 0) {
+    eos = std::make_shared<IdealGas>(1.15, 344.0);
+  } else {
+    eos = std::make_shared<DensityPowerEos>(1.15, 344.0, variant == 1 ? 10.99e-10 : 0.0, 4.0);
+  }
+  auto net = std::make_unique<ChamberNetwork>(eos, FlowMode::consistent);
+  for (int i = 0; i < conduits; ++i) {
+    ChamberSpec spec;
+    spec.name = "c" + std::to_string(i);
+    spec.volume = 1e-3;
+    spec.pressure = i == 0 ? 8e9 : 1e9 * (6.0 - 5.0 * static_cast<double>(i) / conduits);
+    spec.temperature = 3000.0;
+    net->addChamber(spec);
+  }
+  ChamberSpec air;
+  air.name = "atmosphere";
+  air.reservoir = true;
+  const int atmosphere = net->addChamber(air);
+  for (int i = 0; i < conduits; ++i) {
+    ConduitSpec spec;
+    spec.name = "k" + std::to_string(i);
+    spec.from = i;
+    spec.to = i + 1 < conduits ? i + 1 : atmosphere;
+    spec.geometry = {1e-6, 1e-6, 0.0, 0.0, 0.0};
+    net->addConduit(spec);
+  }
+  return net;
+}
+
+void BM_DenseChainImplicitRhs(benchmark::State &state) {
+  const auto conduits = static_cast<int>(state.range(0));
+  const auto variant = static_cast<int>(state.range(1));
+  const auto net = denseChain(conduits, variant);
+  state.SetLabel(variant == 0 ? "perfect gas" : (variant == 1 ? "real gas (Eq. 13)" : "Eq. 13, a = 0"));
+  const auto y = net->initialState();
+  std::vector<double> ydot(y.size());
+  net->implicitRhs(0.0, y, ydot); // builds the real-gas columns the states need
+  for (auto _ : state) {
+    net->implicitRhs(0.0, y, ydot);
+    benchmark::DoNotOptimize(ydot.data());
+  }
+  state.counters["ns_per_conduit"] =
+      benchmark::Counter(static_cast<double>(state.iterations()) * conduits,
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+
+void BM_DenseChainJacobian(benchmark::State &state) {
+  const auto conduits = static_cast<int>(state.range(0));
+  const auto variant = static_cast<int>(state.range(1));
+  const auto net = denseChain(conduits, variant);
+  state.SetLabel(variant == 0 ? "perfect gas" : (variant == 1 ? "real gas (Eq. 13)" : "Eq. 13, a = 0"));
+  const auto y = net->initialState();
+  std::vector<double> values(net->jacobianPattern().rowIndex.size());
+  net->implicitJacobian(0.0, y, values);
+  for (auto _ : state) {
+    net->implicitJacobian(0.0, y, values);
+    benchmark::DoNotOptimize(values.data());
+  }
+  state.counters["ns_per_conduit"] =
+      benchmark::Counter(static_cast<double>(state.iterations()) * conduits,
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
 } // namespace
 
 BENCHMARK(BM_NetworkImplicitRhs)->Arg(10)->Arg(100)->Arg(1000)->Arg(10000);
@@ -127,3 +198,5 @@ BENCHMARK(BM_NetworkExplicitRhs)->Arg(10)->Arg(100)->Arg(1000)->Arg(10000);
 BENCHMARK(BM_NetworkJacobian)->Arg(10)->Arg(100)->Arg(1000)->Arg(10000);
 BENCHMARK(BM_ChainRun)->Arg(100)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(BM_Example2Run)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_DenseChainImplicitRhs)->ArgsProduct({{100, 1000}, {0, 1, 2}});
+BENCHMARK(BM_DenseChainJacobian)->ArgsProduct({{100, 1000}, {0, 1, 2}});

@@ -42,6 +42,8 @@ public:
   // r = Pb/P0 (r >= 1: no flow), v >= 0 the upstream chamber's nonIdeality().
   [[nodiscard]] Flux evaluateFlux(double backPressureRatio, double nonIdeality) const;
   [[nodiscard]] ConduitSolution evaluate(double backPressureRatio, double nonIdeality) const;
+  // Phi alone: the network right-hand side's hot path.
+  [[nodiscard]] double massFlux(double backPressureRatio, double nonIdeality) const;
 
   // v = ln(P / (rho R T)), clamped to >= 0 against round-off.
   [[nodiscard]] static double nonIdeality(double density, double temperature, double pressure,
