@@ -750,7 +750,8 @@ const RealGasCharacteristic &ChamberNetwork::realGasReverse(const ConduitEntry &
   return *entry.realReverse;
 }
 
-std::shared_ptr<const RealGasCharacteristic> ChamberNetwork::realGasTable(const ConduitGeometry &geometry) const {
+std::shared_ptr<const RealGasCharacteristic>
+ChamberNetwork::realGasTable(const ConduitGeometry &geometry) const {
   const std::pair<double, double> key{geometry.outletArea / geometry.inletArea, geometry.frictionParameter()};
   if (auto shared = realGasTables_[key].lock()) {
     return shared;

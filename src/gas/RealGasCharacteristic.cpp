@@ -38,7 +38,6 @@ void limitSlopes(double delta, double &slopeLeft, double &slopeRight) {
   slopeRight = beta * delta;
 }
 
-
 // Cubic Hermite basis on [0, 1], h10 and h11 already times the spacing h.
 struct HermiteValue {
   double h00, h10, h01, h11;
@@ -141,7 +140,8 @@ public:
   // v = 0 from this one and those at dv, 2 dv (a = nullptr): every column shares the u nodes.
   void setNonIdealitySlopes(const Column *a, const Column &b, const Column &c, double dv) {
     const auto slopeOf = [&](double own, double first, double second, double previous) {
-      return a != nullptr ? (first - previous) / (2.0 * dv) : (-3.0 * own + 4.0 * first - second) / (2.0 * dv);
+      return a != nullptr ? (first - previous) / (2.0 * dv)
+                          : (-3.0 * own + 4.0 * first - second) / (2.0 * dv);
     };
     for (std::size_t i = 0; i < nodes_.size(); ++i) {
       Node &n = nodes_[i];
@@ -202,7 +202,8 @@ RealGasCharacteristic::RealGasCharacteristic(const ConduitGeometry &geometry,
     throw Error("real-gas conduit characteristic: no equation of state");
   }
   if (!(spacing > 0.0 && spacing <= 1.0) || intervals < 8) {
-    throw Error("real-gas conduit characteristic: the spacing must be in (0, 1] and >= 8 intervals are needed");
+    throw Error(
+        "real-gas conduit characteristic: the spacing must be in (0, 1] and >= 8 intervals are needed");
   }
 }
 
@@ -259,8 +260,8 @@ RealGasCharacteristic::Column &RealGasCharacteristic::values(std::size_t j) cons
     } else {
       const RealGasConduit conduit(geometry_, *eos_, densityAt(static_cast<double>(j) * spacing_),
                                    referenceTemperature, mode_);
-      slot = std::make_unique<Column>(conduit.choking(), [&](double r) { return conduit.solve(r); },
-                                      intervals_);
+      slot = std::make_unique<Column>(
+          conduit.choking(), [&](double r) { return conduit.solve(r); }, intervals_);
     }
   }
   return *slot;
@@ -292,7 +293,8 @@ RealGasCharacteristic::Evaluation RealGasCharacteristic::locate(double r, double
   const Hermite across(position - static_cast<double>(e.column), spacing_);
   e.weight = position - static_cast<double>(e.column);
   const double chokeRoot = across.value(a.chokeRoot(), a.chokeRootRate(), b.chokeRoot(), b.chokeRootRate());
-  const double chokeRootRate = across.slope(a.chokeRoot(), a.chokeRootRate(), b.chokeRoot(), b.chokeRootRate());
+  const double chokeRootRate =
+      across.slope(a.chokeRoot(), a.chokeRootRate(), b.chokeRoot(), b.chokeRootRate());
   const double s = std::sqrt(1.0 - r);
   const std::size_t last = a.intervals();
   const double remaining = std::sqrt(std::max(1.0 - s / chokeRoot, 0.0)); // 1 - u
@@ -307,12 +309,11 @@ RealGasCharacteristic::Evaluation RealGasCharacteristic::locate(double r, double
   b.at(e.node, along, fluxB, rateB, slopeB, slopeRateB);
   e.flux.massFlux = across.value(fluxA, slopeA, fluxB, slopeB);
   const double fluxRate = across.value(rateA, slopeRateA, rateB, slopeRateB); // dF/du
-  const double fluxV = across.slope(fluxA, slopeA, fluxB, slopeB);           // dF/dv at fixed u
+  const double fluxV = across.slope(fluxA, slopeA, fluxB, slopeB);            // dF/dv at fixed u
   // dPhi/ds = F_u / (ds/du); next to choking both vanish: the columns' exact limit there.
   const bool nearChoke = remaining <= 1e-6;
-  const double rootSlope =
-      nearChoke ? (1.0 - e.weight) * a.chokeRootSlope() + e.weight * b.chokeRootSlope()
-                : std::max(fluxRate / (2.0 * chokeRoot * remaining), 0.0);
+  const double rootSlope = nearChoke ? (1.0 - e.weight) * a.chokeRootSlope() + e.weight * b.chokeRootSlope()
+                                     : std::max(fluxRate / (2.0 * chokeRoot * remaining), 0.0);
   e.flux.massFluxSlope = e.choked ? 0.0 : -rootSlope / (2.0 * s);
   // dPhi/dv = F_v + F_u du/ds_c ds_c/dv with F_u du/ds_c = -(dPhi/ds) s/s_c.
   e.flux.massFluxNonIdealitySlope = fluxV - (e.choked ? 0.0 : rootSlope * s / chokeRoot * chokeRootRate);
@@ -377,7 +378,8 @@ ConduitSolution RealGasCharacteristic::evaluate(double backPressureRatio, double
   out.machIn = (1.0 - e.weight) * inA + e.weight * inB;
   out.machOut = (1.0 - e.weight) * outA + e.weight * outB;
   out.exitPressureRatio =
-      e.choked ? (1.0 - e.weight) * a.choking().backPressureRatio + e.weight * b.choking().backPressureRatio : r;
+      e.choked ? (1.0 - e.weight) * a.choking().backPressureRatio + e.weight * b.choking().backPressureRatio
+               : r;
   return out;
 }
 

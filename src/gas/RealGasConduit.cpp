@@ -15,7 +15,8 @@ namespace {
 // Inlet densities to 2^-48 relative: the flux is then exact to ~1e-14, below the integrator's 1e-11.
 constexpr int rootBits = 48;
 
-template <class Residual> std::pair<double, double> bracket(const Residual &residual, double lower, double upper) {
+template <class Residual>
+std::pair<double, double> bracket(const Residual &residual, double lower, double upper) {
   boost::math::tools::eps_tolerance<double> tolerance(rootBits);
   std::uintmax_t iterations = 200;
   return boost::math::tools::toms748_solve(residual, lower, upper, tolerance, iterations);
@@ -62,8 +63,9 @@ RealGasConduit::RealGasConduit(const ConduitGeometry &geometry, const EquationOf
     if (areaRatio_ <= 1.0) {
       // Converging: sonic at the exit.
       choking_.massFlux = areaRatio_ * sonic.massFlux / reference;
-      choking_.inletMach =
-          areaRatio_ == 1.0 ? 1.0 : isentrope_.atMassFlux(areaRatio_ * sonic.massFlux, Branch::subsonic).mach();
+      choking_.inletMach = areaRatio_ == 1.0
+                               ? 1.0
+                               : isentrope_.atMassFlux(areaRatio_ * sonic.massFlux, Branch::subsonic).mach();
       choking_.exitMach = 1.0;
       choking_.backPressureRatio = sonic.pressure / p0;
     } else {
@@ -107,8 +109,8 @@ RealGasConduit::DuctExit RealGasConduit::ductExit(double inletDensity) const {
   const RealGasDuctFlow::Outlet outlet = flow.integrate(inletDensity);
   out.pressure = outlet.state.pressure;
   out.mach = outlet.state.velocity / outlet.state.soundSpeed;
-  out.chokingMargin =
-      outlet.choked ? -(geometry_.length - outlet.chokePosition) / geometry_.length : 1.0 - out.mach * out.mach;
+  out.chokingMargin = outlet.choked ? -(geometry_.length - outlet.chokePosition) / geometry_.length
+                                    : 1.0 - out.mach * out.mach;
   return out;
 }
 
@@ -118,8 +120,9 @@ ConduitSolution RealGasConduit::solveNozzle(double r) const {
   const RealGasIsentrope::State exit = isentrope_.atPressure(r * p0);
   const double flux = areaRatio_ * exit.massFlux / reference;
   const double slope = areaRatio_ * p0 / reference * RealGasIsentrope::massFluxPressureSlope(exit);
-  const double machIn = areaRatio_ == 1.0 ? exit.mach()
-                                          : isentrope_.atMassFlux(areaRatio_ * exit.massFlux, Branch::subsonic).mach();
+  const double machIn = areaRatio_ == 1.0
+                            ? exit.mach()
+                            : isentrope_.atMassFlux(areaRatio_ * exit.massFlux, Branch::subsonic).mach();
   return finish(flux, slope, r, machIn, exit.mach());
 }
 
@@ -130,7 +133,8 @@ ConduitSolution RealGasConduit::solveDuct(double r) const {
   if (!(residual(chokingInletDensity_) < 0.0)) {
     return chokedSolution(r); // r within round-off of the choking ratio
   }
-  // Negative at the choking inlet density (its exit pressure is the choking one, below Pb), P0 - Pb > 0 at rest.
+  // Negative at the choking inlet density (its exit pressure is the choking one, below Pb), P0 - Pb > 0 at
+  // rest.
   const auto [lower, upper] = bracket(residual, chokingInletDensity_, rest.density);
   const double rho1 = 0.5 * (lower + upper);
   const DuctExit exit = ductExit(rho1);
@@ -140,10 +144,11 @@ ConduitSolution RealGasConduit::solveDuct(double r) const {
   const double step = 1e-3 * std::min(rest.density - rho1, rho1 - chokingInletDensity_);
   const double exitSlope = (ductExit(rho1 + step).pressure - ductExit(rho1 - step).pressure) / (2.0 * step);
   const RealGasIsentrope::State inlet = isentrope_.at(rho1);
-  const double fluxSlope = (inlet.velocity * inlet.velocity - inlet.soundSpeed * inlet.soundSpeed) / inlet.velocity;
+  const double fluxSlope =
+      (inlet.velocity * inlet.velocity - inlet.soundSpeed * inlet.soundSpeed) / inlet.velocity;
   const double reference = isentrope_.referenceMassFlux();
-  return finish(exit.massFlux / reference, rest.pressure / reference * fluxSlope / exitSlope, r, exit.inletMach,
-                exit.mach);
+  return finish(exit.massFlux / reference, rest.pressure / reference * fluxSlope / exitSlope, r,
+                exit.inletMach, exit.mach);
 }
 
 ConduitSolution RealGasConduit::chokedSolution(double r) const {
@@ -175,8 +180,9 @@ ConduitSolution RealGasConduit::solve(double backPressureRatio) const {
   return friction_ ? solveDuct(r) : solveNozzle(r);
 }
 
-ConduitSolution solveRealGasConduit(const ConduitGeometry &geometry, const EquationOfState &eos, double density0,
-                                    double temperature0, double backPressureRatio, FlowMode mode) {
+ConduitSolution solveRealGasConduit(const ConduitGeometry &geometry, const EquationOfState &eos,
+                                    double density0, double temperature0, double backPressureRatio,
+                                    FlowMode mode) {
   return RealGasConduit(geometry, eos, density0, temperature0, mode).solve(backPressureRatio);
 }
 

@@ -27,9 +27,9 @@ RealGasDuctFlow::RealGasDuctFlow(const EquationOfState &eos, const ConduitGeomet
 
 RealGasDuctFlow::State RealGasDuctFlow::stateAt(double density, double position) const {
   const double length = geometry_.length;
-  const double area = length > 0.0 ? geometry_.inletArea + (geometry_.outletArea - geometry_.inletArea) *
-                                                               (position / length)
-                                   : geometry_.inletArea;
+  const double area =
+      length > 0.0 ? geometry_.inletArea + (geometry_.outletArea - geometry_.inletArea) * (position / length)
+                   : geometry_.inletArea;
   State s;
   s.density = density;
   s.velocity = massFlow_ / (density * area);
@@ -61,7 +61,7 @@ RealGasDuctFlow::Outlet RealGasDuctFlow::integrate(double inletDensity, double r
     const double area = geometry_.inletArea + areaSlope * x;
     const double velocity = massFlow_ / (rho * area);
     const double pressureSlope = eos_->pressureTemperatureDerivative(rho, 1.0); // P_T
-    const double k = cv + pressureSlope / rho;                                 // h_T
+    const double k = cv + pressureSlope / rho;                                  // h_T
     const double temperature = (stagnationEnthalpy_ - 0.5 * velocity * velocity) / k;
     if (!(temperature > 0.0) || !std::isfinite(temperature)) {
       slope = 0.0;
@@ -82,8 +82,8 @@ RealGasDuctFlow::Outlet RealGasDuctFlow::integrate(double inletDensity, double r
   // drop, hence the flux near Pb = P0, to the relative tolerance.
   namespace odeint = boost::numeric::odeint;
   const double absoluteTolerance = relativeTolerance * std::clamp(start.machSquared, 1e-30, 1.0);
-  auto stepper = odeint::make_controlled(absoluteTolerance, relativeTolerance,
-                                         odeint::runge_kutta_fehlberg78<Vector>());
+  auto stepper =
+      odeint::make_controlled(absoluteTolerance, relativeTolerance, odeint::runge_kutta_fehlberg78<Vector>());
   Vector y{0.0};
   double x = 0.0;
   double step = length / 32.0;

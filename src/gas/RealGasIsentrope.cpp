@@ -76,8 +76,8 @@ RealGasIsentrope::State RealGasIsentrope::atPressure(double pressure) const {
     return sonic_;
   }
   // P increases with rho along the isentrope (dP/drho = c^2).
-  const double rho = bracketedRoot([&](double r) { return at(r).pressure - pressure; }, sonic_.density,
-                                   stagnation_.density);
+  const double rho =
+      bracketedRoot([&](double r) { return at(r).pressure - pressure; }, sonic_.density, stagnation_.density);
   return at(rho);
 }
 

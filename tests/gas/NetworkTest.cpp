@@ -264,13 +264,14 @@ int hotReservoir(ChamberNetwork &net, double pressure, double temperature) {
 }
 } // namespace
 
-TEST_CASE("The analytic Jacobian matches finite differences for a real gas", "[gas][network][jacobian][real-gas]") {
+TEST_CASE("The analytic Jacobian matches finite differences for a real gas",
+          "[gas][network][jacobian][real-gas]") {
   ChamberNetwork net(nitroglycerin(), FlowMode::consistent);
   const int a = vessel(net, "a", 0.002, 8e9, 3300.0);
   const int b = vessel(net, "b", 0.001, 7.6e9, 3000.0); // subsonic between a and b
   const int c = vessel(net, "c", 0.001, 1e9, 3000.0);
   connect(net, a, b, duct(1e-5, 0.05, 0.03));
-  connect(net, b, c, duct(2e-5));                                  // choked
+  connect(net, b, c, duct(2e-5));                                // choked
   connect(net, c, hotReservoir(net, 1.3e9, 3000.0), duct(1e-5)); // reversed, subsonic
   const auto y = net.initialState();
   CHECK(net.chamberState(a, 0.0, y).density > 1000.0); // a rho^3 > 1: far from the perfect gas
@@ -298,7 +299,8 @@ TEST_CASE("A real-gas vessel vents at the real-gas solver's flux and conserves m
   CHECK_THAT(flow.massFlow,
              WithinRel(area * direct.isentrope().referenceMassFlux() * direct.choking().massFlux, 2e-5));
   // 3.37x the perfect-gas choked flux of the same chamber (Example 3's state).
-  CHECK(flow.massFlow / (area * s.density * s.soundSpeed * conduitChoking(duct(area), 1.15, FlowMode::consistent).massFlux) ==
+  CHECK(flow.massFlow / (area * s.density * s.soundSpeed *
+                         conduitChoking(duct(area), 1.15, FlowMode::consistent).massFlux) ==
         Approx(3.37).margin(5e-3));
   IntegratorOptions options;
   options.relativeTolerance = 1e-8;
@@ -306,7 +308,8 @@ TEST_CASE("A real-gas vessel vents at the real-gas solver's flux and conserves m
   NetworkIntegrator integrator(net, options);
   integrator.advanceTo(0.5);
   const NetworkBalance b = net.balance(integrator.time(), integrator.state());
-  CHECK(net.chamberState(v, integrator.time(), integrator.state()).density < 1000.0); // from 1600: through ~30 columns of ln Z
+  CHECK(net.chamberState(v, integrator.time(), integrator.state()).density <
+        1000.0); // from 1600: through ~30 columns of ln Z
   // Mass and energy leave only through the vent accumulators: linear invariants, round-off.
   CHECK(b.massError() < 1e-12);
   CHECK(b.energyError() < 1e-12);

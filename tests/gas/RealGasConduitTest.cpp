@@ -1,11 +1,12 @@
 // Conduits carrying a real gas: the isentropic expansion, choking and duct flow against
 // independent integrations, the perfect-gas limit, and the tabulated characteristic Phi(r, ln Z).
+#include "blast/gas/RealGasConduit.h"
+
 #include "blast/gas/ConduitSolver.h"
 #include "blast/gas/DensityPowerEos.h"
 #include "blast/gas/IdealGas.h"
 #include "blast/gas/NobleAbelEos.h"
 #include "blast/gas/RealGasCharacteristic.h"
-#include "blast/gas/RealGasConduit.h"
 #include "blast/gas/RealGasDuctFlow.h"
 #include "blast/gas/RealGasIsentrope.h"
 
@@ -72,8 +73,8 @@ ConduitGeometry orifice() {
 
 TEST_CASE("real-gas isentrope: the choked flux and critical pressure ratio are the maximum of rho V",
           "[gas][conduit][real-gas]") {
-  for (const auto &[name, eos] : {std::make_pair("density-power", nitroglycerin()),
-                                  std::make_pair("noble-abel", nobleAbel())}) {
+  for (const auto &[name, eos] :
+       {std::make_pair("density-power", nitroglycerin()), std::make_pair("noble-abel", nobleAbel())}) {
     for (const double rho0 : densities) {
       const double t0 = 3300.0;
       const Maximum reference = maximumFlux(*eos, rho0, t0);
@@ -84,7 +85,8 @@ TEST_CASE("real-gas isentrope: the choked flux and critical pressure ratio are t
       // rho V is flat there, so its value is good to ~1e-15 and P*/P0 to ~1e-8: 1e-6 is the brief's bound.
       CHECK_THAT(conduit.choking().massFlux * isentrope.referenceMassFlux(),
                  Catch::Matchers::WithinRel(reference.massFlux, 1e-6));
-      CHECK_THAT(conduit.choking().backPressureRatio, Catch::Matchers::WithinRel(reference.pressureRatio, 1e-6));
+      CHECK_THAT(conduit.choking().backPressureRatio,
+                 Catch::Matchers::WithinRel(reference.pressureRatio, 1e-6));
       // Choking is where V reaches the EOS's sound speed (to the root finder's 2^-50).
       CHECK(isentrope.sonic().mach() == Approx(1.0).epsilon(1e-12));
       CHECK(conduit.choking().inletMach == 1.0);
@@ -102,7 +104,8 @@ TEST_CASE("real-gas isentrope: Example 3's nitroglycerin state", "[gas][conduit]
   const RealGasConduit dense(orifice(), *eos, 1600.0, 3300.0, FlowMode::consistent);
   // The values quoted to three digits for this state: c/sqrt(gamma R T) ~ 4.5, P*/P0 = 0.331
   // (0.574 for the perfect gas), the choked flux 3.37x, 1.48x at 800 kg/m^3, 1.0001x at 50.
-  CHECK(dense.isentrope().stagnation().soundSpeed / std::sqrt(gamma * 344.0 * 3300.0) == Approx(4.52).margin(0.01));
+  CHECK(dense.isentrope().stagnation().soundSpeed / std::sqrt(gamma * 344.0 * 3300.0) ==
+        Approx(4.52).margin(0.01));
   CHECK(dense.choking().backPressureRatio == Approx(0.331).margin(5e-4));
   CHECK(ratioAt(1600.0) == Approx(3.37).margin(5e-3));
   CHECK(ratioAt(800.0) == Approx(1.48).margin(5e-3));
@@ -129,7 +132,8 @@ TEST_CASE("real-gas conduit: a perfect gas reproduces the closed-form solver", "
       // The duct ODE stops 1e-7 short of M = 1 (as the perfect-gas integrator does): the choking
       // flux is then exact to ~1e-11 and the choking pressure ratio to ~1e-6.
       CHECK_THAT(conduit.choking().massFlux, Catch::Matchers::WithinRel(closed.massFlux, 1e-10));
-      CHECK_THAT(conduit.choking().backPressureRatio, Catch::Matchers::WithinRel(closed.backPressureRatio, 2e-6));
+      CHECK_THAT(conduit.choking().backPressureRatio,
+                 Catch::Matchers::WithinRel(closed.backPressureRatio, 2e-6));
       for (const double r : {0.2, 0.6, 0.8, 0.95, 0.999, 0.99999}) {
         const ConduitSolution real = conduit.solve(r);
         const ConduitSolution exact = solveConduit(geometry, 1.25, r, mode);
@@ -172,7 +176,8 @@ TEST_CASE("real-gas Fanno duct: the choking flow's friction length matches a qua
       std::uintmax_t iterations = 200;
       // Below rho = G / sqrt(2 h0) the kinetic energy would exceed h0; just above it T ~ 0 and V > c.
       const double lowest = g / std::sqrt(2.0 * isentrope.stagnation().enthalpy) * (1.0 + 1e-6);
-      const auto [a, b] = boost::math::tools::toms748_solve(excess, lowest, inlet.density, tolerance, iterations);
+      const auto [a, b] =
+          boost::math::tools::toms748_solve(excess, lowest, inlet.density, tolerance, iterations);
       const double sonic = 0.5 * (a + b);
       const double cv = eos->specificHeatVolume();
       const double integral = boost::math::quadrature::gauss_kronrod<double, 61>::integrate(
@@ -239,7 +244,8 @@ TEST_CASE("real-gas characteristic: interpolation error in Pb/P0 and ln Z", "[ga
   }
 }
 
-TEST_CASE("real-gas characteristic: slopes are the derivatives of the interpolant", "[gas][conduit][real-gas]") {
+TEST_CASE("real-gas characteristic: slopes are the derivatives of the interpolant",
+          "[gas][conduit][real-gas]") {
   // The network's analytic Jacobian uses dPhi/dr and dPhi/dv.
   const auto eos = nitroglycerin();
   const RealGasCharacteristic table(ConduitGeometry{2e-4, 1e-4, 0.1, 0.01, 0.0}, eos, FlowMode::consistent);
@@ -247,8 +253,10 @@ TEST_CASE("real-gas characteristic: slopes are the derivatives of the interpolan
     for (const double r : {0.4, 0.7, 0.9, 0.99}) {
       const double h = 1e-7;
       const auto at = table.evaluateFlux(r, v);
-      const double dr = (table.evaluateFlux(r + h, v).massFlux - table.evaluateFlux(r - h, v).massFlux) / (2 * h);
-      const double dv = (table.evaluateFlux(r, v + h).massFlux - table.evaluateFlux(r, v - h).massFlux) / (2 * h);
+      const double dr =
+          (table.evaluateFlux(r + h, v).massFlux - table.evaluateFlux(r - h, v).massFlux) / (2 * h);
+      const double dv =
+          (table.evaluateFlux(r, v + h).massFlux - table.evaluateFlux(r, v - h).massFlux) / (2 * h);
       INFO("v " << v << " r " << r);
       // Central differences of a piecewise cubic: truncation ~h^2, round-off ~1e-16/h ~ 1e-9.
       CHECK(at.massFluxSlope == Approx(dr).epsilon(1e-6));

@@ -34,7 +34,7 @@ struct ChamberState {
   double specificEnergy = 0.0; // J/kg
   double temperature = 0.0;    // K
   double pressure = 0.0;       // Pa
-  double soundSpeed = 0.0;     // m/s, sqrt(gamma R T): the stagnation speed of the flow relations
+  double soundSpeed = 0.0;     // m/s, sqrt(gamma R T): the flux unit (not a real gas's own c)
   double enthalpy = 0.0;       // J/kg, stagnation enthalpy h0 = u + P/rho of gas leaving the chamber
 };
 

@@ -149,7 +149,8 @@ private:
   [[nodiscard]] ConduitEvaluation evaluateRealGasConduit(int k, bool withDerivatives) const;
   void realGasMassFlow(int k, double &massFlow, double &energyFlow) const;
   [[nodiscard]] const RealGasCharacteristic &realGasReverse(const ConduitEntry &entry) const;
-  [[nodiscard]] std::shared_ptr<const RealGasCharacteristic> realGasTable(const ConduitGeometry &geometry) const;
+  [[nodiscard]] std::shared_ptr<const RealGasCharacteristic>
+  realGasTable(const ConduitGeometry &geometry) const;
   void buildCharacteristics(ConduitEntry &entry) const;
   [[nodiscard]] const ConduitCharacteristic &reverseCharacteristic(const ConduitEntry &entry) const;
   void buildPattern() const;

@@ -36,7 +36,7 @@ public:
 
   struct Flux {
     double massFlux = 0.0;
-    double massFluxSlope = 0.0;           // dPhi/d(Pb/P0)
+    double massFluxSlope = 0.0;            // dPhi/d(Pb/P0)
     double massFluxNonIdealitySlope = 0.0; // dPhi/dv
   };
   // r = Pb/P0 (r >= 1: no flow), v >= 0 the upstream chamber's nonIdeality().
