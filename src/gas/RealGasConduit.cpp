@@ -130,12 +130,16 @@ ConduitSolution RealGasConduit::solveDuct(double r) const {
   const RealGasIsentrope::State &rest = isentrope_.stagnation();
   const double target = r * rest.pressure;
   const auto residual = [&](double rho) { return ductExit(rho).pressure - target; };
-  if (!(residual(chokingInletDensity_) < 0.0)) {
+  // Negative at the choking inlet density (its exit pressure is the choking one, below Pb) and
+  // P0 - Pb > 0 at rest: both known, which spares the slow integration next to the sonic point.
+  const double atChoking = choking_.backPressureRatio * rest.pressure - target;
+  if (!(atChoking < 0.0)) {
     return chokedSolution(r); // r within round-off of the choking ratio
   }
-  // Negative at the choking inlet density (its exit pressure is the choking one, below Pb), P0 - Pb > 0 at
-  // rest.
-  const auto [lower, upper] = bracket(residual, chokingInletDensity_, rest.density);
+  boost::math::tools::eps_tolerance<double> tolerance(rootBits);
+  std::uintmax_t iterations = 200;
+  const auto [lower, upper] = boost::math::tools::toms748_solve(
+      residual, chokingInletDensity_, rest.density, atChoking, rest.pressure - target, tolerance, iterations);
   const double rho1 = 0.5 * (lower + upper);
   const DuctExit exit = ductExit(rho1);
   // dPhi/dr = (P0/G_ref) (dG1/drho1) / (dP2/drho1): dG1/drho1 on the isentrope, dP2/drho1 by a
