@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 
 namespace blast::gas {
 namespace {
@@ -88,8 +89,12 @@ RealGasDuctFlow::Outlet RealGasDuctFlow::integrate(double inletDensity, double r
   double x = 0.0;
   double step = length / 32.0;
   const double minimumStep = length * 1e-15;
+  // Where a trial step was found past the sonic point: later steps stay within half the distance
+  // to it, so the approach to M = 1 (1 - M^2 ~ sqrt(x* - x)) takes accepted steps, not repeated
+  // rejections.
+  double beyond = std::numeric_limits<double>::infinity();
   while (!choked && x < length) {
-    step = std::min(step, length - x);
+    step = std::min({step, length - x, 0.5 * (beyond - x)});
     Vector trial = y;
     double xTrial = x;
     double stepTrial = step;
@@ -102,6 +107,7 @@ RealGasDuctFlow::Outlet RealGasDuctFlow::integrate(double inletDensity, double r
     }
     const Point at = evaluate(trial[0], xTrial, slope);
     if (!at.valid || !std::isfinite(trial[0]) || at.machSquared > 1.0) {
+      beyond = std::min(beyond, xTrial);
       step *= 0.5;
       if (step < minimumStep) {
         choked = true;
