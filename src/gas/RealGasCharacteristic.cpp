@@ -197,7 +197,8 @@ private:
 RealGasCharacteristic::RealGasCharacteristic(const ConduitGeometry &geometry,
                                              std::shared_ptr<const EquationOfState> eos, FlowMode mode,
                                              double spacing, int intervals)
-    : geometry_(geometry), eos_(std::move(eos)), mode_(mode), intervals_(intervals), spacing_(spacing) {
+    : geometry_(geometry), eos_(std::move(eos)), mode_(mode), closed_(geometry.closed()), intervals_(intervals),
+      spacing_(spacing), inverseSpacing_(1.0 / spacing) {
   if (!eos_) {
     throw Error("real-gas conduit characteristic: no equation of state");
   }
@@ -286,7 +287,7 @@ const RealGasCharacteristic::Column &RealGasCharacteristic::column(std::size_t j
 // cubic Hermite in v between columns j and j + 1.
 RealGasCharacteristic::Evaluation RealGasCharacteristic::locate(double r, double v) const {
   Evaluation e;
-  const double position = std::max(v, 0.0) / spacing_;
+  const double position = std::max(v, 0.0) * inverseSpacing_;
   e.column = static_cast<std::size_t>(position);
   const Column &a = column(e.column);
   const Column &b = column(e.column + 1);
@@ -321,14 +322,14 @@ RealGasCharacteristic::Evaluation RealGasCharacteristic::locate(double r, double
 }
 
 double RealGasCharacteristic::massFlux(double backPressureRatio, double nonIdeality) const {
-  if (!(backPressureRatio < 1.0) || geometry_.closed()) {
+  if (!(backPressureRatio < 1.0) || closed_) {
     if (std::isnan(backPressureRatio)) {
       throw SolverError("conduit: back pressure ratio Pb/P0 is NaN");
     }
     return 0.0;
   }
   // locate() without the derivatives.
-  const double position = std::max(nonIdeality, 0.0) / spacing_;
+  const double position = std::max(nonIdeality, 0.0) * inverseSpacing_;
   const auto j = static_cast<std::size_t>(position);
   const Column &a = column(j);
   const Column &b = column(j + 1);
@@ -347,7 +348,7 @@ double RealGasCharacteristic::massFlux(double backPressureRatio, double nonIdeal
 
 RealGasCharacteristic::Flux RealGasCharacteristic::evaluateFlux(double backPressureRatio,
                                                                 double nonIdeality) const {
-  if (geometry_.closed() || !(backPressureRatio < 1.0)) {
+  if (closed_ || !(backPressureRatio < 1.0)) {
     if (std::isnan(backPressureRatio)) {
       throw SolverError("conduit: back pressure ratio Pb/P0 is NaN");
     }
@@ -358,7 +359,7 @@ RealGasCharacteristic::Flux RealGasCharacteristic::evaluateFlux(double backPress
 
 ConduitSolution RealGasCharacteristic::evaluate(double backPressureRatio, double nonIdeality) const {
   ConduitSolution out;
-  if (geometry_.closed() || !(backPressureRatio < 1.0)) {
+  if (closed_ || !(backPressureRatio < 1.0)) {
     if (std::isnan(backPressureRatio)) {
       throw SolverError("conduit: back pressure ratio Pb/P0 is NaN");
     }

@@ -2,11 +2,14 @@
 // tens of ns), over the solver's paths: orifice, nozzle, Fanno pipe, area change with friction.
 #include "blast/gas/ConduitCharacteristic.h"
 #include "blast/gas/ConduitSolver.h"
+#include "blast/gas/DensityPowerEos.h"
+#include "blast/gas/RealGasCharacteristic.h"
 
 #include <benchmark/benchmark.h>
 
 #include <array>
 #include <cstddef>
+#include <memory>
 #include <string>
 
 namespace {
@@ -61,5 +64,43 @@ void BM_CharacteristicBuild(benchmark::State &state) {
   }
 }
 BENCHMARK(BM_CharacteristicBuild)->DenseRange(0, 3)->Unit(benchmark::kMicrosecond);
+
+// Phi and dPhi/dr of a characteristic (the network's per-conduit call): the perfect-gas table
+// (range(1) = 0) against the real-gas one (Eq. 13 with Example 3's constants, ln Z swept over
+// 0 ... 1.7, i.e. 1 ... 1600 kg/m^3, the columns it needs built beforehand): 1 with the slopes
+// (the Jacobian's call), 2 Phi alone (the right-hand side's).
+void BM_CharacteristicFlux(benchmark::State &state) {
+  const Case &c = cases[static_cast<std::size_t>(state.range(0))];
+  const auto variant = state.range(1);
+  state.SetLabel(std::string(c.name) +
+                 (variant == 0 ? " perfect gas" : (variant == 1 ? " real gas, slopes" : " real gas, flux")));
+  const blast::gas::ConduitCharacteristic ideal(c.geometry, 1.15, FlowMode::consistent);
+  const blast::gas::RealGasCharacteristic real(
+      c.geometry, std::make_shared<blast::gas::DensityPowerEos>(1.15, 344.0, 10.99e-10, 4.0),
+      FlowMode::consistent);
+  for (double v = 0.0; v < 1.8; v += 0.01) {
+    benchmark::DoNotOptimize(real.evaluateFlux(0.5, v));
+  }
+  double r = 0.0;
+  double v = 0.0;
+  for (auto _ : state) {
+    r += 0.0137;
+    if (r >= 1.0) {
+      r -= 1.0;
+    }
+    v += 0.0731;
+    if (v >= 1.7) {
+      v -= 1.7;
+    }
+    if (variant == 1) {
+      benchmark::DoNotOptimize(real.evaluateFlux(r, v));
+    } else if (variant == 2) {
+      benchmark::DoNotOptimize(real.massFlux(r, v));
+    } else {
+      benchmark::DoNotOptimize(ideal.evaluateFlux(r));
+    }
+  }
+}
+BENCHMARK(BM_CharacteristicFlux)->ArgsProduct({{0, 3}, {0, 1, 2}});
 
 } // namespace

@@ -71,8 +71,10 @@ private:
   ConduitGeometry geometry_;
   std::shared_ptr<const EquationOfState> eos_;
   FlowMode mode_;
+  bool closed_;
   int intervals_;
   double spacing_; // dv
+  double inverseSpacing_;
   mutable std::vector<std::unique_ptr<Column>> columns_;
 };
 
