@@ -4,6 +4,7 @@
 #include "blast/gas/DensityPowerEos.h"
 #include "blast/gas/IdealGas.h"
 #include "blast/gas/NetworkIntegrator.h"
+#include "blast/gas/NobleAbelEos.h"
 #include "blast/gas/RealGasConduit.h"
 
 #include <catch2/catch.hpp>
@@ -280,6 +281,24 @@ TEST_CASE("The analytic Jacobian matches finite differences for a real gas",
   CHECK(net.conduitFlow(2, 0.0, y).massFlow < 0.0);
   CHECK_FALSE(net.conduitFlow(2, 0.0, y).choked);
   // The flux now also depends on the upstream ln Z, whose derivative enters d(mdot)/d(m, U).
+  checkJacobian(net, y);
+}
+
+TEST_CASE("The analytic Jacobian matches finite differences for a Noble-Abel gas",
+          "[gas][network][jacobian][real-gas]") {
+  // Covolume 4e-4 m^3/kg: b rho ~ 0.3-0.6 in these vessels.
+  ChamberNetwork net(std::make_shared<NobleAbelEos>(1.25, 300.0, 4e-4), FlowMode::consistent);
+  const int a = vessel(net, "a", 0.002, 1.5e9, 3300.0);
+  const int b = vessel(net, "b", 0.001, 1.4e9, 3000.0); // subsonic between a and b
+  const int c = vessel(net, "c", 0.001, 3e8, 3000.0);
+  connect(net, a, b, duct(1e-5));
+  connect(net, b, c, duct(2e-5));                                // choked
+  connect(net, c, hotReservoir(net, 3.5e8, 3000.0), duct(1e-5)); // reversed, subsonic
+  const auto y = net.initialState();
+  CHECK(net.chamberState(a, 0.0, y).density * 4e-4 > 0.3);
+  CHECK_FALSE(net.conduitFlow(0, 0.0, y).choked);
+  CHECK(net.conduitFlow(1, 0.0, y).choked);
+  CHECK(net.conduitFlow(2, 0.0, y).massFlow < 0.0);
   checkJacobian(net, y);
 }
 
