@@ -142,6 +142,13 @@ ConduitSolution RealGasConduit::solveDuct(double r) const {
       residual, chokingInletDensity_, rest.density, atChoking, rest.pressure - target, tolerance, iterations);
   const double rho1 = 0.5 * (lower + upper);
   const DuctExit exit = ductExit(rho1);
+  const double reference = isentrope_.referenceMassFlux();
+  const double flux = exit.massFlux / reference;
+  if (rest.density - rho1 < 1e-6 * rest.density) {
+    // Within 1e-6 of rest Phi = K sqrt(1 - r) (1 + O(1 - r)): its slope, where a difference in rho1
+    // would have no digits left.
+    return finish(flux, -0.5 * flux / (1.0 - r), r, exit.inletMach, exit.mach);
+  }
   // dPhi/dr = (P0/G_ref) (dG1/drho1) / (dP2/drho1): dG1/drho1 on the isentrope, dP2/drho1 by a
   // central difference whose step (1e-3 of the distance to either end) keeps it inside the
   // subsonic range; its truncation error is ~1e-6 relative.
@@ -150,9 +157,7 @@ ConduitSolution RealGasConduit::solveDuct(double r) const {
   const RealGasIsentrope::State inlet = isentrope_.at(rho1);
   const double fluxSlope =
       (inlet.velocity * inlet.velocity - inlet.soundSpeed * inlet.soundSpeed) / inlet.velocity;
-  const double reference = isentrope_.referenceMassFlux();
-  return finish(exit.massFlux / reference, rest.pressure / reference * fluxSlope / exitSlope, r,
-                exit.inletMach, exit.mach);
+  return finish(flux, rest.pressure / reference * fluxSlope / exitSlope, r, exit.inletMach, exit.mach);
 }
 
 ConduitSolution RealGasConduit::chokedSolution(double r) const {

@@ -50,6 +50,7 @@ RealGasDuctFlow::Outlet RealGasDuctFlow::integrate(double inletDensity, double r
   const double areaSlope = length > 0.0 ? (geometry_.outletArea - geometry_.inletArea) / length : 0.0;
   const double frictionPerDiameter = geometry_.frictionParameter() / (length > 0.0 ? length : 1.0);
   const double cv = eos_->specificHeatVolume();
+  const double maxDensity = eos_->maxDensity();
   // The ODE of d ln(rho)/dx with y = ln(rho/rho1), y(0) = 0: its absolute error is the relative
   // error of rho and of P, however close P2 is to P1.
   using Vector = std::array<double, 1>;
@@ -59,6 +60,10 @@ RealGasDuctFlow::Outlet RealGasDuctFlow::integrate(double inletDensity, double r
   };
   const auto evaluate = [&](double y, double x, double &slope) -> Point {
     const double rho = inletDensity * std::exp(y);
+    if (!(rho > 0.0 && rho < maxDensity)) {
+      slope = 0.0;
+      return {2.0, false}; // a trial stage far outside the flow (NaN fails too): reject it
+    }
     const double area = geometry_.inletArea + areaSlope * x;
     const double velocity = massFlow_ / (rho * area);
     const double pressureSlope = eos_->pressureTemperatureDerivative(rho, 1.0); // P_T

@@ -264,3 +264,33 @@ TEST_CASE("real-gas characteristic: slopes are the derivatives of the interpolan
     }
   }
 }
+
+TEST_CASE("real-gas conduit: every back pressure gives finite, monotone fluxes", "[gas][conduit][real-gas]") {
+  // Crack-like ducts (narrow, rough, converging or diverging) and a long pipe at borehole densities.
+  const std::vector<ConduitGeometry> geometries = {{2e-6, 1e-6, 0.1, 2e-4, 0.03},
+                                                   {1e-6, 2e-6, 0.1, 2e-4, 0.03},
+                                                   {1e-4, 1e-4, 500.0, 0.01, 0.02},
+                                                   {1e-4, 4e-4, 0.05, 0.01, 0.0}};
+  for (const auto &eos : {nitroglycerin(), nobleAbel()}) {
+    for (const auto &geometry : geometries) {
+      for (const double rho0 : {200.0, 1600.0}) {
+        const RealGasConduit conduit(geometry, *eos, rho0, 3300.0, FlowMode::consistent);
+        double previous = conduit.choking().massFlux;
+        for (int i = 0; i <= 60; ++i) {
+          const double r = i / 60.0 - 1e-12 * (i == 60);
+          const ConduitSolution solution = conduit.solve(r);
+          INFO(eos->name() << " rho0 " << rho0 << " A2/A1 " << geometry.outletArea / geometry.inletArea
+                           << " fL/D " << geometry.frictionParameter() << " r " << r);
+          CHECK(std::isfinite(solution.massFlux));
+          CHECK(std::isfinite(solution.massFluxSlope));
+          CHECK(std::isfinite(solution.machIn));
+          CHECK(std::isfinite(solution.machOut));
+          // Nonincreasing in r up to the root finder's 2^-48 relative.
+          CHECK(solution.massFlux <= previous * (1.0 + 1e-12));
+          CHECK(solution.massFluxSlope <= 0.0);
+          previous = solution.massFlux;
+        }
+      }
+    }
+  }
+}
