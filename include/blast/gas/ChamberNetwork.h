@@ -28,9 +28,12 @@
 #include "blast/gas/EquationOfState.h"
 #include "blast/gas/MovingBody.h"
 #include "blast/gas/NetworkBalance.h"
+#include "blast/gas/RealGasCharacteristic.h"
 
 #include <array>
 #include <cstdint>
+#include <functional>
+#include <map>
 #include <memory>
 #include <span>
 #include <string>
@@ -148,6 +151,10 @@ private:
     bool open = true;
     std::unique_ptr<ConduitCharacteristic> forward;
     mutable std::unique_ptr<ConduitCharacteristic> reverse; // built on first use
+    // A real gas (EOS not isPerfectGas()): Phi(Pb/P0, ln Z0) instead of the two above, shared by
+    // every conduit of the same A2/A1 and fL/D (the dimensionless flux depends on nothing else).
+    std::shared_ptr<const RealGasCharacteristic> realForward;
+    mutable std::shared_ptr<const RealGasCharacteristic> realReverse;
   };
   struct BodyEntry {
     BodySpec spec;
@@ -159,6 +166,7 @@ private:
     double dPressure[2] = {0, 0};
     double dDensitySound[2] = {0, 0}; // d(rho c0)
     double dEnthalpy[2] = {0, 0};
+    double dNonIdeality[2] = {0, 0}; // d ln Z (real gas)
   };
   struct ConduitEvaluation {
     ConduitFlow flow;
@@ -181,6 +189,12 @@ private:
   [[nodiscard]] ConduitEvaluation evaluateConduit(int k, bool withDerivatives) const;
   // The right-hand side's hot path: mass and energy flow only.
   void conduitMassFlow(int k, double &massFlow, double &energyFlow) const;
+  // The same two for a real gas: the flux also depends on the upstream chamber's ln Z.
+  [[nodiscard]] ConduitEvaluation evaluateRealGasConduit(int k, bool withDerivatives) const;
+  void realGasMassFlow(int k, double &massFlow, double &energyFlow) const;
+  [[nodiscard]] const RealGasCharacteristic &realGasReverse(const ConduitEntry &entry) const;
+  [[nodiscard]] std::shared_ptr<const RealGasCharacteristic>
+  realGasTable(const ConduitGeometry &geometry) const;
   void buildCharacteristics(ConduitEntry &entry) const;
   [[nodiscard]] const ConduitCharacteristic &reverseCharacteristic(const ConduitEntry &entry) const;
   void buildPattern() const;
@@ -189,6 +203,9 @@ private:
 
   std::shared_ptr<const EquationOfState> eos_;
   FlowMode mode_;
+  bool realGas_ = false; // conduits follow the EOS's own isentrope (not the perfect-gas forms)
+  // Real-gas tables by (A2/A1, fL/D), kept while a conduit uses them.
+  mutable std::map<std::pair<double, double>, std::weak_ptr<const RealGasCharacteristic>> realGasTables_;
   std::vector<ChamberEntry> chambers_;
   std::vector<ConduitEntry> conduits_;
   std::vector<BodyEntry> bodies_;
@@ -206,6 +223,7 @@ private:
   struct ChamberArrays {
     std::vector<double> mass, energy, volume, volumeRate, density, specificEnergy, temperature, pressure,
         soundSpeed, enthalpy;
+    std::vector<double> nonIdeality; // ln Z = ln(P / (rho R T)), real gas only
   };
   mutable ChamberArrays thermo_;
   mutable SparsePattern pattern_;
