@@ -40,6 +40,21 @@ double CrackChambers::ventArea() const {
   return a;
 }
 
+namespace {
+// Crack conduits change their friction parameter f L / D continuously as the crack opens; the gas
+// library shares one flow characteristic between conduits of equal area ratio and f L / D (for a
+// real gas a table costs tens of ms). The length is rounded so that f L / D lies on a grid of ratio
+// 1.05: within 2.5 % of the crack's, which changes a long crack's flux (~ (f L / D)^-1/2) by <= 1.3 %.
+double sharedLength(double length, double diameter, double friction) {
+  if (!(friction > 0.0) || !(diameter > 0.0) || !(length > 0.0)) {
+    return length;
+  }
+  const double step = std::log(1.05);
+  const double parameter = friction * length / diameter;
+  return std::exp(std::round(std::log(parameter) / step) * step) * diameter / friction;
+}
+} // namespace
+
 void CrackChambers::setGeometry(gas::ChamberNetwork &network, int conduit,
                                 const gas::ConduitGeometry &geometry, gas::ConduitGeometry &last, bool &open,
                                 bool wantOpen) const {
@@ -166,12 +181,15 @@ void CrackChambers::update(const solid::SolidModel &solid, const solid::CrackNet
     const double meanAperture = 0.5 * (c.mouth + c.aperture);
     // A slit of the mouth's aperture (constant area: the Fanno relations, whose characteristic is
     // quick to rebuild as the crack opens), with the crack's mean hydraulic diameter.
-    const gas::ConduitGeometry mouthGeometry{c.mouth * r.mouthWidth, c.mouth * r.mouthWidth, reachLength,
-                                             gas::slitHydraulicDiameter(meanAperture), friction_};
+    const double mouthDiameter = gas::slitHydraulicDiameter(meanAperture);
+    const gas::ConduitGeometry mouthGeometry{c.mouth * r.mouthWidth, c.mouth * r.mouthWidth,
+                                             sharedLength(reachLength, mouthDiameter, friction_), mouthDiameter,
+                                             friction_};
     setGeometry(network, c.conduit, mouthGeometry, c.geometry, c.open, c.mouth > 0.0 && r.length > 0.0);
     if (atmosphere_ >= 0 && c.ventAperture > 0.0) {
+      const double ventDiameter = gas::slitHydraulicDiameter(c.ventAperture);
       const gas::ConduitGeometry ventGeometry{c.ventAperture * r.ventWidth, c.ventAperture * r.ventWidth,
-                                              reachLength, gas::slitHydraulicDiameter(c.ventAperture),
+                                              sharedLength(reachLength, ventDiameter, friction_), ventDiameter,
                                               friction_};
       if (c.vent < 0) {
         gas::ConduitSpec vent;

@@ -887,14 +887,19 @@ const RealGasCharacteristic &ChamberNetwork::realGasReverse(const ConduitEntry &
 
 std::shared_ptr<const RealGasCharacteristic>
 ChamberNetwork::realGasTable(const ConduitGeometry &geometry) const {
-  const std::pair<double, double> key{geometry.outletArea / geometry.inletArea, geometry.frictionParameter()};
-  if (auto shared = realGasTables_[key].lock()) {
-    return shared;
-  }
-  auto table = std::make_shared<const RealGasCharacteristic>(geometry, eos_, mode_);
-  realGasTables_[key] = table;
-  if (realGasTables_.size() > 2 * conduits_.size() + 16) {
-    std::erase_if(realGasTables_, [](const auto &item) { return item.second.expired(); });
+  // The key to 30 significant bits: equal geometries computed along different paths (a coupling's
+  // crack lengths rounded to shared values of f L / D) differ in their last bits.
+  const auto rounded = [](double value) {
+    int exponent = 0;
+    const double mantissa = std::frexp(value, &exponent);
+    return std::ldexp(std::round(std::ldexp(mantissa, 30)), exponent - 30);
+  };
+  const std::pair<double, double> key{rounded(geometry.outletArea / geometry.inletArea),
+                                      rounded(geometry.frictionParameter())};
+  // Tables are kept for the whole run (a crack that returns to a shape finds its table again).
+  auto &table = realGasTables_[key];
+  if (!table) {
+    table = std::make_shared<const RealGasCharacteristic>(geometry, eos_, mode_);
   }
   return table;
 }

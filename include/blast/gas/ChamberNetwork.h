@@ -205,7 +205,7 @@ private:
   FlowMode mode_;
   bool realGas_ = false; // conduits follow the EOS's own isentrope (not the perfect-gas forms)
   // Real-gas tables by (A2/A1, fL/D), kept while a conduit uses them.
-  mutable std::map<std::pair<double, double>, std::weak_ptr<const RealGasCharacteristic>> realGasTables_;
+  mutable std::map<std::pair<double, double>, std::shared_ptr<const RealGasCharacteristic>> realGasTables_;
   std::vector<ChamberEntry> chambers_;
   std::vector<ConduitEntry> conduits_;
   std::vector<BodyEntry> bodies_;
