@@ -53,8 +53,8 @@ TEST_CASE("isentropic inverses on both branches", "[gas][flow]") {
   CHECK_THROWS_AS(isentropic::pressureRatio(0.5, 1.0), blast::Error);
 }
 
-TEST_CASE("Fanno relations: DESIGN check value and gas tables", "[gas][flow]") {
-  // DESIGN.md / standard tables: fL*/D = 1.0691 at M = 0.5, gamma = 1.4 (4 decimals).
+TEST_CASE("Fanno relations: the standard check value and gas tables", "[gas][flow]") {
+  // Standard tables (NACA Report 1135): fL*/D = 1.0691 at M = 0.5, gamma = 1.4 (4 decimals).
   CHECK(fanno::frictionParameter(0.5, 1.4) == Approx(1.0691).margin(5e-5));
   // Fanno table (gamma = 1.4), M = 2: 4fL*/D (Fanning) = fL*/D (Darcy) = 0.30500; T/T* = 2/3;
   // P/P* = 0.40825; rho/rho* = 0.61237; P0/P0* = 1.6875; M -> inf: 0.82151.

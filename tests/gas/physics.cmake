@@ -9,7 +9,7 @@ if(TARGET blastfdem)
   function(blast_flow_command_test name status regex)
     blast_add_command_test(gas "flow command: ${name}" ${status} "${regex}" flow ${ARGN})
   endfunction()
-  # A/A* = 1.6875 exactly at M = 2, gamma = 1.4; fL*/D = 1.0691 at M = 0.5 (DESIGN.md).
+  # A/A* = 1.6875 exactly at M = 2, gamma = 1.4; fL*/D = 1.0691 at M = 0.5 (NACA Report 1135).
   blast_flow_command_test("isentropic forward" 0 "A/A\\* +1\\.6875\n" isentropic --gamma 1.4 --mach 2)
   blast_flow_command_test("isentropic inverse supersonic json" 0 "\"mach\": 2[,}]" isentropic --gamma 1.4
                           --area-ratio 1.6875 --branch supersonic --json)

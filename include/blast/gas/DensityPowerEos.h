@@ -1,6 +1,6 @@
 #pragma once
 // The paper's EOS (13): P = (rho + a rho^b) R T with u = Cv T; isentrope (17); sound speed
-// c^2 = R T [1 + a b rho^(b-1) + (gamma-1) (1 + a rho^(b-1))^2] (DESIGN.md, from (12)).
+// c^2 = R T [1 + a b rho^(b-1) + (gamma-1) (1 + a rho^(b-1))^2] (derived from Eq. 12; docs/physics.md).
 #include "blast/gas/EquationOfState.h"
 
 namespace blast::gas {

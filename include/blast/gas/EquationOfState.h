@@ -1,7 +1,7 @@
 #pragma once
 // Thermal and caloric equation of state of the detonation products. Every model here has
 // u = Cv T with Cv = R/(gamma-1): P is linear in T, so (du/dv)_T = T (dP/dT)_v - P = 0 and
-// u depends on T alone (DESIGN.md, EOS (13)). States outside the model's range throw
+// u depends on T alone (Eq. 13; docs/physics.md). States outside the model's range throw
 // blast::SolverError; no function returns NaN.
 #include <span>
 #include <string>

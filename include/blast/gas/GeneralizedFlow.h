@@ -1,6 +1,6 @@
 #pragma once
 // Steady adiabatic flow with area change and wall friction (the influence-coefficient form of
-// paper Eq. 4 with q_w = 0, DESIGN.md):
+// paper Eq. 4 with q_w = 0; Shapiro, The Dynamics and Thermodynamics of Compressible Fluid Flow, ch. 8):
 //   dM^2/dx = M^2 (1 + (g-1)/2 M^2) / (1 - M^2) * [ -2/A dA/dx + g M^2 f/D ]
 // integrated along a duct whose area varies linearly from inlet to outlet, with an adaptive
 // Runge-Kutta-Fehlberg 7(8) integrator (Boost odeint; fewer steps than 5(4) at tight
