@@ -23,29 +23,12 @@ namespace {
 // 1e-6 keeps 1 - M^2 above the integrator's sonic stop of 1e-7, and the continuation from there
 // differs from the sonic one by O(1e-8)).
 constexpr double nearSonic = 1e-6;
-// Newton on M1 stops once a step is below 2^-40 relative; converging quadratically, M1 is then
-// accurate to round-off.
-constexpr int rootBits = 40;
+// TOMS 748 stops once the bracket on X1 is below ~2^-50 relative: X1 (and the flux) to ~1e-15.
+constexpr int rootBits = 50;
 
 // d ln(A/A*) / dX with X = M^2.
 double logAreaRatioSlope(double machSquared, double gamma) {
   return (machSquared - 1.0) / (machSquared * (2.0 + (gamma - 1.0) * machSquared));
-}
-
-// d(fL*/D)/dX with X = M^2 (Eq. 27).
-double frictionParameterSlope(double machSquared, double gamma) {
-  return -2.0 * (1.0 - machSquared) /
-         (gamma * machSquared * machSquared * (2.0 + (gamma - 1.0) * machSquared));
-}
-
-// fL*/D continued past M = 1 as -fL*/D, so that it decreases monotonically over all M.
-double signedFrictionParameter(double machSquared, double gamma) {
-  const double value = fanno::frictionParameter(std::sqrt(machSquared), gamma);
-  return machSquared < 1.0 ? value : -value;
-}
-double signedFrictionParameterSlope(double machSquared, double gamma) {
-  const double slope = frictionParameterSlope(machSquared, gamma);
-  return machSquared < 1.0 ? slope : -slope;
 }
 
 // (1/Phi) dPhi/dM1 for Phi = M (T/T0)^((g+1)/(2(g-1))).
@@ -86,55 +69,92 @@ ConduitSolution subsonicNozzle(const Duct &duct, double r) {
   return finish(flux, slope, r, machIn, machOut);
 }
 
-// The residual R(M1; r) of a subsonic duct at the inlet Mach number M1, with its partials.
-struct InletPartials {
-  double residual, flux, exitSquared, dRdM, dRdr;
-};
-
-// Bracketed Newton for the inlet Mach number on [1e-12 M1_choke, M1_choke] with the exact dR/dM1
-// (steps leaving the bracket bisect instead), started from an incompressible estimate; then the
-// flux slope from implicit differentiation of R(M1, r) = 0.
-template <class PartialsAt>
-ConduitSolution solveInletMach(const PartialsAt &partials, double upper, double estimate, double r,
-                               double gamma) {
-  const double lower = 1e-12 * upper;
-  const auto withSlope = [&](double machIn) {
-    const InletPartials at = partials(machIn);
-    return std::make_pair(at.residual, at.dRdM);
-  };
-  const double guess = std::clamp(estimate, lower + 0.01 * (upper - lower), upper - 0.01 * (upper - lower));
+// The inlet Mach number squared X1 of a subsonic duct as the sign change of a residual F(X1; r) on
+// [0, X1_choke], with F(0) known in closed form and F(X1_choke) of the other sign: TOMS 748 keeps
+// the root bracketed at every step, whatever the distance of Pb from P0 (Newton from an estimate
+// wandered to the choked end for 1 - Pb/P0 < 1e-8). Both residuals are written to be nearly linear
+// in X1 near 0, so the first secant steps already land next to the root.
+template <class Residual>
+double bracketInletMachSquared(const Residual &residual, double upper, double residualAtZero,
+                               double residualAtUpper) {
   std::uintmax_t iterations = 100;
-  const double machIn =
-      boost::math::tools::newton_raphson_iterate(withSlope, guess, lower, upper, rootBits, iterations);
-  const InletPartials at = partials(machIn);
-  const double dMdr = -at.dRdr / at.dRdM;
-  return finish(at.flux, at.flux * logFluxSlope(machIn, gamma) * dMdr, r, machIn, std::sqrt(at.exitSquared));
+  const auto [low, high] =
+      boost::math::tools::toms748_solve(residual, 0.0, upper, residualAtZero, residualAtUpper,
+                                        boost::math::tools::eps_tolerance<double>(rootBits), iterations);
+  return 0.5 * (low + high);
+}
+
+// The pieces of the exit state that mass conservation fixes at a given X1 and r, all with their
+// O(1) parts cancelled so that X1 -> 0 keeps full relative accuracy.
+struct ExitLogs {
+  double fluxSquared;  // Q = (Phi A1 / (r A2))^2
+  double massTerm;     // ln((1 + root)/2), root = sqrt(1 + 2 (g-1) Q)
+  double massTermRate; // d massTerm / dQ
+};
+ExitLogs exitLogs(double machSquared, double r, double areaRatio, double gamma) {
+  const double flux = isentropic::massFluxParameter(std::sqrt(machSquared), gamma);
+  const ExitState exit = exitFromFlux(flux, r, areaRatio, gamma);
+  const double root = std::sqrt(1.0 + 2.0 * (gamma - 1.0) * exit.fluxSquared);
+  return {exit.fluxSquared, std::log1p((gamma - 1.0) * exit.fluxSquared / (1.0 + root)),
+          (gamma - 1.0) / (root * (1.0 + root))};
+}
+
+// The Fanno residual F = gamma X1 [fL*/D(M1) - fL*/D(M2) - fL/D] (Eq. 28 closed by mass conservation
+// at the exit pressure) with d = ln(X2/X1) kept exact:
+//   F = -expm1(-d) + (g+1)/2 X1 [-d + log1p(k X1 expm1(d)/(1 + k X1))] - gamma fL/D X1,
+//   d = -2e log1p(k X1) - 2 ln r - massTerm,  k = (g-1)/2, e = (g+1)/(2(g-1)).
+// F(0) = 1 - r^2 > 0 and F ~ 1 - r^2 - gamma fL/D X1 at small X1.
+struct FannoResidual {
+  double value, dX, dr;
+};
+FannoResidual fannoResidual(double x, double r, double fld, double gamma, bool withPartials) {
+  const double k = 0.5 * (gamma - 1.0);
+  const double e = (gamma + 1.0) / (2.0 * (gamma - 1.0));
+  const double g = 0.5 * (gamma + 1.0);
+  const ExitLogs exit = exitLogs(x, r, 1.0, gamma);
+  const double d = -2.0 * e * std::log1p(k * x) - 2.0 * std::log(r) - exit.massTerm;
+  const double grow = std::expm1(d);
+  const double w = k * x * grow / (1.0 + k * x);
+  const double bracket = -d + std::log1p(w);
+  FannoResidual out{-std::expm1(-d) + g * x * bracket - gamma * fld * x, 0.0, 0.0};
+  if (withPartials) {
+    const double dFdd = std::exp(-d) + g * x * (-1.0 + k * x * std::exp(d) / ((1.0 + k * x) * (1.0 + w)));
+    const double dFdx =
+        g * bracket + g * x * k * grow / ((1.0 + k * x) * (1.0 + k * x) * (1.0 + w)) - gamma * fld;
+    // Q = X1 (1 + k X1)^(-2e) / r^2.
+    const double dQdx = exit.fluxSquared * (1.0 / x - 2.0 * e * k / (1.0 + k * x));
+    const double dddx = -2.0 * e * k / (1.0 + k * x) - exit.massTermRate * dQdx;
+    const double dddr = -2.0 / r + exit.massTermRate * 2.0 * exit.fluxSquared / r;
+    out.dX = dFdx + dFdd * dddx;
+    out.dr = dFdd * dddr;
+  }
+  return out;
+}
+
+// The solution at the root X1 of a residual with partials dF/dX1 and dF/dr: the flux slope by
+// implicit differentiation, dPhi/dr = Phi dlnPhi/dX1 dX1/dr.
+ConduitSolution fromInletMachSquared(double x, double dX, double dr, double r, double exitSquared,
+                                     double gamma) {
+  const double machIn = std::sqrt(x);
+  const double flux = isentropic::massFluxParameter(machIn, gamma);
+  const double dXdr = -dr / dX;
+  const double dLogFluxdX = 0.5 * logFluxSlope(machIn, gamma) / machIn;
+  return finish(flux, flux * dLogFluxdX * dXdr, r, machIn, std::sqrt(exitSquared));
 }
 
 std::optional<ConduitSolution> subsonicFanno(const Duct &duct, const ConduitChoking &choking, double r) {
   const double gamma = duct.gamma;
-  // Eq. (28) closed by mass conservation at the exit pressure: R(M1) = fL*/D(M1) - fL*/D(M2) - fL/D.
-  const double upper = choking.inletMach;
-  const double fUpper =
-      -signedFrictionParameter(exitFromFlux(choking.massFlux, r, duct.areaRatio, gamma).machSquared, gamma);
+  const double upper = choking.inletMach * choking.inletMach;
+  const double fUpper = fannoResidual(upper, r, duct.fld, gamma, false).value;
   if (!(fUpper < 0.0)) {
     return std::nullopt; // r within round-off of r_choke: the choked state applies
   }
-  // R(M1) > (1 - r^2)/(gamma M1^2) - fL/D at small M1, positive at 1e-12 M1_choke for every
-  // representable r < 1 and fL/D: a valid lower end without evaluating it.
-  const auto partials = [&](double machIn) {
-    const double flux = isentropic::massFluxParameter(machIn, gamma);
-    const ExitState exit = exitFromFlux(flux, r, duct.areaRatio, gamma);
-    const double exitSlope = signedFrictionParameterSlope(exit.machSquared, gamma) * exit.slope;
-    const double dQdM = 2.0 * exit.fluxSquared * logFluxSlope(machIn, gamma);
-    return InletPartials{fanno::frictionParameter(machIn, gamma) -
-                             signedFrictionParameter(exit.machSquared, gamma) - duct.fld,
-                         flux, exit.machSquared,
-                         2.0 * machIn * frictionParameterSlope(machIn * machIn, gamma) - exitSlope * dQdM,
-                         exitSlope * 2.0 * exit.fluxSquared / r};
-  };
-  // Incompressible estimate: 1 - r = gamma/2 M1^2 (1 + fL/D).
-  return solveInletMach(partials, upper, std::sqrt(2.0 * (1.0 - r) / (gamma * (1.0 + duct.fld))), r, gamma);
+  const double x = bracketInletMachSquared(
+      [&](double trial) { return fannoResidual(trial, r, duct.fld, gamma, false).value; }, upper, 1.0 - r * r,
+      fUpper);
+  const FannoResidual at = fannoResidual(x, r, duct.fld, gamma, true);
+  const double flux = isentropic::massFluxParameter(std::sqrt(x), gamma);
+  return fromInletMachSquared(x, at.dX, at.dr, r, exitFromFlux(flux, r, 1.0, gamma).machSquared, gamma);
 }
 
 std::optional<ConduitSolution> subsonicGeneral(const Duct &duct, const ConduitChoking &choking, double r) {
@@ -143,42 +163,33 @@ std::optional<ConduitSolution> subsonicGeneral(const Duct &duct, const ConduitCh
   const double e = (gamma + 1.0) / (2.0 * (gamma - 1.0));
   // ln of the integrated exit Mach^2 minus ln of the one mass conservation needs at Pb, with the
   // O(1) parts (2 ln M1 and the area ratio) cancelled analytically so that small M1 keeps its digits:
-  //   R = z + 2e ln(1 + k M1^2) + 2 ln r + ln((1 + root)/2),  root = sqrt(1 + 2 (g-1) Q).
-  const auto massTerm = [&](double q) {
-    const double root = std::sqrt(1.0 + 2.0 * (gamma - 1.0) * q);
-    return std::log1p((gamma - 1.0) * q / (1.0 + root));
-  };
-  const auto residualAt = [&](double machIn, double excess) {
-    const double flux = isentropic::massFluxParameter(machIn, gamma);
-    const ExitState exit = exitFromFlux(flux, r, duct.areaRatio, gamma);
-    return excess + 2.0 * e * std::log1p(k * machIn * machIn) + 2.0 * std::log(r) +
-           massTerm(exit.fluxSquared);
-  };
-  const double upper = choking.inletMach;
+  //   R = z + 2e ln(1 + k X1) + 2 ln r + ln((1 + root)/2),  root = sqrt(1 + 2 (g-1) Q);
+  // R(0) = 2 ln r < 0, R ~ 2 ln r + O(X1).
+  const double upper = choking.inletMach * choking.inletMach;
   const double fUpper = 2.0 * std::log(choking.exitMach) -
                         std::log(exitFromFlux(choking.massFlux, r, duct.areaRatio, gamma).machSquared);
   if (!(fUpper > 0.0)) {
     return std::nullopt;
   }
-  // R and its exact partial derivatives: dz/dM1 from the variational equation.
-  const auto partials = [&](double machIn) {
-    const GeneralizedFlowSensitivity flow = integrateGeneralizedFlowSensitivity(duct.geometry, gamma, machIn);
-    const double flux = isentropic::massFluxParameter(machIn, gamma);
-    const ExitState exit = exitFromFlux(flux, r, duct.areaRatio, gamma);
-    const double root = std::sqrt(1.0 + 2.0 * (gamma - 1.0) * exit.fluxSquared);
-    const double massTermSlope = (gamma - 1.0) / (root * (1.0 + root)); // d massTerm / dQ
-    const double residual = residualAt(machIn, flow.logMachSquaredExcess);
-    const double dRdM = flow.excessSlope * 2.0 * machIn + 4.0 * e * k * machIn / (1.0 + k * machIn * machIn) +
-                        massTermSlope * 2.0 * exit.fluxSquared * logFluxSlope(machIn, gamma);
-    const double dRdr = 2.0 / r - massTermSlope * 2.0 * exit.fluxSquared / r;
-    // A flow that chokes lies above the root: keep the residual positive there.
-    return InletPartials{flow.choked ? std::max(residual, fUpper) : residual, flux, exit.machSquared, dRdM,
-                         dRdr};
+  const auto residual = [&](double x) {
+    const GeneralizedFlowResult flow = integrateGeneralizedFlow(duct.geometry, gamma, std::sqrt(x));
+    if (flow.choked) {
+      return fUpper; // a flow that chokes lies above the root
+    }
+    return flow.logMachSquaredExcess + 2.0 * e * std::log1p(k * x) + 2.0 * std::log(r) +
+           exitLogs(x, r, duct.areaRatio, gamma).massTerm;
   };
-  // R(0+) = 2 ln r < 0 and R(M1_choke) > 0; the incompressible estimate
-  // 1 - r = gamma/2 M2^2 (1 + fL/D), M2 = M1 A1/A2, starts the search.
-  return solveInletMach(partials, upper,
-                        duct.areaRatio * std::sqrt(2.0 * (1.0 - r) / (gamma * (1.0 + duct.fld))), r, gamma);
+  const double x = bracketInletMachSquared(residual, upper, 2.0 * std::log(r), fUpper);
+  // Partials at the root: dz/dX1 from the variational equation.
+  const GeneralizedFlowSensitivity flow =
+      integrateGeneralizedFlowSensitivity(duct.geometry, gamma, std::sqrt(x));
+  const ExitLogs exit = exitLogs(x, r, duct.areaRatio, gamma);
+  const double dQdx = exit.fluxSquared * (1.0 / x - 2.0 * e * k / (1.0 + k * x));
+  const double dRdx = flow.excessSlope + 2.0 * e * k / (1.0 + k * x) + exit.massTermRate * dQdx;
+  const double dRdr = 2.0 / r - exit.massTermRate * 2.0 * exit.fluxSquared / r;
+  const double flux = isentropic::massFluxParameter(std::sqrt(x), gamma);
+  return fromInletMachSquared(x, dRdx, dRdr, r, exitFromFlux(flux, r, duct.areaRatio, gamma).machSquared,
+                              gamma);
 }
 
 } // namespace

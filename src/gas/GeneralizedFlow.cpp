@@ -61,6 +61,12 @@ Trajectory integrateMachSquared(double areaStart, double areaEnd, double length,
       odeint::make_controlled(absoluteTolerance, relativeTolerance, odeint::runge_kutta_fehlberg78<State>());
   State y{};
   double x = 0.0;
+  // At small M the right-hand side barely depends on z, and the 7(8) pair's error estimate,
+  // blind to pure quadratures (it cancels for dz/dx = g(x)), lets the step grow to the whole
+  // duct: z was off by 3e-7 relative at M1 = 1e-5 for a tolerance of 1e-11. The step is capped
+  // where the 8th-order truncation error of a smooth integrand, ~(h/L)^8, meets the tolerance
+  // (L/16 at 1e-11).
+  const double maximumStep = length * std::min(1.0, 1.5 * std::pow(relativeTolerance, 0.125));
   double step = length / 32.0;
   bool sonic = false;
   const double minimumStep = length * 1e-15;
@@ -91,7 +97,7 @@ Trajectory integrateMachSquared(double areaStart, double areaEnd, double length,
     }
     y = trial;
     x = xTrial;
-    step = stepTrial;
+    step = std::min(stepTrial, maximumStep);
     machSquared = trialMachSquared;
     if (std::abs(1.0 - machSquared) < sonicGap) {
       sonic = true; // at the end or before it
