@@ -2,8 +2,10 @@
 # chamber network with its integrator (network.cmake). Depends on no solid code.
 include(${CMAKE_CURRENT_SOURCE_DIR}/physics.cmake OPTIONAL)
 include(${CMAKE_CURRENT_SOURCE_DIR}/network.cmake OPTIONAL)
+include(${CMAKE_CURRENT_SOURCE_DIR}/crackflow.cmake OPTIONAL)
 if(BLAST_GAS_PHYSICS_SOURCES OR BLAST_GAS_NETWORK_SOURCES)
   blast_add_library(gas SOURCES ${BLAST_GAS_PHYSICS_SOURCES} ${BLAST_GAS_NETWORK_SOURCES}
+                    ${BLAST_GAS_CRACKFLOW_SOURCES}
                     PUBLIC_DEPS blastfdem::io blastfdem::core Boost::headers
                     PRIVATE_DEPS ${BLAST_GAS_NETWORK_DEPS})
   # Where `eos: {set: NAME}` finds NAME.yaml when the model file's folders do not have it.
