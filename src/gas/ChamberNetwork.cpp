@@ -1,11 +1,13 @@
 #include "blast/gas/ChamberNetwork.h"
 
 #include "blast/core/Error.h"
+#include "blast/gas/ViscousConduit.h"
 
 #include <boost/math/tools/roots.hpp>
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <set>
 #include <utility>
 
@@ -51,13 +53,23 @@ double interpolate(const std::vector<double> &x, const std::vector<double> &y, d
 
 constexpr std::size_t kAccumulators = 3; // vented mass, vented energy, work
 
-// Near pressure equilibrium the quasi-steady conduit flux grows like sqrt(1 - Pb/P0): its slope
-// is unbounded at Pb = P0, the ODE is not Lipschitz there and an implicit integrator crawls
-// (about 1e5 steps per second of simulated time for two equalising vessels). Below this
-// pressure-ratio deficit the flux is taken linear in (1 - Pb/P0) through the point where the
-// two meet — physically the creeping (viscous) flow regime, where mass flow is proportional to
-// the pressure difference. It changes no flux above the threshold.
-constexpr double kLinearFlowDeficit = 1e-4;
+// Near pressure equilibrium the quasi-steady flux of a conduit with a constant friction factor
+// grows like c sqrt(1 - Pb/P0): its slope is unbounded at Pb = P0, the ODE is not Lipschitz there
+// and an implicit integrator crawls. Below this pressure-ratio deficit delta the flux is taken
+// linear in (1 - Pb/P0) through the point where the two meet: a numerical regularisation, which
+// changes Phi = mdot/(A rho0 c0) by at most c sqrt(delta)/4 <= sqrt(2) sqrt(delta)/4 = 7e-4
+// (c <= sqrt(2/gamma) < sqrt(2)), and nothing above the threshold. Conduits whose friction follows
+// the Reynolds number need none: their laminar flux is linear in the pressure difference.
+constexpr double kLinearFlowDeficit = 4e-6;
+
+// The flux of a conduit with Reynolds-number friction, the upstream chamber at rho0 c0 and T0.
+ViscousConduitSolution viscousFlow(const ConduitSpec &spec, bool forward, double gamma, FlowMode mode,
+                                   const GasViscosity &viscosity, double densitySound, double temperature,
+                                   double ratio) {
+  const ConduitGeometry geometry = forward ? spec.geometry : spec.geometry.reversed();
+  const double scale = reynoldsScale(geometry, mode, densitySound, viscosity.at(temperature));
+  return solveViscousConduit(geometry, gamma, ratio, mode, spec.friction, scale);
+}
 
 ConduitCharacteristic::Flux regularisedFlux(const ConduitCharacteristic &characteristic, double ratio) {
   const double deficit = 1.0 - ratio;
@@ -131,7 +143,8 @@ int ChamberNetwork::findChamber(const std::string &name) const {
 }
 
 void ChamberNetwork::buildCharacteristics(ConduitEntry &entry) const {
-  if (entry.spec.geometry.closed()) {
+  // Reynolds-number friction: solved at every evaluation, the flux depends on more than Pb/P0.
+  if (entry.spec.geometry.closed() || entry.spec.friction.model == FrictionModel::reynolds) {
     entry.forward.reset();
     entry.reverse.reset();
     return;
@@ -401,7 +414,8 @@ ChamberNetwork::ChamberSensitivity ChamberNetwork::sensitivity(int i) const {
 ChamberNetwork::ConduitEvaluation ChamberNetwork::evaluateConduit(int k, bool withDerivatives) const {
   ConduitEvaluation result;
   const ConduitEntry &entry = conduits_[k];
-  if (!entry.open || !entry.forward) {
+  const bool viscous = entry.spec.friction.model == FrictionModel::reynolds;
+  if (!entry.open || entry.spec.geometry.closed() || (!viscous && !entry.forward)) {
     return result;
   }
   const int from = entry.spec.from;
@@ -412,13 +426,19 @@ ChamberNetwork::ConduitEvaluation ChamberNetwork::evaluateConduit(int k, bool wi
   const int down = forward ? to : from;
   const ChamberState su = stateAt(up);
   const ChamberState sd = stateAt(down);
-  const ConduitCharacteristic &characteristic = forward ? *entry.forward : reverseCharacteristic(entry);
   const double area = forward ? entry.spec.geometry.inletArea : entry.spec.geometry.outletArea;
   const double sign = forward ? 1.0 : -1.0;
   const double ratio = sd.pressure / su.pressure;
   const double densitySound = su.density * su.soundSpeed;
+  std::optional<ViscousConduitSolution> viscousSolution;
+  if (viscous) {
+    viscousSolution = viscousFlow(entry.spec, forward, eos_->gamma(), mode_, viscosity_, densitySound,
+                                  su.temperature, ratio);
+  }
   if (!withDerivatives) {
-    const ConduitSolution solution = regularised(characteristic, ratio);
+    const ConduitSolution solution =
+        viscous ? viscousSolution->flow
+                : regularised(forward ? *entry.forward : reverseCharacteristic(entry), ratio);
     result.flow.massFlow = sign * area * densitySound * solution.massFlux;
     result.flow.energyFlow = result.flow.massFlow * su.enthalpy;
     result.flow.machIn = solution.machIn;
@@ -426,7 +446,12 @@ ChamberNetwork::ConduitEvaluation ChamberNetwork::evaluateConduit(int k, bool wi
     result.flow.choked = solution.choked;
     return result;
   }
-  const ConduitCharacteristic::Flux solution = regularisedFlux(characteristic, ratio);
+  const ConduitCharacteristic::Flux solution =
+      viscous
+          ? ConduitCharacteristic::Flux{viscousSolution->flow.massFlux, viscousSolution->flow.massFluxSlope}
+          : regularisedFlux(forward ? *entry.forward : reverseCharacteristic(entry), ratio);
+  // Phi of a viscous conduit also depends on rho0 c0 through Re0 (viscosity at fixed T0).
+  const double densitySoundGain = viscous ? 1.0 + viscousSolution->scaleLogSlope : 1.0;
   result.flow.massFlow = sign * area * densitySound * solution.massFlux;
   result.flow.energyFlow = result.flow.massFlow * su.enthalpy;
   const ChamberSensitivity &du = sensitivities_[static_cast<std::size_t>(up)];
@@ -439,7 +464,8 @@ ChamberNetwork::ConduitEvaluation ChamberNetwork::evaluateConduit(int k, bool wi
     const double dRatioUp = -ratio / su.pressure * du.dPressure[j];
     const double dRatioDown = dd.dPressure[j] / su.pressure;
     dFup[j] = sign * area *
-              (du.dDensitySound[j] * solution.massFlux + densitySound * solution.massFluxSlope * dRatioUp);
+              (du.dDensitySound[j] * solution.massFlux * densitySoundGain +
+               densitySound * solution.massFluxSlope * dRatioUp);
     dFdown[j] = sign * area * densitySound * solution.massFluxSlope * dRatioDown;
     dEup[j] = dFup[j] * su.enthalpy + result.flow.massFlow * du.dEnthalpy[j];
     dEdown[j] = dFdown[j] * su.enthalpy;
@@ -457,7 +483,8 @@ void ChamberNetwork::conduitMassFlow(int k, double &massFlow, double &energyFlow
   const ConduitEntry &entry = conduits_[static_cast<std::size_t>(k)];
   massFlow = 0.0;
   energyFlow = 0.0;
-  if (!entry.open || !entry.forward) {
+  const bool viscous = entry.spec.friction.model == FrictionModel::reynolds;
+  if (!entry.open || entry.spec.geometry.closed() || (!viscous && !entry.forward)) {
     return;
   }
   const auto from = static_cast<std::size_t>(entry.spec.from);
@@ -466,9 +493,13 @@ void ChamberNetwork::conduitMassFlow(int k, double &massFlow, double &energyFlow
   const bool forward = a.pressure[from] >= a.pressure[to];
   const std::size_t up = forward ? from : to;
   const std::size_t down = forward ? to : from;
-  const ConduitCharacteristic &characteristic = forward ? *entry.forward : reverseCharacteristic(entry);
   const double area = forward ? entry.spec.geometry.inletArea : entry.spec.geometry.outletArea;
-  const double flux = regularisedFlux(characteristic, a.pressure[down] / a.pressure[up]).massFlux;
+  const double ratio = a.pressure[down] / a.pressure[up];
+  const double flux =
+      viscous ? viscousFlow(entry.spec, forward, eos_->gamma(), mode_, viscosity_,
+                            a.density[up] * a.soundSpeed[up], a.temperature[up], ratio)
+                    .flow.massFlux
+              : regularisedFlux(forward ? *entry.forward : reverseCharacteristic(entry), ratio).massFlux;
   massFlow = (forward ? area : -area) * a.density[up] * a.soundSpeed[up] * flux;
   energyFlow = massFlow * a.enthalpy[up];
 }

@@ -84,6 +84,20 @@ void readChambers(const io::InputNode &root, ChamberNetwork &network) {
   }
 }
 
+GasViscosity readViscosity(const io::InputNode &node) {
+  GasViscosity viscosity;
+  const std::string law = node.choice("model", "constant", {"constant", "sutherland"});
+  if (law == "sutherland") {
+    viscosity.model = ViscosityModel::sutherland;
+    viscosity.reference = node.number("value", 1.716e-5, Range::open(0.0, 1.0), "Pa s");
+    viscosity.referenceTemperature = node.number("reference_temperature", 273.0, Range::positive(), "K");
+    viscosity.sutherlandTemperature = node.number("sutherland_temperature", 111.0, Range::nonNegative(), "K");
+  } else {
+    viscosity.reference = node.number("value", 1.8e-5, Range::open(0.0, 1.0), "Pa s");
+  }
+  return viscosity;
+}
+
 void readConduits(const io::InputNode &root, ChamberNetwork &network) {
   for (const auto &node : root.optionalList("conduits")) {
     ConduitSpec spec;
@@ -96,7 +110,22 @@ void readConduits(const io::InputNode &root, ChamberNetwork &network) {
     g.length = node.number("length", Range::positive(), "m");
     const double defaultDiameter = circularHydraulicDiameter(std::min(g.inletArea, g.outletArea));
     g.hydraulicDiameter = node.number("hydraulic_diameter", defaultDiameter, Range::nonNegative(), "m");
-    g.darcyFriction = node.number("friction", 0.0, Range::closed(0.0, 10.0), "1");
+    const std::string frictionModel = node.choice("friction_model", "constant", {"constant", "reynolds"});
+    if (frictionModel == "reynolds") {
+      if (node.has("friction")) {
+        node.fail("friction", "is the Reynolds-number law's with friction_model: reynolds; remove it");
+      }
+      if (!(g.hydraulicDiameter > 0.0)) {
+        node.fail("hydraulic_diameter", "must be > 0 m with friction_model: reynolds");
+      }
+      spec.friction.model = FrictionModel::reynolds;
+      spec.friction.roughness =
+          node.number("roughness", 0.0, Range::closed(0.0, 0.5 * g.hydraulicDiameter), "m");
+      const std::string section = node.choice("cross_section", "circular", {"circular", "slit"});
+      spec.friction.laminarConstant = section == "slit" ? slitLaminarConstant : circularLaminarConstant;
+    } else {
+      g.darcyFriction = node.number("friction", 0.0, Range::closed(0.0, 10.0), "1");
+    }
     spec.opensOn = node.text("opens_on", "");
     try {
       network.addConduit(spec);
@@ -174,6 +203,9 @@ GasModel loadGasModel(const io::InputNode &root, const EosRegistry &registry) {
   const std::string mode = root.choice("flow_mode", "consistent", {"consistent", "paper"});
   model.network =
       std::make_unique<ChamberNetwork>(model.eos, mode == "paper" ? FlowMode::paper : FlowMode::consistent);
+  if (const auto viscosity = root.optionalChild("viscosity")) {
+    model.network->setViscosity(readViscosity(*viscosity));
+  }
   readChambers(root, *model.network);
   readConduits(root, *model.network);
   readBodies(root, *model.network);

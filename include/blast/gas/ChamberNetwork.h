@@ -16,6 +16,7 @@
 #include "blast/gas/ConduitCharacteristic.h"
 #include "blast/gas/Detonation.h"
 #include "blast/gas/EquationOfState.h"
+#include "blast/gas/GasViscosity.h"
 #include "blast/gas/MovingBody.h"
 #include "blast/gas/NetworkBalance.h"
 
@@ -50,6 +51,9 @@ public:
   // A conduit's geometry changed (a crack opened): rebuilds its flow characteristics.
   void setConduitGeometry(int conduit, const ConduitGeometry &geometry);
   void setConduitOpen(int conduit, bool open);
+  // The gas viscosity used by conduits whose friction follows the Reynolds number.
+  void setViscosity(const GasViscosity &viscosity) { viscosity_ = viscosity; }
+  [[nodiscard]] const GasViscosity &viscosity() const { return viscosity_; }
 
   [[nodiscard]] std::size_t stateSize() const;
   [[nodiscard]] std::vector<double> initialState() const;
@@ -146,6 +150,7 @@ private:
 
   std::shared_ptr<const EquationOfState> eos_;
   FlowMode mode_;
+  GasViscosity viscosity_;
   std::vector<ChamberEntry> chambers_;
   std::vector<ConduitEntry> conduits_;
   std::vector<BodyEntry> bodies_;

@@ -2,6 +2,7 @@
 // A conduit of the gas network: a crack, an opening, a muzzle or an orifice joining two
 // chambers, carrying a steady quasi-1D compressible flow (Section 3.4 of the paper).
 #include "blast/gas/ConduitGeometry.h"
+#include "blast/gas/FrictionFactor.h"
 
 #include <string>
 
@@ -12,6 +13,7 @@ struct ConduitSpec {
   int from = -1; // chamber index; positive mass flow goes from `from` to `to`
   int to = -1;
   ConduitGeometry geometry; // inlet at `from`, outlet at `to`
+  FrictionLaw friction;     // constant: geometry.darcyFriction; reynolds: f(Re) with the network's viscosity
   std::string opensOn;      // event name ("bullet_exit"): closed until it fires; empty: open
 };
 
