@@ -149,7 +149,9 @@ void ChamberNetwork::buildCharacteristics(ConduitEntry &entry) const {
     entry.reverse.reset();
     return;
   }
-  entry.forward = std::make_unique<ConduitCharacteristic>(entry.spec.geometry, eos_->gamma(), mode_);
+  entry.forward = atlas_ && atlas_->serves(entry.spec.geometry)
+                      ? atlas_->characteristic(entry.spec.geometry)
+                      : std::make_unique<ConduitCharacteristic>(entry.spec.geometry, eos_->gamma(), mode_);
   // Built on the first reversed flow: most conduits never reverse, and a table of a duct with
   // friction and area change costs ~17 ms.
   entry.reverse.reset();
@@ -157,8 +159,10 @@ void ChamberNetwork::buildCharacteristics(ConduitEntry &entry) const {
 
 const ConduitCharacteristic &ChamberNetwork::reverseCharacteristic(const ConduitEntry &entry) const {
   if (!entry.reverse) {
-    entry.reverse =
-        std::make_unique<ConduitCharacteristic>(entry.spec.geometry.reversed(), eos_->gamma(), mode_);
+    const ConduitGeometry reversed = entry.spec.geometry.reversed();
+    entry.reverse = atlas_ && atlas_->serves(reversed)
+                        ? atlas_->characteristic(reversed)
+                        : std::make_unique<ConduitCharacteristic>(reversed, eos_->gamma(), mode_);
   }
   return *entry.reverse;
 }
@@ -221,6 +225,10 @@ void ChamberNetwork::setConduitGeometry(int conduit, const ConduitGeometry &geom
   auto &entry = conduits_.at(conduit);
   entry.spec.geometry = geometry;
   buildCharacteristics(entry);
+}
+
+void ChamberNetwork::shareCrackCharacteristics(double logStep) {
+  atlas_ = std::make_unique<ConduitAtlas>(eos_->gamma(), mode_, logStep);
 }
 
 void ChamberNetwork::setConduitOpen(int conduit, bool open) {

@@ -110,6 +110,82 @@ ConduitCharacteristic::ConduitCharacteristic(const ConduitGeometry &geometry, do
   }
 }
 
+std::unique_ptr<ConduitCharacteristic>
+ConduitCharacteristic::blended(const ConduitGeometry &geometry,
+                               const std::array<const ConduitCharacteristic *, 4> &tables,
+                               const std::array<double, 4> &weights) {
+  const ConduitCharacteristic &first = *tables[0];
+  std::unique_ptr<ConduitCharacteristic> out(
+      new ConduitCharacteristic(Unfilled{}, geometry, first.gamma_, first.mode_));
+  for (const ConduitCharacteristic *table : tables) {
+    if (table->closed_ || table->nodes_.size() != first.nodes_.size() || table->gamma_ != first.gamma_) {
+      throw Error("conduit characteristic: blended tables must be open and of one size and gamma");
+    }
+  }
+  out->spacing_ = first.spacing_;
+  out->nodes_.assign(first.nodes_.size(), Node{0.0, 0.0, 0.0, 0.0, 0.0, 0.0});
+  // Phi = prod Phi_k^w_k at equal u: d Phi/du = Phi sum w_k (dPhi_k/du)/Phi_k, and at u = 0 (Phi = 0,
+  // Phi_k ~ Phi_k'(0) u) Phi'(0) = prod Phi_k'(0)^w_k.
+  double logRoot = 0.0;
+  double logChokeFlux = 0.0;
+  ConduitChoking &choking = out->choking_;
+  choking = ConduitChoking{0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+  bool supersonic = true;
+  for (std::size_t k = 0; k < 4; ++k) {
+    const ConduitCharacteristic &t = *tables[k];
+    const double w = weights[k];
+    logRoot += w * std::log(t.chokeRoot_);
+    logChokeFlux += w * std::log(t.choking_.massFlux);
+    choking.inletMach += w * t.choking_.inletMach;
+    choking.exitMach += w * t.choking_.exitMach;
+    supersonic = supersonic && t.choking_.supersonicExitPressureRatio > 0.0;
+    choking.supersonicExitPressureRatio += w * t.choking_.supersonicExitPressureRatio;
+    choking.supersonicExitMach += w * t.choking_.supersonicExitMach;
+  }
+  out->chokeRoot_ = std::exp(logRoot);
+  choking.massFlux = std::exp(logChokeFlux);
+  choking.backPressureRatio = 1.0 - out->chokeRoot_ * out->chokeRoot_;
+  if (!supersonic) {
+    choking.supersonicExitPressureRatio = -1.0;
+    choking.supersonicExitMach = 0.0;
+  }
+  const std::size_t count = first.nodes_.size();
+  std::vector<double> logFlux(count, 0.0);
+  std::vector<double> logRate(count, 0.0);
+  for (std::size_t k = 0; k < 4; ++k) {
+    const ConduitCharacteristic &t = *tables[k];
+    const double w = weights[k];
+    out->chokeRootSlope_ += w * t.chokeRootSlope_ / t.choking_.massFlux * t.chokeRoot_;
+    for (std::size_t i = 0; i < count; ++i) {
+      const Node &a = t.nodes_[i];
+      Node &b = out->nodes_[i];
+      if (i == 0) {
+        logFlux[0] += w * std::log(a.massFluxSlope);
+      } else {
+        logFlux[i] += w * std::log(a.massFlux);
+        logRate[i] += w * a.massFluxSlope / a.massFlux;
+      }
+      b.machIn += w * a.machIn;
+      b.machInSlope += w * a.machInSlope;
+      b.machOut += w * a.machOut;
+      b.machOutSlope += w * a.machOutSlope;
+    }
+  }
+  // dPhi/ds of the blend next to choking, with ds_k/ds = s_c,k / s_c.
+  out->chokeRootSlope_ *= choking.massFlux / out->chokeRoot_;
+  for (std::size_t i = 0; i < count; ++i) {
+    Node &b = out->nodes_[i];
+    if (i == 0) {
+      b.massFlux = 0.0;
+      b.massFluxSlope = std::exp(logFlux[0]);
+    } else {
+      b.massFlux = std::exp(logFlux[i]);
+      b.massFluxSlope = b.massFlux * logRate[i];
+    }
+  }
+  return out;
+}
+
 ConduitSolution ConduitCharacteristic::chokedState(double backPressureRatio) const {
   detail::Duct duct;
   duct.gamma = gamma_;

@@ -1,12 +1,17 @@
 // One conduit solve (target < 1 us median) and one characteristic evaluation (target a few
 // tens of ns), over the solver's paths: orifice, nozzle, Fanno pipe, area change with friction.
+#include "blast/gas/ChamberNetwork.h"
+#include "blast/gas/ConduitAtlas.h"
 #include "blast/gas/ConduitCharacteristic.h"
 #include "blast/gas/ConduitSolver.h"
+#include "blast/gas/IdealGas.h"
+#include "blast/gas/ViscousConduit.h"
 
 #include <benchmark/benchmark.h>
 
 #include <array>
 #include <cstddef>
+#include <memory>
 #include <string>
 
 namespace {
@@ -61,5 +66,128 @@ void BM_CharacteristicBuild(benchmark::State &state) {
   }
 }
 BENCHMARK(BM_CharacteristicBuild)->DenseRange(0, 3)->Unit(benchmark::kMicrosecond);
+
+// Crack geometry updates (friction and area change) and crack flux solves.
+namespace crack {
+
+using blast::gas::ChamberNetwork;
+
+// A vessel venting through one crack of aperture w (slit, D = 2w, f = 0.03) tapering to 60 %.
+ConduitGeometry crackGeometry(double aperture) {
+  return {aperture * 0.01, 0.6 * aperture * 0.01, 0.05, 2.0 * aperture, 0.03};
+}
+
+std::unique_ptr<ChamberNetwork> crackNetwork(bool shared) {
+  auto net = std::make_unique<ChamberNetwork>(std::make_shared<blast::gas::IdealGas>(1.25, 300.0),
+                                              FlowMode::consistent);
+  if (shared) {
+    net->shareCrackCharacteristics();
+  }
+  blast::gas::ChamberSpec vessel;
+  vessel.name = "hole";
+  vessel.volume = 1e-3;
+  vessel.pressure = 1e8;
+  net->addChamber(vessel);
+  blast::gas::ChamberSpec outside;
+  outside.name = "outside";
+  outside.reservoir = true;
+  net->addChamber(outside);
+  blast::gas::ConduitSpec spec;
+  spec.name = "crack";
+  spec.from = 0;
+  spec.to = 1;
+  spec.geometry = crackGeometry(1e-4);
+  net->addConduit(spec);
+  return net;
+}
+
+// The crack opens by 0.05 % per solid step, from 0.1 mm to 0.2 mm over ~1400 steps, and closes
+// again: the shared tables are built on the way up (grid cells entered for the first time) and
+// reused afterwards. Reported per update; the first pass (Iterations(1), "first opening") includes
+// every node table the atlas builds, the repeated passes only the blends.
+void updateSweep(ChamberNetwork &net, int steps) {
+  double aperture = 1e-4;
+  double growth = 1.0005;
+  for (int i = 0; i < steps; ++i) {
+    aperture *= growth;
+    if (aperture > 2e-4 || aperture < 1e-4) {
+      growth = 1.0 / growth;
+    }
+    net.setConduitGeometry(0, crackGeometry(aperture));
+  }
+}
+
+void BM_CrackGeometryUpdateFirstOpening(benchmark::State &state) {
+  const bool shared = state.range(0) == 1;
+  const int steps = shared ? 1400 : 8;
+  state.SetLabel(shared ? "shared tables (atlas)" : "table rebuilt from the ODE");
+  for (auto _ : state) {
+    state.PauseTiming();
+    auto net = crackNetwork(shared);
+    state.ResumeTiming();
+    updateSweep(*net, steps);
+  }
+  // Seconds per update (printed with an SI prefix: "15u" is 15 us).
+  state.counters["per_update"] =
+      benchmark::Counter(static_cast<double>(steps) * static_cast<double>(state.iterations()),
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_CrackGeometryUpdateFirstOpening)->Arg(0)->Arg(1)->Iterations(1)->Unit(benchmark::kMillisecond);
+
+void BM_CrackGeometryUpdateWarm(benchmark::State &state) {
+  auto net = crackNetwork(true);
+  updateSweep(*net, 2800); // the atlas has every node of the sweep
+  double aperture = 1e-4;
+  double growth = 1.0005;
+  for (auto _ : state) {
+    aperture *= growth;
+    if (aperture > 2e-4 || aperture < 1e-4) {
+      growth = 1.0 / growth;
+    }
+    net->setConduitGeometry(0, crackGeometry(aperture));
+  }
+}
+BENCHMARK(BM_CrackGeometryUpdateWarm)->Unit(benchmark::kMicrosecond);
+
+// One flux solve of the crack: the direct ODE-path solve, and the network's table evaluation
+// (the atlas blend evaluates like any table).
+void BM_CrackFluxSolve(benchmark::State &state) {
+  const ConduitGeometry geometry = crackGeometry(1.3e-4);
+  const blast::gas::ConduitAtlas atlas(1.25, FlowMode::consistent);
+  const auto table = atlas.characteristic(geometry);
+  const int method = static_cast<int>(state.range(0));
+  state.SetLabel(method == 0 ? "solveConduit (ODE path)" : "shared-table characteristic");
+  double r = 0.0;
+  for (auto _ : state) {
+    r += 0.0137;
+    if (r >= 1.0) {
+      r -= 1.0;
+    }
+    if (method == 0) {
+      benchmark::DoNotOptimize(blast::gas::solveConduit(geometry, 1.25, r, FlowMode::consistent));
+    } else {
+      benchmark::DoNotOptimize(table->evaluateFlux(r));
+    }
+  }
+}
+BENCHMARK(BM_CrackFluxSolve)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+
+// A slit crack with f = 96/Re (Fanno path): the bracketed root in ln Phi over f(Re).
+void BM_ViscousCrackSolve(benchmark::State &state) {
+  const ConduitGeometry slit{1e-6, 1e-6, 0.05, 2e-4, 0.0};
+  const blast::gas::FrictionLaw law{blast::gas::FrictionModel::reynolds, 0.0,
+                                    blast::gas::slitLaminarConstant};
+  double r = 0.0;
+  for (auto _ : state) {
+    r += 0.0137;
+    if (r >= 1.0) {
+      r -= 1.0;
+    }
+    benchmark::DoNotOptimize(blast::gas::solveViscousConduit(slit, 1.25, r, FlowMode::consistent, law, 1e4));
+  }
+}
+BENCHMARK(BM_ViscousCrackSolve)->Unit(benchmark::kMicrosecond);
+
+} // namespace crack
 
 } // namespace

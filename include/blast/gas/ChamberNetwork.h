@@ -13,6 +13,7 @@
 // keeps scratch space.
 #include "blast/gas/Chamber.h"
 #include "blast/gas/Conduit.h"
+#include "blast/gas/ConduitAtlas.h"
 #include "blast/gas/ConduitCharacteristic.h"
 #include "blast/gas/Detonation.h"
 #include "blast/gas/EquationOfState.h"
@@ -54,6 +55,11 @@ public:
   // The gas viscosity used by conduits whose friction follows the Reynolds number.
   void setViscosity(const GasViscosity &viscosity) { viscosity_ = viscosity; }
   [[nodiscard]] const GasViscosity &viscosity() const { return viscosity_; }
+  // Conduits with friction and an area change (cracks) take their characteristics from shared
+  // dimensionless tables (ConduitAtlas, interpolation error ~4e-5 of the choked flux at the default
+  // step): a geometry update then costs a blend of four tables instead of a rebuild from the ODE.
+  // Applies to conduits added or updated afterwards.
+  void shareCrackCharacteristics(double logStep = 0.025);
 
   [[nodiscard]] std::size_t stateSize() const;
   [[nodiscard]] std::vector<double> initialState() const;
@@ -151,6 +157,7 @@ private:
   std::shared_ptr<const EquationOfState> eos_;
   FlowMode mode_;
   GasViscosity viscosity_;
+  std::unique_ptr<ConduitAtlas> atlas_; // shared crack tables, when enabled
   std::vector<ChamberEntry> chambers_;
   std::vector<ConduitEntry> conduits_;
   std::vector<BodyEntry> bodies_;

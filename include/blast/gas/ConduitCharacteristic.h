@@ -9,6 +9,8 @@
 #include "blast/gas/ConduitGeometry.h"
 #include "blast/gas/ConduitSolver.h"
 
+#include <array>
+#include <memory>
 #include <vector>
 
 namespace blast::gas {
@@ -17,6 +19,13 @@ class ConduitCharacteristic {
 public:
   // intervals: number of table intervals on [0, s_choke] (>= 8).
   ConduitCharacteristic(const ConduitGeometry &geometry, double gamma, FlowMode mode, int intervals = 128);
+
+  // The characteristic of `geometry` blended from tables of the same size: ln Phi, ln s_c and the
+  // Mach numbers weighted at equal table positions u (so that all of them choke together).
+  // weights >= 0, summing to 1 (ConduitAtlas).
+  [[nodiscard]] static std::unique_ptr<ConduitCharacteristic>
+  blended(const ConduitGeometry &geometry, const std::array<const ConduitCharacteristic *, 4> &tables,
+          const std::array<double, 4> &weights);
 
   [[nodiscard]] ConduitSolution evaluate(double backPressureRatio) const;
   // Only Phi and dPhi/d(Pb/P0): the network right-hand side's hot path (no Mach numbers).
@@ -32,6 +41,9 @@ public:
   [[nodiscard]] const ConduitChoking &choking() const { return choking_; }
 
 private:
+  struct Unfilled {};
+  ConduitCharacteristic(Unfilled /*tag*/, const ConduitGeometry &geometry, double gamma, FlowMode mode)
+      : geometry_(geometry), gamma_(gamma), mode_(mode) {}
   struct Node {
     double massFlux;
     double massFluxSlope; // dPhi/du

@@ -1,0 +1,64 @@
+// Crack characteristics interpolated from the shared dimensionless tables of ConduitAtlas against
+// the direct conduit solve, and the atlas's node reuse.
+#include "blast/gas/ConduitAtlas.h"
+
+#include "blast/gas/ConduitSolver.h"
+
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+using blast::gas::ConduitAtlas;
+using blast::gas::ConduitGeometry;
+using blast::gas::FlowMode;
+
+TEST_CASE("conduit atlas: interpolated crack characteristics match the direct solve",
+          "[gas][conduit][atlas]") {
+  const double gamma = 1.25;
+  const ConduitAtlas atlas(gamma, FlowMode::consistent);
+  double worst = 0.0;
+  for (const double fld : {0.037, 0.33, 4.7, 210.0}) {
+    for (const double ratio : {0.42, 0.93, 1.7}) {
+      // A crack of aperture 1e-4 m (D = 2e-4 m), f = 0.03: L from fL/D.
+      const double diameter = 2e-4;
+      const ConduitGeometry crack{1e-6, 1e-6 * ratio, fld * diameter / 0.03, diameter, 0.03};
+      REQUIRE(atlas.serves(crack));
+      const auto table = atlas.characteristic(crack);
+      const double choked = blast::gas::conduitChoking(crack, gamma, FlowMode::consistent).massFlux;
+      double previous = std::numeric_limits<double>::infinity();
+      for (int n = 0; n <= 400; ++n) {
+        const double r = n / 400.0 - 1e-9 * (n % 3);
+        const double fast = table->evaluate(r).massFlux;
+        INFO("fL/D " << fld << " A2/A1 " << ratio << " r " << r);
+        CHECK(fast <= previous);
+        previous = fast;
+        if (r < 1.0) {
+          const double exact = blast::gas::solveConduit(crack, gamma, r, FlowMode::consistent).massFlux;
+          worst = std::max(worst, std::abs(fast - exact) / choked);
+        }
+      }
+    }
+  }
+  INFO("worst flux error / choked flux " << worst);
+  // Bilinear in ln Phi at equal table positions on a 0.025 grid: O(h^2); measured 1.6e-4 at
+  // h = 0.05 and 2.8e-5 at h = 0.02 of the choked flux (largest at the choked flux itself).
+  CHECK(worst < 1e-4);
+}
+
+TEST_CASE("conduit atlas: nearby cracks share the node tables", "[gas][conduit][atlas]") {
+  const ConduitAtlas atlas(1.3, FlowMode::consistent);
+  const ConduitGeometry crack{2e-6, 1e-6, 0.1, 2e-5, 0.02};
+  (void)atlas.characteristic(crack);
+  CHECK(atlas.nodeCount() == 4);
+  // The same crack opening by 1 % per step stays in its grid cell for a few steps.
+  ConduitGeometry wider = crack;
+  wider.hydraulicDiameter *= 1.01;
+  wider.inletArea *= 1.01;
+  wider.outletArea *= 1.01;
+  (void)atlas.characteristic(wider);
+  CHECK(atlas.nodeCount() <= 6);
+  CHECK_FALSE(atlas.serves({1e-6, 1e-6, 0.1, 2e-5, 0.02})); // constant area: Fanno, exact and fast
+  CHECK_FALSE(atlas.serves({2e-6, 1e-6, 0.1, 2e-5, 0.0}));  // no friction
+}
