@@ -2,13 +2,17 @@
 // the direct conduit solve, and the atlas's node reuse.
 #include "blast/gas/ConduitAtlas.h"
 
+#include "blast/gas/ChamberNetwork.h"
 #include "blast/gas/ConduitSolver.h"
+#include "blast/gas/IdealGas.h"
+#include "blast/gas/NetworkIntegrator.h"
 
 #include <catch2/catch.hpp>
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 
 using blast::gas::ConduitAtlas;
 using blast::gas::ConduitGeometry;
@@ -61,4 +65,52 @@ TEST_CASE("conduit atlas: nearby cracks share the node tables", "[gas][conduit][
   CHECK(atlas.nodeCount() <= 6);
   CHECK_FALSE(atlas.serves({1e-6, 1e-6, 0.1, 2e-5, 0.02})); // constant area: Fanno, exact and fast
   CHECK_FALSE(atlas.serves({2e-6, 1e-6, 0.1, 2e-5, 0.0}));  // no friction
+}
+
+TEST_CASE("conduit atlas: a network with shared crack tables follows the one with exact tables",
+          "[gas][network][atlas]") {
+  // A vessel venting through a tapering crack whose aperture is updated every step, as a coupled
+  // run does; with and without the shared tables.
+  const auto run = [](bool shared) {
+    blast::gas::ChamberNetwork net(std::make_shared<blast::gas::IdealGas>(1.25, 300.0), FlowMode::consistent);
+    if (shared) {
+      net.shareCrackCharacteristics();
+    }
+    blast::gas::ChamberSpec vessel;
+    vessel.name = "hole";
+    vessel.volume = 1e-5;
+    vessel.pressure = 5e6;
+    net.addChamber(vessel);
+    blast::gas::ChamberSpec outside;
+    outside.name = "outside";
+    outside.reservoir = true;
+    net.addChamber(outside);
+    const auto crack = [](double aperture) {
+      return ConduitGeometry{aperture * 0.01, 0.6 * aperture * 0.01, 0.05, 2.0 * aperture, 0.03};
+    };
+    blast::gas::ConduitSpec spec;
+    spec.name = "crack";
+    spec.from = 0;
+    spec.to = 1;
+    spec.geometry = crack(1e-4);
+    net.addConduit(spec);
+    blast::gas::IntegratorOptions options;
+    options.relativeTolerance = 1e-9;
+    options.absoluteTolerance = 1e-12;
+    blast::gas::NetworkIntegrator integrator(net, options);
+    double aperture = 1e-4;
+    for (int step = 1; step <= 20; ++step) {
+      aperture *= 1.02;
+      net.setConduitGeometry(0, crack(aperture));
+      integrator.advanceTo(1e-3 * step);
+    }
+    const auto y = integrator.state();
+    return net.chamberState(0, 2e-2, y).pressure;
+  };
+  const double exact = run(false);
+  const double shared = run(true);
+  // The vessel's pressure after 20 updates and a ~20 % blowdown: the shared tables' flux error
+  // (<= 1e-4 of the choked flux, ~2e-5 here) moves it by 3e-6 relative (measured); 1e-5 bounds it.
+  CHECK(shared == Approx(exact).epsilon(1e-5));
+  CHECK(exact < 0.9 * 5e6); // it did vent
 }
