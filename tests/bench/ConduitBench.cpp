@@ -1,5 +1,6 @@
 // One conduit solve (target < 1 us median) and one characteristic evaluation (target a few
-// tens of ns), over the solver's paths: orifice, nozzle, Fanno pipe, area change with friction.
+// tens of ns), over the solver's paths: orifice, nozzle, Fanno pipe, area change with friction;
+// crack geometry updates (rebuilt vs shared tables) and crack flux solves (targets 20 us, 2 us).
 #include "blast/gas/ChamberNetwork.h"
 #include "blast/gas/ConduitAtlas.h"
 #include "blast/gas/ConduitCharacteristic.h"
@@ -13,6 +14,7 @@
 #include <cstddef>
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace {
 
@@ -133,6 +135,41 @@ void BM_CrackGeometryUpdateFirstOpening(benchmark::State &state) {
                          benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_CrackGeometryUpdateFirstOpening)->Arg(0)->Arg(1)->Iterations(1)->Unit(benchmark::kMillisecond);
+
+// 50 cracks of apertures spread over 0.1-0.2 mm, each opening and closing over 1400 steps: the
+// node tables built for one crack serve the others, so the amortised cost falls with their number.
+void BM_CrackGeometryUpdateManyCracks(benchmark::State &state) {
+  constexpr int cracks = 50;
+  constexpr int steps = 1400;
+  for (auto _ : state) {
+    state.PauseTiming();
+    auto net = crackNetwork(true);
+    for (int k = 1; k < cracks; ++k) {
+      blast::gas::ConduitSpec spec = net->conduit(0);
+      spec.name = "crack" + std::to_string(k);
+      net->addConduit(spec);
+    }
+    std::vector<double> aperture(cracks);
+    std::vector<double> growth(cracks, 1.0005);
+    for (int k = 0; k < cracks; ++k) {
+      aperture[static_cast<std::size_t>(k)] = 1e-4 * (1.0 + static_cast<double>(k) / cracks);
+    }
+    state.ResumeTiming();
+    for (int i = 0; i < steps; ++i) {
+      for (std::size_t k = 0; k < cracks; ++k) {
+        aperture[k] *= growth[k];
+        if (aperture[k] > 2e-4 || aperture[k] < 1e-4) {
+          growth[k] = 1.0 / growth[k];
+        }
+        net->setConduitGeometry(static_cast<int>(k), crackGeometry(aperture[k]));
+      }
+    }
+  }
+  state.counters["per_update"] =
+      benchmark::Counter(static_cast<double>(cracks) * steps * static_cast<double>(state.iterations()),
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_CrackGeometryUpdateManyCracks)->Iterations(1)->Unit(benchmark::kMillisecond);
 
 void BM_CrackGeometryUpdateWarm(benchmark::State &state) {
   auto net = crackNetwork(true);
