@@ -63,6 +63,8 @@ constexpr std::size_t kAccumulators = 3; // vented mass, vented energy, work
 constexpr double kLinearFlowDeficit = 4e-6;
 
 // The flux of a conduit with Reynolds-number friction, the upstream chamber at rho0 c0 and T0.
+// Not on the shared crack tables: the root finder's probes of f(Re) land in new grid cells of the
+// atlas at almost every call, each a ~15 ms node build (measured: no gain over the ODE path).
 ViscousConduitSolution viscousFlow(const ConduitSpec &spec, bool forward, double gamma, FlowMode mode,
                                    const GasViscosity &viscosity, double densitySound, double temperature,
                                    double ratio) {

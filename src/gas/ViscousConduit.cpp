@@ -31,7 +31,7 @@ double reynoldsScale(const ConduitGeometry &geometry, FlowMode mode, double dens
 
 ViscousConduitSolution solveViscousConduit(const ConduitGeometry &geometry, double gamma,
                                            double backPressureRatio, FlowMode mode, const FrictionLaw &law,
-                                           double reynoldsScale) {
+                                           double reynoldsScale, const ConduitAtlas *atlas) {
   ViscousConduitSolution out;
   const bool viscous = law.model == FrictionModel::reynolds && geometry.length > 0.0 &&
                        geometry.hydraulicDiameter > 0.0 && !geometry.closed();
@@ -46,6 +46,9 @@ ViscousConduitSolution solveViscousConduit(const ConduitGeometry &geometry, doub
   ConduitGeometry duct = geometry;
   const auto fluxAt = [&](double darcy) {
     duct.darcyFriction = darcy;
+    if (atlas != nullptr && atlas->serves(duct)) {
+      return atlas->flux(duct.frictionParameter(), duct.outletArea / duct.inletArea, backPressureRatio);
+    }
     return solveConduit(duct, gamma, backPressureRatio, mode);
   };
   const auto residual = [&](double logFlux) {

@@ -225,6 +225,29 @@ void BM_ViscousCrackSolve(benchmark::State &state) {
 }
 BENCHMARK(BM_ViscousCrackSolve)->Unit(benchmark::kMicrosecond);
 
+// A tapered slit crack with f(Re): range(0) 0 the ODE path, 1 the shared tables (warm).
+void BM_ViscousTaperedCrackSolve(benchmark::State &state) {
+  const ConduitGeometry crack{1e-6, 0.5e-6, 0.02, 2e-4, 0.0};
+  const blast::gas::FrictionLaw law{blast::gas::FrictionModel::reynolds, 0.0,
+                                    blast::gas::slitLaminarConstant};
+  const blast::gas::ConduitAtlas atlas(1.25, FlowMode::consistent);
+  const blast::gas::ConduitAtlas *shared = state.range(0) == 1 ? &atlas : nullptr;
+  state.SetLabel(shared ? "shared tables" : "ODE path");
+  for (int i = 0; i < 100 && shared; ++i) { // fill the nodes the sweep needs
+    (void)blast::gas::solveViscousConduit(crack, 1.25, 0.0137 * i, FlowMode::consistent, law, 1e4, shared);
+  }
+  double r = 0.0;
+  for (auto _ : state) {
+    r += 0.0137;
+    if (r >= 1.0) {
+      r -= 1.0;
+    }
+    benchmark::DoNotOptimize(
+        blast::gas::solveViscousConduit(crack, 1.25, r, FlowMode::consistent, law, 1e4, shared));
+  }
+}
+BENCHMARK(BM_ViscousTaperedCrackSolve)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+
 } // namespace crack
 
 } // namespace

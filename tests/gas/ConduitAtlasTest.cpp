@@ -6,6 +6,7 @@
 #include "blast/gas/ConduitSolver.h"
 #include "blast/gas/IdealGas.h"
 #include "blast/gas/NetworkIntegrator.h"
+#include "blast/gas/ViscousConduit.h"
 
 #include <catch2/catch.hpp>
 
@@ -113,4 +114,25 @@ TEST_CASE("conduit atlas: a network with shared crack tables follows the one wit
   // (<= 1e-4 of the choked flux, ~2e-5 here) moves it by 3e-6 relative (measured); 1e-5 bounds it.
   CHECK(shared == Approx(exact).epsilon(1e-5));
   CHECK(exact < 0.9 * 5e6); // it did vent
+}
+
+TEST_CASE("conduit atlas: a tapered crack with Reynolds friction solved on the shared tables",
+          "[gas][conduit][atlas][friction]") {
+  const double gamma = 1.3;
+  const ConduitAtlas atlas(gamma, FlowMode::consistent);
+  const ConduitGeometry crack{1e-6, 0.5e-6, 0.02, 2e-4, 0.0}; // slit w = 0.1 mm tapering to half
+  const blast::gas::FrictionLaw law{blast::gas::FrictionModel::reynolds, 1e-6,
+                                    blast::gas::slitLaminarConstant};
+  for (const double scale : {1e2, 1e4, 1e6}) {
+    for (const double r : {0.05, 0.5, 0.9, 0.999, 1.0 - 1e-8}) {
+      const auto exact = blast::gas::solveViscousConduit(crack, gamma, r, FlowMode::consistent, law, scale);
+      const auto fast =
+          blast::gas::solveViscousConduit(crack, gamma, r, FlowMode::consistent, law, scale, &atlas);
+      INFO("Re0 " << scale << " r " << r << " Re " << exact.reynolds);
+      // The atlas's flux error (<= 1e-4 of the choked flux, O(h^2) relative in Phi) passes to the
+      // root in ln Phi damped by 1/(1 - E eta) <= 1: measured <= 2.1e-5 relative; 2e-4 bounds it.
+      CHECK(fast.flow.massFlux == Approx(exact.flow.massFlux).epsilon(2e-4));
+      CHECK(fast.reynolds == Approx(exact.reynolds).epsilon(2e-4));
+    }
+  }
 }

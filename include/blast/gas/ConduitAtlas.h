@@ -10,6 +10,7 @@
 #include "blast/gas/ConduitCharacteristic.h"
 #include "blast/gas/ConduitGeometry.h"
 
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <unordered_map>
@@ -26,10 +27,20 @@ public:
   // The characteristic of `geometry` (served ducts only), interpolated from the grid's tables.
   [[nodiscard]] std::unique_ptr<ConduitCharacteristic> characteristic(const ConduitGeometry &geometry) const;
 
+  // Phi(Pb/P0) of a served duct of friction parameter fL/D and area ratio A_out/A_in, blended
+  // point by point like characteristic() (for solvers that vary fL/D, e.g. Reynolds friction).
+  [[nodiscard]] ConduitSolution flux(double frictionParameter, double areaRatio,
+                                     double backPressureRatio) const;
+
   [[nodiscard]] std::size_t nodeCount() const { return nodes_.size(); }
   [[nodiscard]] double gamma() const { return gamma_; }
 
 private:
+  struct Cell {
+    std::array<const ConduitCharacteristic *, 4> corner;
+    std::array<double, 4> weight;
+  };
+  [[nodiscard]] Cell cellOf(double frictionParameter, double areaRatio) const;
   [[nodiscard]] const ConduitCharacteristic &node(std::int64_t i, std::int64_t j) const;
 
   double gamma_;

@@ -6,6 +6,7 @@
 // d ln f / d ln Re >= -1 (laminar -1, turbulent > -1), so the root is unique; it is bracketed and
 // found by TOMS 748. Near Pb = P0 the laminar law makes the flux linear in the pressure difference
 // (Poiseuille), without the square-root singularity of a constant f.
+#include "blast/gas/ConduitAtlas.h"
 #include "blast/gas/ConduitGeometry.h"
 #include "blast/gas/ConduitSolver.h"
 #include "blast/gas/FrictionFactor.h"
@@ -24,8 +25,13 @@ struct ViscousConduitSolution {
                                    double viscosity);
 
 // The flux with the friction factor of `law` (the geometry's darcyFriction when law is constant).
+// With an atlas (of the same gamma and mode), ducts it serves take Phi_c from its shared tables
+// (~4e-5 of the choked flux) instead of the ODE path. The root finder's probes of f(Re) keep
+// entering new grid cells, each a node build, so this pays only when the calls revisit the same
+// region of (fL/D, Pb/P0) many times (measured 1.5x faster than the ODE path on a sweep in Pb/P0).
 [[nodiscard]] ViscousConduitSolution solveViscousConduit(const ConduitGeometry &geometry, double gamma,
                                                          double backPressureRatio, FlowMode mode,
-                                                         const FrictionLaw &law, double reynoldsScale);
+                                                         const FrictionLaw &law, double reynoldsScale,
+                                                         const ConduitAtlas *atlas = nullptr);
 
 } // namespace blast::gas
