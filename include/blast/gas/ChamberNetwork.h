@@ -23,9 +23,11 @@
 // (setConduitOpen); nothing is ever removed. Charges cannot be added during a run.
 #include "blast/gas/Chamber.h"
 #include "blast/gas/Conduit.h"
+#include "blast/gas/ConduitAtlas.h"
 #include "blast/gas/ConduitCharacteristic.h"
 #include "blast/gas/Detonation.h"
 #include "blast/gas/EquationOfState.h"
+#include "blast/gas/GasViscosity.h"
 #include "blast/gas/MovingBody.h"
 #include "blast/gas/NetworkBalance.h"
 #include "blast/gas/RealGasCharacteristic.h"
@@ -70,6 +72,14 @@ public:
   // A conduit's geometry changed (a crack opened): rebuilds its flow characteristics.
   void setConduitGeometry(int conduit, const ConduitGeometry &geometry);
   void setConduitOpen(int conduit, bool open);
+  // The gas viscosity used by conduits whose friction follows the Reynolds number.
+  void setViscosity(const GasViscosity &viscosity) { viscosity_ = viscosity; }
+  [[nodiscard]] const GasViscosity &viscosity() const { return viscosity_; }
+  // Conduits with friction and an area change (cracks) take their characteristics from shared
+  // dimensionless tables (ConduitAtlas, interpolation error ~4e-5 of the choked flux at the default
+  // step): a geometry update then costs a blend of four tables instead of a rebuild from the ODE.
+  // Applies to conduits added or updated afterwards.
+  void shareCrackCharacteristics(double logStep = 0.025);
 
   [[nodiscard]] std::size_t stateSize() const;
   [[nodiscard]] std::vector<double> initialState() const;
@@ -206,6 +216,8 @@ private:
   bool realGas_ = false; // conduits follow the EOS's own isentrope (not the perfect-gas forms)
   // Real-gas tables by (A2/A1, fL/D), kept while a conduit uses them.
   mutable std::map<std::pair<double, double>, std::shared_ptr<const RealGasCharacteristic>> realGasTables_;
+  GasViscosity viscosity_;
+  std::unique_ptr<ConduitAtlas> atlas_; // shared crack tables, when enabled
   std::vector<ChamberEntry> chambers_;
   std::vector<ConduitEntry> conduits_;
   std::vector<BodyEntry> bodies_;
