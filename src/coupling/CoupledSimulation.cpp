@@ -25,6 +25,7 @@ struct CoupledSimulation::Loads {
   std::vector<double> chamber;  // Pa, on each coupled chamber's boundary
   std::vector<int> faceChamber; // per crack face: the network chamber whose gas fills it, or -1
   std::vector<double> face;     // Pa, per crack face
+  bool held = false;            // ref. [15]'s held pressure: on the whole boundary, front or not
 };
 
 CoupledSimulation::CoupledSimulation(std::unique_ptr<solid::SolidModel> solid,
@@ -112,7 +113,8 @@ CoupledSimulation::CoupledSimulation(std::unique_ptr<solid::SolidModel> solid,
                                     fronts = std::move(fronts)](double t, int face) {
                            const auto k = static_cast<std::size_t>(face);
                            const int c = owner[k];
-                           if (c < 0 || !fronts[static_cast<std::size_t>(c)].reached(along[k], t)) {
+                           if (c < 0 ||
+                               (!loads->held && !fronts[static_cast<std::size_t>(c)].reached(along[k], t))) {
                              return 0.0;
                            }
                            return loads->chamber[static_cast<std::size_t>(c)];
@@ -167,6 +169,7 @@ void CoupledSimulation::loadSolid() {
     pressures_[i] = chambers[i].pressure;
   }
   const bool held = holding(time_);
+  loads_->held = held;
   for (std::size_t c = 0; c < couplings_.size(); ++c) {
     auto &state = states_[c];
     state.pressure = pressures_[static_cast<std::size_t>(couplings_[c].chamber)];

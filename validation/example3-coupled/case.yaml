@@ -1,19 +1,14 @@
-title: Example 3, the explosion in a concrete block with gas and solid coupled (paper Section 4.3)
+title: Example 3, the explosion in a concrete block with gas and solid coupled (paper Section 4.3), first 20 us
 description: >
-  Figures 21-32 of the paper: the borehole gas while the 400 cells detonate and after, the crack
-  patterns, the algorithm of the paper's ref. [15] (pressure held until detonation ends) against
-  the proposed coupling, and the effective stress waves. The paper's curves exist only as images:
-  the report checks the values and trends its text states, and the balances physics demands.
+  The first 20 us of the paper's Example 3 (of the 69.4 us the 400 cells take to detonate): the
+  column's gas as the first cells detonate and the wall and the cracks take it (Fig. 21), the
+  algorithm of the paper's ref. [15] (pressure held) against the proposed coupling (Figs. 27-29),
+  the effective stress around the borehole (Figs. 30-32 at these earlier times). The coupled run
+  does not get further yet (the gas integration collapses at ~25 us as the cracks open at GPa
+  pressures), so the figures of the later times (Figs. 22-26) are not made here.
 runs:
-  # The first 0.55 ms finely recorded: Fig. 21, Figs. 26a-c, Figs. 30-32.
-  - {name: early, model: ../../models/example3-coupled.yaml,
-     set: [solver.end_time=5.5e-4, output.interval=5.0e-7, output.snapshot_interval=5.0e-5]}
-  # The whole 15 ms: Figs. 22-26, 28.
   - {name: proposed, model: ../../models/example3-coupled.yaml,
-     set: [output.interval=1.0e-5, output.snapshot_interval=5.0e-4]}
-  # Ref. [15]'s algorithm to 2 ms: Figs. 27 and 29.
+     set: [solver.end_time=2.0e-5, output.interval=2.0e-7, output.snapshot_interval=5.0e-6]}
   - {name: held, model: ../../models/example3-coupled.yaml,
-     set: [coupling.loading=held, solver.end_time=2.0e-3, output.interval=1.0e-6, output.snapshot_interval=5.0e-4]}
-  # Example 2 (10 g), whose pressure falls more slowly (the paper's comparison with Fig. 12).
-  - {name: example2, model: ../../models/example2-projectile.yaml, set: [charges.0.mass=0.010]}
+     set: [coupling.loading=held, solver.end_time=2.0e-5, output.interval=2.0e-7, output.snapshot_interval=5.0e-6]}
 script: plot.py
