@@ -1,6 +1,7 @@
 // Cracks with Reynolds-number friction inside the chamber network: the analytic Jacobian, the
 // bound on the near-equilibrium regularisation of constant-friction conduits, conservation, and
 // the model-file keys with their checks.
+#include "JacobianCheck.h"
 #include "blast/core/Error.h"
 #include "blast/gas/ChamberNetwork.h"
 #include "blast/gas/ConduitSolver.h"
@@ -59,38 +60,8 @@ TEST_CASE("crack network: the analytic Jacobian matches finite differences with 
   CHECK_FALSE(net.conduitFlow(0, 0.0, y).choked);
   CHECK(net.conduitFlow(1, 0.0, y).massFlow < 0.0);
   CHECK(net.conduitFlow(2, 0.0, y).choked);
-  const SparsePattern &pattern = net.jacobianPattern();
-  std::vector<double> values(pattern.rowIndex.size());
-  net.implicitJacobian(0.0, y, values);
-  const std::size_t n = y.size();
-  std::vector<double> plus(n), minus(n);
-  for (std::size_t column = 0; column < n; ++column) {
-    auto yp = y;
-    auto ym = y;
-    const double h = 1e-6 * std::max(std::fabs(y[column]), 1e-6);
-    yp[column] += h;
-    ym[column] -= h;
-    net.implicitRhs(0.0, yp, plus);
-    net.implicitRhs(0.0, ym, minus);
-    std::vector<double> analytic(n, 0.0);
-    double columnScale = 0.0;
-    for (std::size_t row = 0; row < n; ++row) {
-      columnScale = std::max(columnScale, std::fabs((plus[row] - minus[row]) / (2.0 * h)));
-    }
-    for (auto p = pattern.columnStart[column]; p < pattern.columnStart[column + 1]; ++p) {
-      analytic[static_cast<std::size_t>(pattern.rowIndex[static_cast<std::size_t>(p)])] =
-          values[static_cast<std::size_t>(p)];
-    }
-    for (std::size_t row = 0; row < n; ++row) {
-      const double fd = (plus[row] - minus[row]) / (2.0 * h);
-      // Central differences: truncation ~1e-12, round-off ~1e-10 of the column scale; the viscous
-      // flux slope carries a one-sided difference in f of 1e-6 relative: 1e-5 of the column scale.
-      const double floor =
-          1e-6 * std::fabs(0.5 * (plus[row] + minus[row])) / std::max(std::fabs(y[column]), 1e-30);
-      INFO("row " << row << " column " << column << " analytic " << analytic[row] << " fd " << fd);
-      CHECK(std::fabs(analytic[row] - fd) <= 1e-5 * columnScale + floor);
-    }
-  }
+  // The viscous flux slope carries a one-sided difference in f of 1e-6 relative: 1e-5.
+  blast::gas::testing::checkJacobian(net, y, 1e-5);
 }
 
 TEST_CASE("crack network: the near-equilibrium regularisation changes Phi by less than 1e-3",

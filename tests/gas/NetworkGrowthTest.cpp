@@ -2,6 +2,7 @@
 // bodies added between advanceTo calls), external volumes with their P dV work, geometry changes,
 // conduits opened and closed, restarts. Against closed forms, conservation to round-off and the
 // same network built whole from the start.
+#include "JacobianCheck.h"
 #include "blast/core/Error.h"
 #include "blast/gas/ChamberNetwork.h"
 #include "blast/gas/IdealGas.h"
@@ -415,37 +416,7 @@ TEST_CASE("The Jacobian pattern of a grown network is rebuilt and matches finite
   CHECK(pattern.size == net.stateSize());
   CHECK(pattern.rowIndex.size() > oldNonzeros);
   const auto y = net.initialState();
-  std::vector<double> values(pattern.rowIndex.size());
-  net.implicitJacobian(0.0, y, values);
-  const std::size_t n = y.size();
-  std::vector<double> plus(n), minus(n);
-  for (std::size_t column = 0; column < n; ++column) {
-    auto yp = y;
-    auto ym = y;
-    const double h = 1e-6 * std::max(std::fabs(y[column]), 1e-6);
-    yp[column] += h;
-    ym[column] -= h;
-    net.implicitRhs(0.0, yp, plus);
-    net.implicitRhs(0.0, ym, minus);
-    std::vector<double> analytic(n, 0.0);
-    double columnScale = 0.0;
-    for (std::size_t row = 0; row < n; ++row) {
-      columnScale = std::max(columnScale, std::fabs(plus[row] - minus[row]) / (2.0 * h));
-    }
-    for (auto p = pattern.columnStart[column]; p < pattern.columnStart[column + 1]; ++p) {
-      analytic[static_cast<std::size_t>(pattern.rowIndex[static_cast<std::size_t>(p)])] =
-          values[static_cast<std::size_t>(p)];
-    }
-    for (std::size_t row = 0; row < n; ++row) {
-      const double fd = (plus[row] - minus[row]) / (2.0 * h);
-      // As the Jacobian test of a network built whole: 1e-4 of the column's largest entry (PCHIP
-      // slope error) plus a floor for entries that vanish analytically.
-      const double floor =
-          1e-6 * std::fabs(0.5 * (plus[row] + minus[row])) / std::max(std::fabs(y[column]), 1e-30);
-      INFO("row " << row << " column " << column);
-      CHECK(std::fabs(analytic[row] - fd) <= 1e-4 * columnScale + floor);
-    }
-  }
+  blast::gas::testing::checkJacobian(net, y, 1e-4);
 }
 
 TEST_CASE("One evaluation observes every chamber and conduit as the per-item queries do",

@@ -1,4 +1,5 @@
 // The chamber network and its integrator against closed forms and conservation laws.
+#include "JacobianCheck.h"
 #include "blast/gas/ChamberNetwork.h"
 #include "blast/gas/ConduitSolver.h"
 #include "blast/gas/DensityPowerEos.h"
@@ -138,46 +139,7 @@ TEST_CASE("A closed conduit carries nothing and a zero-area one is never NaN", "
   CHECK(std::isfinite(flow.machIn));
 }
 
-namespace {
-// Every entry of the analytic Jacobian against central differences of the implicit right-hand side.
-void checkJacobian(const ChamberNetwork &net, std::span<const double> state) {
-  const std::vector<double> y(state.begin(), state.end());
-  const SparsePattern &pattern = net.jacobianPattern();
-  std::vector<double> values(pattern.rowIndex.size());
-  net.implicitJacobian(0.0, y, values);
-  const std::size_t n = y.size();
-  std::vector<double> plus(n), minus(n);
-  for (std::size_t column = 0; column < n; ++column) {
-    auto yp = y;
-    auto ym = y;
-    const double h = 1e-6 * std::max(std::fabs(y[column]), 1e-6);
-    yp[column] += h;
-    ym[column] -= h;
-    net.implicitRhs(0.0, yp, plus);
-    net.implicitRhs(0.0, ym, minus);
-    std::vector<double> fd(n), analytic(n, 0.0);
-    double columnScale = 0.0;
-    for (std::size_t row = 0; row < n; ++row) {
-      fd[row] = (plus[row] - minus[row]) / (2.0 * h);
-      columnScale = std::max(columnScale, std::fabs(fd[row]));
-    }
-    for (auto p = pattern.columnStart[column]; p < pattern.columnStart[column + 1]; ++p) {
-      analytic[static_cast<std::size_t>(pattern.rowIndex[static_cast<std::size_t>(p)])] =
-          values[static_cast<std::size_t>(p)];
-    }
-    for (std::size_t row = 0; row < n; ++row) {
-      // Central differences with h = 1e-6 y: truncation ~1e-12, round-off ~1e-10 of the column's
-      // scale; the PCHIP table of Phi has a slope error below 1e-4 relative. So 1e-4 of the
-      // largest entry of the column, and, for entries that vanish (an ideal gas's pressure does
-      // not depend on m at fixed U), a derivative that would move f by 1e-6 of itself when y doubles.
-      const double floor =
-          1e-6 * std::fabs(0.5 * (plus[row] + minus[row])) / std::max(std::fabs(y[column]), 1e-30);
-      INFO("row " << row << " column " << column << " analytic " << analytic[row] << " fd " << fd[row]);
-      CHECK(std::fabs(analytic[row] - fd[row]) <= 1e-4 * columnScale + floor);
-    }
-  }
-}
-} // namespace
+using blast::gas::testing::checkJacobian;
 
 TEST_CASE("The analytic Jacobian matches finite differences of the implicit right-hand side",
           "[gas][network][jacobian]") {
@@ -192,7 +154,7 @@ TEST_CASE("The analytic Jacobian matches finite differences of the implicit righ
   CHECK_FALSE(net.conduitFlow(0, 0.0, y).choked);
   CHECK(net.conduitFlow(1, 0.0, y).choked);
   CHECK(net.conduitFlow(2, 0.0, y).massFlow < 0.0);
-  checkJacobian(net, y);
+  checkJacobian(net, y, 1e-4);
 }
 
 TEST_CASE("A projectile driven by an isentropic expansion gets the isentropic work", "[gas][network][body]") {
@@ -281,7 +243,7 @@ TEST_CASE("The analytic Jacobian matches finite differences for a real gas",
   CHECK(net.conduitFlow(2, 0.0, y).massFlow < 0.0);
   CHECK_FALSE(net.conduitFlow(2, 0.0, y).choked);
   // The flux now also depends on the upstream ln Z, whose derivative enters d(mdot)/d(m, U).
-  checkJacobian(net, y);
+  checkJacobian(net, y, 1e-4);
 }
 
 TEST_CASE("The analytic Jacobian matches finite differences for a Noble-Abel gas",
@@ -299,7 +261,7 @@ TEST_CASE("The analytic Jacobian matches finite differences for a Noble-Abel gas
   CHECK_FALSE(net.conduitFlow(0, 0.0, y).choked);
   CHECK(net.conduitFlow(1, 0.0, y).choked);
   CHECK(net.conduitFlow(2, 0.0, y).massFlow < 0.0);
-  checkJacobian(net, y);
+  checkJacobian(net, y, 1e-4);
 }
 
 TEST_CASE("A real-gas vessel vents at the real-gas solver's flux and conserves mass and energy",
