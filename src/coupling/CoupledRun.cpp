@@ -33,8 +33,9 @@ CoupledRunSummary runCoupledModel(const io::InputNode &root, const CoupledRunOpt
     const double error = history.solidEnergyError();
     if (error > 0.5) {
       // Half of the energy unaccounted for: the explicit integration has become unstable.
-      throw SolverError("coupled: the solid's energy balance is violated by " + std::to_string(100.0 * error) +
-                        " % of the energy released at t = " + std::to_string(sim.time()) + " s (unstable run)");
+      throw SolverError(
+          "coupled: the solid's energy balance is violated by " + std::to_string(100.0 * error) +
+          " % of the energy released at t = " + std::to_string(sim.time()) + " s (unstable run)");
     }
     history.record();
   };

@@ -183,14 +183,14 @@ void CrackChambers::update(const solid::SolidModel &solid, const solid::CrackNet
     // quick to rebuild as the crack opens), with the crack's mean hydraulic diameter.
     const double mouthDiameter = gas::slitHydraulicDiameter(meanAperture);
     const gas::ConduitGeometry mouthGeometry{c.mouth * r.mouthWidth, c.mouth * r.mouthWidth,
-                                             sharedLength(reachLength, mouthDiameter, friction_), mouthDiameter,
-                                             friction_};
+                                             sharedLength(reachLength, mouthDiameter, friction_),
+                                             mouthDiameter, friction_};
     setGeometry(network, c.conduit, mouthGeometry, c.geometry, c.open, c.mouth > 0.0 && r.length > 0.0);
     if (atmosphere_ >= 0 && c.ventAperture > 0.0) {
       const double ventDiameter = gas::slitHydraulicDiameter(c.ventAperture);
       const gas::ConduitGeometry ventGeometry{c.ventAperture * r.ventWidth, c.ventAperture * r.ventWidth,
-                                              sharedLength(reachLength, ventDiameter, friction_), ventDiameter,
-                                              friction_};
+                                              sharedLength(reachLength, ventDiameter, friction_),
+                                              ventDiameter, friction_};
       if (c.vent < 0) {
         gas::ConduitSpec vent;
         vent.name = network.chamber(c.chamber).name + "_vent";

@@ -197,8 +197,8 @@ private:
 RealGasCharacteristic::RealGasCharacteristic(const ConduitGeometry &geometry,
                                              std::shared_ptr<const EquationOfState> eos, FlowMode mode,
                                              double spacing, int intervals)
-    : geometry_(geometry), eos_(std::move(eos)), mode_(mode), closed_(geometry.closed()), intervals_(intervals),
-      spacing_(spacing), inverseSpacing_(1.0 / spacing) {
+    : geometry_(geometry), eos_(std::move(eos)), mode_(mode), closed_(geometry.closed()),
+      intervals_(intervals), spacing_(spacing), inverseSpacing_(1.0 / spacing) {
   if (!eos_) {
     throw Error("real-gas conduit characteristic: no equation of state");
   }

@@ -5,14 +5,17 @@ namespace blast::solid {
 SolidHistory::SolidHistory(io::HistoryWriter &writer, std::vector<std::string> volumeBoundaries,
                            const std::string &prefix)
     : writer_(writer), volumeBoundaries_(std::move(volumeBoundaries)) {
-  kinetic_ = writer_.addSeries(prefix + "kinetic_energy", "J", "kinetic energy (per m of thickness in plane strain)");
+  kinetic_ = writer_.addSeries(prefix + "kinetic_energy", "J",
+                               "kinetic energy (per m of thickness in plane strain)");
   strain_ = writer_.addSeries(prefix + "strain_energy", "J", "elastic strain energy of the triangles");
   cohesive_ = writer_.addSeries(prefix + "cohesive_energy", "J", "elastic energy stored in cohesive cracks");
   contact_ = writer_.addSeries(prefix + "contact_energy", "J", "energy stored in contact penalty springs");
-  fracture_ = writer_.addSeries(prefix + "fracture_dissipated", "J", "energy dissipated by cohesive cracking");
+  fracture_ =
+      writer_.addSeries(prefix + "fracture_dissipated", "J", "energy dissipated by cohesive cracking");
   friction_ = writer_.addSeries(prefix + "friction_dissipated", "J", "energy dissipated by contact friction");
   damping_ = writer_.addSeries(prefix + "damping_dissipated", "J", "energy dissipated by mass damping");
-  work_ = writer_.addSeries(prefix + "external_work", "J", "work of loads, prescribed velocities and gravity");
+  work_ =
+      writer_.addSeries(prefix + "external_work", "J", "work of loads, prescribed velocities and gravity");
   residual_ = writer_.addSeries(prefix + "energy_residual", "J", "energy balance residual");
   relative_ = writer_.addSeries(prefix + "energy_balance_error", "1",
                                 "energy balance residual relative to the energy exchanged");
@@ -23,7 +26,8 @@ SolidHistory::SolidHistory(io::HistoryWriter &writer, std::vector<std::string> v
   timeStep_ = writer_.addSeries(prefix + "time_step", "s", "time step");
   volumes_.reserve(volumeBoundaries_.size());
   for (const auto &name : volumeBoundaries_) {
-    volumes_.push_back(writer_.addSeries(prefix + name + "_volume", "m^3", "volume enclosed by boundary " + name));
+    volumes_.push_back(
+        writer_.addSeries(prefix + name + "_volume", "m^3", "volume enclosed by boundary " + name));
   }
 }
 

@@ -168,7 +168,8 @@ TEST_CASE("conduit: the ODE path joins the closed forms continuously", "[gas][co
   }
 }
 
-TEST_CASE("conduit: paper and consistent modes agree and differ where docs/physics.md says", "[gas][conduit]") {
+TEST_CASE("conduit: paper and consistent modes agree and differ where docs/physics.md says",
+          "[gas][conduit]") {
   const double gamma = 1.4;
   // Constant area with friction: Section 3.4 as printed is Fanno flow, hence exact.
   const ConduitGeometry pipe{1e-4, 1e-4, 1.0, 0.01, 0.02};

@@ -1,0 +1,36 @@
+// The coupled Example 3 (models/example3-coupled.yaml): the first microseconds, while the cells
+// detonate and the first cracks take gas. Counters: wall seconds per macro step of the solid, of the
+// gas (ARKODE advances, table builds) and of the coupling's own work (volumes, crack chambers and
+// conduits, loads), and the coupling's share of the solid's (target <= 0.2).
+#include "blast/coupling/CoupledModel.h"
+
+#include <benchmark/benchmark.h>
+
+#include <string>
+
+namespace {
+
+void BM_CoupledExample3(benchmark::State &state) {
+  const std::string model = std::string(BLAST_SOURCE_DIR) + "/models/example3-coupled.yaml";
+  const double endTime = static_cast<double>(state.range(0)) * 1e-6;
+  double solid = 0.0, gas = 0.0, coupling = 0.0;
+  long steps = 0;
+  for (auto _ : state) {
+    const auto root = blast::io::InputNode::loadFile(model, {"solver.end_time=" + std::to_string(endTime)});
+    auto loaded = blast::coupling::loadCoupledModel(root);
+    loaded.simulation->advanceTo(endTime);
+    solid = loaded.simulation->solidSeconds();
+    gas = loaded.simulation->gasSeconds();
+    coupling = loaded.simulation->couplingSeconds();
+    steps = loaded.simulation->macroSteps();
+  }
+  const auto perStep = [&](double seconds) { return seconds / static_cast<double>(steps); };
+  state.counters["macro_steps"] = static_cast<double>(steps);
+  state.counters["solid_us_per_step"] = 1e6 * perStep(solid);
+  state.counters["gas_us_per_step"] = 1e6 * perStep(gas);
+  state.counters["coupling_us_per_step"] = 1e6 * perStep(coupling);
+  state.counters["coupling_over_solid"] = coupling / solid;
+}
+BENCHMARK(BM_CoupledExample3)->Arg(2)->Arg(10)->Unit(benchmark::kMillisecond)->Iterations(1);
+
+} // namespace
