@@ -138,10 +138,17 @@ struct Reference {
 
   // The largest X1 whose flow stays subsonic to the exit: bisection on that predicate (a scalar
   // ODE's trajectories do not cross, so it is monotone in X1).
+  // The bracket's subsonic end is kept (its midpoint may choke, and a choked flow has no exit
+  // pressure to read).
   void findChoking() {
-    chokeX1 = bisect([&](Real t) { return logExitPressure(std::exp(t)) ? -1.0L : 1.0L; }, -70.0L, 0.0L, 64);
-    chokeX1 = std::exp(chokeX1);
-    chokeLogExit = *logExitPressure(chokeX1);
+    Real low = -70.0L;
+    Real high = 0.0L;
+    for (int i = 0; i < 64; ++i) {
+      const Real middle = 0.5L * (low + high);
+      (logExitPressure(std::exp(middle)) ? low : high) = middle;
+    }
+    chokeX1 = std::exp(low);
+    chokeLogExit = logExitPressure(chokeX1).value();
   }
   Real chokeX1 = 1.0L;
   Real chokeLogExit = 0.0L;
@@ -163,7 +170,7 @@ struct Reference {
     int side = 0;
     for (int i = 0; i < 200 && b - a > 1e-18L * b; ++i) {
       const Real c = (a * fb - b * fa) / (fb - fa);
-      const Real fc = *logExitPressure(c) - target;
+      const Real fc = logExitPressure(c).value() - target; // c lies in [0, X1_choke]: subsonic
       if (fc == 0.0L) {
         a = b = c;
         break;
