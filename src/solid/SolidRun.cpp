@@ -9,6 +9,7 @@
 #include "blast/solid/VtuWriter.h"
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 
 namespace blast::solid {
@@ -303,6 +304,18 @@ int runSolidModel(const io::InputNode &root, const SolidRunOptions &options) {
   }
   if (!options.quiet) {
     progress.finish(model->time(), model->steps());
+    // Every run reports its balance.
+    const auto e = model->energies();
+    std::printf("solid run to t = %.6g s: %ld steps, %zu failed edges, %zu fragments\n", model->time(),
+                model->steps(), model->failedEdgeCount(), model->fragments().size());
+    std::printf(
+        "  energy balance: kinetic %.6e + strain %.6e + cohesive %.6e + contact %.6e + dissipated %.6e "
+        "vs work %.6e + initial %.6e J; residual %.3e J, relative error %.2e\n",
+        e.kinetic, e.strain, e.cohesiveStored, e.contactStored,
+        e.fractureDissipated + e.frictionDissipated + e.dampingDissipated, e.externalWork, e.initial,
+        e.residual(), e.relativeError());
+    std::printf("  history: %s, snapshots: %s\n", (out / "history.nc").string().c_str(),
+                snapshots.pvdPath().c_str());
   }
   return 0;
 }
