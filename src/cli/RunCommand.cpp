@@ -2,6 +2,7 @@
 // `coupling:` block runs the gas network and the solid together, one with only a `solid:` block
 // the FEM/DEM solid; otherwise it is a gas-network model.
 #include "Commands.h"
+#include "blast/core/Error.h"
 #include "blast/gas/GasRun.h"
 #include "blast/io/InputNode.h"
 
@@ -12,6 +13,7 @@
 #include "blast/coupling/CoupledRun.h"
 #endif
 
+#include <filesystem>
 #include <memory>
 #include <string>
 #include <vector>
@@ -29,6 +31,13 @@ struct RunArguments {
 
 int runModelFile(const std::string &model, const std::string &outputDirectory,
                  const std::vector<std::string> &overrides, bool quiet) {
+  // Bad usage, refused before anything runs (exit 2).
+  if (outputDirectory.empty()) {
+    throw InputError("-o: the output directory must not be empty");
+  }
+  if (std::filesystem::exists(outputDirectory) && !std::filesystem::is_directory(outputDirectory)) {
+    throw InputError("-o: '" + outputDirectory + "' is an existing file, not a directory");
+  }
   const io::InputNode root = io::InputNode::loadFile(model, overrides);
   if (root.has("coupling")) {
 #ifdef BLAST_HAVE_COUPLING

@@ -24,6 +24,8 @@ if(TARGET blastfdem)
                          run ${data}/bad-negative-volume.yaml -o ${out}/negative)
   blast_run_command_test("a missing model file exits 2" 2 "model: File does not exist"
                          run ${data}/no-such-model.yaml)
+  blast_run_command_test("an output directory that is a file exits 2" 2 "-o: '.*' is an existing file, not a directory"
+                         run ${PROJECT_SOURCE_DIR}/models/vessel-blowdown.yaml -o ${PROJECT_SOURCE_DIR}/README.md)
   blast_run_command_test("an override of a missing path exits 2" 2 "key 'eos\\.gama'"
                          run ${PROJECT_SOURCE_DIR}/models/vessel-blowdown.yaml -o ${out}/set --set eos.gama=1.3)
 endif()
