@@ -602,21 +602,33 @@ ChamberNetwork::ConduitEvaluation ChamberNetwork::evaluateConduit(int k, bool wi
   const double densitySoundGain = viscous ? 1.0 + viscousSolution->scaleLogSlope : 1.0;
   result.flow.massFlow = sign * area * densitySound * solution.massFlux;
   result.flow.energyFlow = result.flow.massFlow * su.enthalpy;
-  const ChamberSensitivity &du = sensitivities_[static_cast<std::size_t>(up)];
-  const ChamberSensitivity &dd = sensitivities_[static_cast<std::size_t>(down)];
+  fluxDerivatives(result, forward, sign * area, densitySound, solution.massFlux, densitySoundGain,
+                  solution.massFluxSlope, 0.0, ratio, su, sensitivities_[static_cast<std::size_t>(up)],
+                  sensitivities_[static_cast<std::size_t>(down)]);
+  return result;
+}
+
+// mdot = scale rho0 c0 Phi(Pb/P0, ln Z0) and the enthalpy it carries, differentiated with respect to
+// the (m, U) of the upstream and downstream chambers, then mapped onto `from` and `to`.
+// `densitySoundGain` = 1 + d ln Phi / d ln(rho0 c0) (a viscous conduit's Re0); `nonIdealitySlope` =
+// dPhi / d ln Z0 (0 for a perfect gas).
+void ChamberNetwork::fluxDerivatives(ConduitEvaluation &result, bool forward, double scale,
+                                     double densitySound, double massFlux, double densitySoundGain,
+                                     double ratioSlope, double nonIdealitySlope, double ratio,
+                                     const ChamberState &up, const ChamberSensitivity &du,
+                                     const ChamberSensitivity &dd) {
   double dFup[2];
   double dFdown[2];
   double dEup[2];
   double dEdown[2];
   for (int j = 0; j < 2; ++j) {
-    const double dRatioUp = -ratio / su.pressure * du.dPressure[j];
-    const double dRatioDown = dd.dPressure[j] / su.pressure;
-    dFup[j] = sign * area *
-              (du.dDensitySound[j] * solution.massFlux * densitySoundGain +
-               densitySound * solution.massFluxSlope * dRatioUp);
-    dFdown[j] = sign * area * densitySound * solution.massFluxSlope * dRatioDown;
-    dEup[j] = dFup[j] * su.enthalpy + result.flow.massFlow * du.dEnthalpy[j];
-    dEdown[j] = dFdown[j] * su.enthalpy;
+    const double dRatioUp = -ratio / up.pressure * du.dPressure[j];
+    const double dRatioDown = dd.dPressure[j] / up.pressure;
+    dFup[j] = scale * (du.dDensitySound[j] * massFlux * densitySoundGain +
+                       densitySound * (ratioSlope * dRatioUp + nonIdealitySlope * du.dNonIdeality[j]));
+    dFdown[j] = scale * densitySound * ratioSlope * dRatioDown;
+    dEup[j] = dFup[j] * up.enthalpy + result.flow.massFlow * du.dEnthalpy[j];
+    dEdown[j] = dFdown[j] * up.enthalpy;
   }
   for (int j = 0; j < 2; ++j) {
     result.dMassFlowFrom[j] = forward ? dFup[j] : dFdown[j];
@@ -624,7 +636,6 @@ ChamberNetwork::ConduitEvaluation ChamberNetwork::evaluateConduit(int k, bool wi
     result.dEnergyFlowFrom[j] = forward ? dEup[j] : dEdown[j];
     result.dEnergyFlowTo[j] = forward ? dEdown[j] : dEup[j];
   }
-  return result;
 }
 
 void ChamberNetwork::conduitMassFlow(int k, double &massFlow, double &energyFlow) const {
@@ -980,29 +991,9 @@ ChamberNetwork::ConduitEvaluation ChamberNetwork::evaluateRealGasConduit(int k, 
   const RealGasCharacteristic::Flux solution = regularisedRealFlux(characteristic, ratio, v);
   result.flow.massFlow = sign * area * densitySound * solution.massFlux;
   result.flow.energyFlow = result.flow.massFlow * su.enthalpy;
-  const ChamberSensitivity &du = sensitivities_[static_cast<std::size_t>(up)];
-  const ChamberSensitivity &dd = sensitivities_[static_cast<std::size_t>(down)];
-  double dFup[2];
-  double dFdown[2];
-  double dEup[2];
-  double dEdown[2];
-  for (int j = 0; j < 2; ++j) {
-    const double dRatioUp = -ratio / su.pressure * du.dPressure[j];
-    const double dRatioDown = dd.dPressure[j] / su.pressure;
-    dFup[j] = sign * area *
-              (du.dDensitySound[j] * solution.massFlux +
-               densitySound * (solution.massFluxSlope * dRatioUp +
-                               solution.massFluxNonIdealitySlope * du.dNonIdeality[j]));
-    dFdown[j] = sign * area * densitySound * solution.massFluxSlope * dRatioDown;
-    dEup[j] = dFup[j] * su.enthalpy + result.flow.massFlow * du.dEnthalpy[j];
-    dEdown[j] = dFdown[j] * su.enthalpy;
-  }
-  for (int j = 0; j < 2; ++j) {
-    result.dMassFlowFrom[j] = forward ? dFup[j] : dFdown[j];
-    result.dMassFlowTo[j] = forward ? dFdown[j] : dFup[j];
-    result.dEnergyFlowFrom[j] = forward ? dEup[j] : dEdown[j];
-    result.dEnergyFlowTo[j] = forward ? dEdown[j] : dEup[j];
-  }
+  fluxDerivatives(result, forward, sign * area, densitySound, solution.massFlux, 1.0, solution.massFluxSlope,
+                  solution.massFluxNonIdealitySlope, ratio, su, sensitivities_[static_cast<std::size_t>(up)],
+                  sensitivities_[static_cast<std::size_t>(down)]);
   return result;
 }
 

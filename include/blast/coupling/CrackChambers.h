@@ -73,7 +73,6 @@ private:
   double tolerance_;
   std::vector<CrackChamber> chambers_;
   std::unordered_map<int, int> owner_; // failed-edge id -> index into chambers_
-  double thicknessArea_ = 0.0;
 };
 
 } // namespace blast::coupling

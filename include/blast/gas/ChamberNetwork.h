@@ -197,6 +197,10 @@ private:
   [[nodiscard]] double entryVolume(const ChamberEntry &entry, double t, std::span<const double> y) const;
   [[nodiscard]] ChamberSensitivity sensitivity(int i) const;
   [[nodiscard]] ConduitEvaluation evaluateConduit(int k, bool withDerivatives) const;
+  static void fluxDerivatives(ConduitEvaluation &result, bool forward, double scale, double densitySound,
+                              double massFlux, double densitySoundGain, double ratioSlope,
+                              double nonIdealitySlope, double ratio, const ChamberState &up,
+                              const ChamberSensitivity &du, const ChamberSensitivity &dd);
   // The right-hand side's hot path: mass and energy flow only.
   void conduitMassFlow(int k, double &massFlow, double &energyFlow) const;
   // The same two for a real gas: the flux also depends on the upstream chamber's ln Z.
