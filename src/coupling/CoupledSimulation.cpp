@@ -69,6 +69,7 @@ CoupledSimulation::CoupledSimulation(std::unique_ptr<solid::SolidModel> solid,
       vent.from = coupling.chamber;
       vent.to = coupling.atmosphere;
       vent.geometry = {0.0, 0.0, 1.0, 0.0, coupling.crackFriction}; // closed until a crack leaves the zone
+      vent.resolution = gas::CharacteristicResolution::coarse();
       states_[c].ventConduit = network_->addConduit(vent);
       network_->setConduitOpen(states_[c].ventConduit, false);
     }
@@ -109,16 +110,17 @@ CoupledSimulation::CoupledSimulation(std::unique_ptr<solid::SolidModel> solid,
     for (const auto &coupling : couplings_) {
       fronts.push_back(coupling.front);
     }
-    solid_->addPressure({boundary, [loads = loads_, owner = std::move(owner), along = std::move(along),
-                                    fronts = std::move(fronts)](double t, int face) {
-                           const auto k = static_cast<std::size_t>(face);
-                           const int c = owner[k];
-                           if (c < 0 ||
-                               (!loads->held && !fronts[static_cast<std::size_t>(c)].reached(along[k], t))) {
-                             return 0.0;
-                           }
-                           return loads->chamber[static_cast<std::size_t>(c)];
-                         }});
+    solid_->addPressure(
+        {boundary, [loads = loads_, owner = std::move(owner), along = std::move(along),
+                    fronts = std::move(fronts)](double t, int face) {
+           const auto k = static_cast<std::size_t>(face);
+           const int chamber = owner[k];
+           if (chamber < 0 ||
+               (!loads->held && !fronts[static_cast<std::size_t>(chamber)].reached(along[k], t))) {
+             return 0.0;
+           }
+           return loads->chamber[static_cast<std::size_t>(chamber)];
+         }});
   }
   solid_->setCrackPressure([loads = loads_](double /*t*/, int face) {
     const auto i = static_cast<std::size_t>(face);
@@ -242,10 +244,11 @@ void CoupledSimulation::updateCracks(double t, double sinceLast) {
     const bool changed = !wasOpen || std::abs(vent.area - state.vent.area) > tolerance * state.vent.area ||
                          std::abs(vent.length - state.vent.length) > tolerance * state.vent.length;
     if (changed) {
-      const double length = std::max(vent.length, vent.aperture);
-      network_->setConduitGeometry(
-          state.ventConduit,
-          {vent.area, vent.area, length, gas::slitHydraulicDiameter(vent.aperture), coupling.crackFriction});
+      const double diameter = gas::slitHydraulicDiameter(vent.aperture);
+      const double length =
+          sharedCrackLength(std::max(vent.length, vent.aperture), diameter, coupling.crackFriction);
+      network_->setConduitGeometry(state.ventConduit,
+                                   {vent.area, vent.area, length, diameter, coupling.crackFriction});
       network_->setConduitOpen(state.ventConduit, true);
       state.vent = vent;
     }

@@ -40,12 +40,12 @@ double CrackChambers::ventArea() const {
   return a;
 }
 
-namespace {
 // Crack conduits change their friction parameter f L / D continuously as the crack opens; the gas
 // library shares one flow characteristic between conduits of equal area ratio and f L / D (for a
-// real gas a table costs tens of ms). The length is rounded so that f L / D lies on a grid of ratio
-// 1.05: within 2.5 % of the crack's, which changes a long crack's flux (~ (f L / D)^-1/2) by <= 1.3 %.
-double sharedLength(double length, double diameter, double friction) {
+// real gas a table costs milliseconds). The length is rounded so that f L / D lies on a grid of
+// ratio 1.05: within 2.5 % of the crack's, which changes a long crack's flux (~ (f L / D)^-1/2) by
+// <= 1.3 %.
+double sharedCrackLength(double length, double diameter, double friction) {
   if (!(friction > 0.0) || !(diameter > 0.0) || !(length > 0.0)) {
     return length;
   }
@@ -53,7 +53,6 @@ double sharedLength(double length, double diameter, double friction) {
   const double parameter = friction * length / diameter;
   return std::exp(std::round(std::log(parameter) / step) * step) * diameter / friction;
 }
-} // namespace
 
 void CrackChambers::setGeometry(gas::ChamberNetwork &network, int conduit,
                                 const gas::ConduitGeometry &geometry, gas::ConduitGeometry &last, bool &open,
@@ -98,27 +97,37 @@ void CrackChambers::update(const solid::SolidModel &solid, const solid::CrackNet
         0.25 *
             (x[2 * f.sideA[0] + 1] + x[2 * f.sideA[1] + 1] + x[2 * f.sideB[0] + 1] + x[2 * f.sideB[1] + 1])};
   };
+  std::unordered_map<int, int> faceOfEdge;
+  for (std::size_t i = 0; i < cracks.faces.size(); ++i) {
+    faceOfEdge.emplace(cracks.faces[i].edge, static_cast<int>(i));
+  }
+  std::map<std::pair<int, int>, int> junction; // chambers joined by a merge -> the face where they meet
+  const auto ownerOf = [&](const solid::CrackFace &f) {
+    const auto found = owner_.find(f.edge);
+    return found == owner_.end() ? -1 : found->second;
+  };
   for (const auto &crack : cracks.cracks) {
     if (!crack.touches(group_) || crack.orderedFaces.empty()) {
       continue;
     }
-    int owner = -1;
-    for (int i : crack.faces) {
-      const auto found = owner_.find(cracks.faces[i].edge);
-      if (found != owner_.end()) {
-        owner = found->second;
-        break;
-      }
-    }
+    // A face keeps the chamber that first reached it, also when cracks merge: the gas it holds
+    // stays where it is (reassigning a merged crack's faces to one chamber would squeeze the
+    // other's gas into its floor volume in one step). Chambers that a merge joins are linked by a
+    // conduit through the crack.
     const auto &mouthFace = cracks.faces[crack.orderedFaces.front()];
     const auto mouthPoint = middle(mouthFace);
-    if (!part_.contains(mouthPoint[0], mouthPoint[1])) {
-      continue; // another part's crack
+    const bool ours = part_.contains(mouthPoint[0], mouthPoint[1]);
+    int current = ownerOf(mouthFace);
+    if (current < 0) {
+      for (int i : crack.orderedFaces) {
+        if ((current = ownerOf(cracks.faces[i])) >= 0) {
+          break;
+        }
+      }
     }
-    const double mouth = aperture(mouthFace);
-    if (owner < 0) {
-      if (mouth <= 0.0) {
-        continue; // no gas gets in yet
+    if (current < 0) {
+      if (!ours || aperture(mouthFace) <= 0.0) {
+        continue; // another part's crack, or no gas gets in yet
       }
       // A new crack: its own chamber, with the atmosphere's state (or the ambient one).
       gas::ChamberSpec spec;
@@ -132,25 +141,36 @@ void CrackChambers::update(const solid::SolidModel &solid, const solid::CrackNet
       c.chamber = network.addChamber(spec, gas::VolumeLaw::external);
       network.setExternalVolume(c.chamber, t, floorVolume_, 0.0);
       c.volume = floorVolume_;
+      c.mouthEdge = mouthFace.edge;
       gas::ConduitSpec conduit;
       conduit.name = spec.name + "_mouth";
       conduit.from = chamber_;
       conduit.to = c.chamber;
-      conduit.geometry = {0.0, 0.0, 1.0, 0.0, friction_}; // closed until its geometry is set below
+      conduit.geometry = {0.0, 0.0, 1.0, 0.0, friction_};           // closed until its geometry is set below
+      conduit.resolution = gas::CharacteristicResolution::coarse(); // its f L / D is rounded anyway
       c.conduit = network.addConduit(conduit);
-      owner = static_cast<int>(chambers_.size());
+      current = static_cast<int>(chambers_.size());
       chambers_.push_back(c);
       reach.emplace_back();
     }
-    for (int i : crack.faces) {
-      owner_.emplace(cracks.faces[i].edge, owner);
-    }
-    auto &r = reach[static_cast<std::size_t>(owner)];
-    r.mouth = std::max(r.mouth, mouth);
-    r.mouthWidth = width(middle(mouthFace)[0]);
+    int previous = -1;
     bool left = false;
     for (int i : crack.orderedFaces) {
       const auto &f = cracks.faces[i];
+      int owner = ownerOf(f);
+      if (owner < 0) {
+        if (!ours) {
+          continue; // the part whose mouth this is claims the new faces
+        }
+        owner = current;
+        owner_.emplace(f.edge, owner);
+      }
+      current = owner;
+      if (previous >= 0 && previous != owner) {
+        junction[std::minmax(previous, owner)] = i;
+      }
+      previous = owner;
+      auto &r = reach[static_cast<std::size_t>(owner)];
       const auto m = middle(f);
       const double w = aperture(f);
       if (!zone_.contains(m[0], m[1])) {
@@ -165,6 +185,15 @@ void CrackChambers::update(const solid::SolidModel &solid, const solid::CrackNet
       r.length += f.length;
       r.apertureLength += w * f.length;
       r.volume += w * f.length * width(m[0]);
+    }
+  }
+  // Each chamber's own mouth: the face it started from.
+  for (std::size_t k = 0; k < chambers_.size(); ++k) {
+    const auto found = faceOfEdge.find(chambers_[k].mouthEdge);
+    if (found != faceOfEdge.end()) {
+      const auto &f = cracks.faces[static_cast<std::size_t>(found->second)];
+      reach[k].mouth = aperture(f);
+      reach[k].mouthWidth = width(middle(f)[0]);
     }
   }
   for (std::size_t k = 0; k < chambers_.size(); ++k) {
@@ -183,13 +212,13 @@ void CrackChambers::update(const solid::SolidModel &solid, const solid::CrackNet
     // quick to rebuild as the crack opens), with the crack's mean hydraulic diameter.
     const double mouthDiameter = gas::slitHydraulicDiameter(meanAperture);
     const gas::ConduitGeometry mouthGeometry{c.mouth * r.mouthWidth, c.mouth * r.mouthWidth,
-                                             sharedLength(reachLength, mouthDiameter, friction_),
+                                             sharedCrackLength(reachLength, mouthDiameter, friction_),
                                              mouthDiameter, friction_};
     setGeometry(network, c.conduit, mouthGeometry, c.geometry, c.open, c.mouth > 0.0 && r.length > 0.0);
     if (atmosphere_ >= 0 && c.ventAperture > 0.0) {
       const double ventDiameter = gas::slitHydraulicDiameter(c.ventAperture);
       const gas::ConduitGeometry ventGeometry{c.ventAperture * r.ventWidth, c.ventAperture * r.ventWidth,
-                                              sharedLength(reachLength, ventDiameter, friction_),
+                                              sharedCrackLength(reachLength, ventDiameter, friction_),
                                               ventDiameter, friction_};
       if (c.vent < 0) {
         gas::ConduitSpec vent;
@@ -197,6 +226,7 @@ void CrackChambers::update(const solid::SolidModel &solid, const solid::CrackNet
         vent.from = c.chamber;
         vent.to = atmosphere_;
         vent.geometry = ventGeometry;
+        vent.resolution = gas::CharacteristicResolution::coarse();
         c.vent = network.addConduit(vent);
         c.ventGeometry = ventGeometry;
         c.ventOpen = true;
@@ -207,6 +237,43 @@ void CrackChambers::update(const solid::SolidModel &solid, const solid::CrackNet
       network.setConduitOpen(c.vent, false);
       c.ventOpen = false;
     }
+  }
+
+  // Links between the chambers of merged cracks: a slit of the junction's aperture, as long as
+  // the way between the two chambers' middles.
+  for (auto &[pair, link] : links_) {
+    if (link.open && junction.find(pair) == junction.end()) {
+      network.setConduitOpen(link.conduit, false); // the faces between them are no longer one crack
+      link.open = false;
+    }
+  }
+  for (const auto &[pair, face] : junction) {
+    const auto &f = cracks.faces[static_cast<std::size_t>(face)];
+    const auto &a = chambers_[static_cast<std::size_t>(pair.first)];
+    const auto &b = chambers_[static_cast<std::size_t>(pair.second)];
+    const double w = aperture(f);
+    const double diameter = gas::slitHydraulicDiameter(std::max(0.5 * (a.aperture + b.aperture), w));
+    const double length = std::max(0.5 * (a.length + b.length), 2.0 * w);
+    const double area = w * width(middle(f)[0]);
+    const gas::ConduitGeometry geometry{area, area, sharedCrackLength(length, diameter, friction_), diameter,
+                                        friction_};
+    auto &link = links_[pair];
+    if (link.conduit < 0) {
+      if (!(w > 0.0)) {
+        continue;
+      }
+      gas::ConduitSpec conduit;
+      conduit.name = network.chamber(a.chamber).name + "_link_" + std::to_string(pair.second);
+      conduit.from = a.chamber;
+      conduit.to = b.chamber;
+      conduit.geometry = geometry;
+      conduit.resolution = gas::CharacteristicResolution::coarse();
+      link.conduit = network.addConduit(conduit);
+      link.geometry = geometry;
+      link.open = true;
+      continue;
+    }
+    setGeometry(network, link.conduit, geometry, link.geometry, link.open, w > 0.0);
   }
 }
 

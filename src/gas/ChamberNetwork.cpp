@@ -185,7 +185,7 @@ void ChamberNetwork::buildCharacteristics(ConduitEntry &entry) const {
     return;
   }
   if (realGas_) {
-    entry.realForward = realGasTable(entry.spec.geometry);
+    entry.realForward = realGasTable(entry.spec.geometry, entry.spec.resolution);
     entry.realReverse.reset();
     return;
   }
@@ -703,6 +703,18 @@ double ChamberNetwork::bodyKineticEnergy(int b, std::span<const double> y) const
   return 0.5 * body.spec.mass * velocity * velocity;
 }
 
+// A trial state the integrator will retry with a smaller step: which conduit, between which states.
+std::string ChamberNetwork::nonFiniteFlow(int k, const char *what) const {
+  const auto &spec = conduits_[static_cast<std::size_t>(k)].spec;
+  const auto state = [&](int i) {
+    const auto u = static_cast<std::size_t>(i);
+    return "'" + chambers_[u].spec.name + "' (" + std::to_string(thermo_.pressure[u]) + " Pa, " +
+           std::to_string(thermo_.density[u]) + " kg/m^3)";
+  };
+  return "conduit '" + spec.name + "': non-finite " + what + " between " + state(spec.from) + " and " +
+         state(spec.to);
+}
+
 void ChamberNetwork::implicitRhs(double t, std::span<const double> y, std::span<double> ydot) const {
   std::fill(ydot.begin(), ydot.end(), 0.0);
   updateChamberStates(t, y);
@@ -711,6 +723,9 @@ void ChamberNetwork::implicitRhs(double t, std::span<const double> y, std::span<
     double massFlow = 0.0;
     double energyFlow = 0.0;
     conduitMassFlow(k, massFlow, energyFlow);
+    if (!std::isfinite(massFlow) || !std::isfinite(energyFlow)) {
+      throw SolverError(nonFiniteFlow(k, "flow"));
+    }
     // A reservoir end books the flow on the vented accumulators instead.
     const int from = chambers_[conduits_[k].spec.from].slot;
     const int to = chambers_[conduits_[k].spec.to].slot;
@@ -733,6 +748,11 @@ void ChamberNetwork::explicitRhs(double t, std::span<const double> y, std::span<
       continue;
     }
     const double power = thermo_.pressure[i] * thermo_.volumeRate[i];
+    if (!std::isfinite(power)) {
+      throw SolverError("chamber '" + entry.spec.name + "': non-finite expansion work (pressure " +
+                        std::to_string(thermo_.pressure[i]) + " Pa, volume rate " +
+                        std::to_string(thermo_.volumeRate[i]) + " m^3/s)");
+    }
     ydot[entry.slot + 1] -= power;
     ydot[work] += power;
   }
@@ -841,6 +861,10 @@ void ChamberNetwork::implicitJacobian(double t, std::span<const double> y, std::
     // Column order: (m_from, U_from, m_to, U_to).
     const double dF[4] = {e.dMassFlowFrom[0], e.dMassFlowFrom[1], e.dMassFlowTo[0], e.dMassFlowTo[1]};
     const double dE[4] = {e.dEnergyFlowFrom[0], e.dEnergyFlowFrom[1], e.dEnergyFlowTo[0], e.dEnergyFlowTo[1]};
+    if (!std::all_of(std::begin(dF), std::end(dF), [](double d) { return std::isfinite(d); }) ||
+        !std::all_of(std::begin(dE), std::end(dE), [](double d) { return std::isfinite(d); })) {
+      throw SolverError(nonFiniteFlow(k, "flow derivative"));
+    }
     // Row order: m_from, U_from, m_to, U_to, vented mass, vented energy (flow into a reservoir).
     const double ventSign = fromReservoir ? -1.0 : 1.0;
     for (int c = 0; c < 4; ++c) {
@@ -933,13 +957,14 @@ NetworkBalance ChamberNetwork::balance(double /*t*/, std::span<const double> y) 
 
 const RealGasCharacteristic &ChamberNetwork::realGasReverse(const ConduitEntry &entry) const {
   if (!entry.realReverse) {
-    entry.realReverse = realGasTable(entry.spec.geometry.reversed());
+    entry.realReverse = realGasTable(entry.spec.geometry.reversed(), entry.spec.resolution);
   }
   return *entry.realReverse;
 }
 
 std::shared_ptr<const RealGasCharacteristic>
-ChamberNetwork::realGasTable(const ConduitGeometry &geometry) const {
+ChamberNetwork::realGasTable(const ConduitGeometry &geometry,
+                             const CharacteristicResolution &resolution) const {
   // The key to 30 significant bits: equal geometries computed along different paths (a coupling's
   // crack lengths rounded to shared values of f L / D) differ in their last bits.
   const auto rounded = [](double value) {
@@ -947,12 +972,14 @@ ChamberNetwork::realGasTable(const ConduitGeometry &geometry) const {
     const double mantissa = std::frexp(value, &exponent);
     return std::ldexp(std::round(std::ldexp(mantissa, 30)), exponent - 30);
   };
-  const std::pair<double, double> key{rounded(geometry.outletArea / geometry.inletArea),
-                                      rounded(geometry.frictionParameter())};
+  const std::tuple<double, double, double, int> key{rounded(geometry.outletArea / geometry.inletArea),
+                                                    rounded(geometry.frictionParameter()),
+                                                    resolution.nonIdealitySpacing, resolution.intervals};
   // Tables are kept for the whole run (a crack that returns to a shape finds its table again).
   auto &table = realGasTables_[key];
   if (!table) {
-    table = std::make_shared<const RealGasCharacteristic>(geometry, eos_, mode_);
+    table = std::make_shared<const RealGasCharacteristic>(
+        geometry, eos_, mode_, resolution.nonIdealitySpacing, resolution.intervals);
   }
   return table;
 }

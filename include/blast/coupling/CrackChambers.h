@@ -16,16 +16,23 @@
 #include "blast/solid/CrackNetwork.h"
 #include "blast/solid/SolidModel.h"
 
+#include <map>
 #include <string>
 #include <unordered_map>
+#include <utility>
 #include <vector>
 
 namespace blast::coupling {
+
+// A crack conduit's length rounded so that its f L / D lies on a grid of ratio 1.05 (the conduits
+// then share real-gas flow tables).
+[[nodiscard]] double sharedCrackLength(double length, double diameter, double friction);
 
 struct CrackChamber {
   int chamber = -1;                  // in the gas network
   int conduit = -1;                  // from the coupled chamber into the crack
   int vent = -1;                     // from the crack to the atmosphere, or -1
+  int mouthEdge = -1;                // failed edge of the face the crack entered by
   double volume = 0.0;               // m^3 at the last update (at least the floor)
   double rate = 0.0;                 // m^3/s over the last update
   double length = 0.0;               // m, reached
@@ -73,6 +80,13 @@ private:
   double tolerance_;
   std::vector<CrackChamber> chambers_;
   std::unordered_map<int, int> owner_; // failed-edge id -> index into chambers_
+  struct Link {
+    int conduit = -1;
+    bool open = false;
+    gas::ConduitGeometry geometry;
+  };
+  // The conduits between chambers (indices into chambers_) that a merge of their cracks joined.
+  std::map<std::pair<int, int>, Link> links_;
 };
 
 } // namespace blast::coupling

@@ -39,6 +39,7 @@
 #include <memory>
 #include <span>
 #include <string>
+#include <tuple>
 #include <unordered_map>
 #include <vector>
 
@@ -208,7 +209,8 @@ private:
   void realGasMassFlow(int k, double &massFlow, double &energyFlow) const;
   [[nodiscard]] const RealGasCharacteristic &realGasReverse(const ConduitEntry &entry) const;
   [[nodiscard]] std::shared_ptr<const RealGasCharacteristic>
-  realGasTable(const ConduitGeometry &geometry) const;
+  realGasTable(const ConduitGeometry &geometry, const CharacteristicResolution &resolution) const;
+  [[nodiscard]] std::string nonFiniteFlow(int conduit, const char *what) const;
   void buildCharacteristics(ConduitEntry &entry) const;
   [[nodiscard]] const ConduitCharacteristic &reverseCharacteristic(const ConduitEntry &entry) const;
   void buildPattern() const;
@@ -218,8 +220,9 @@ private:
   std::shared_ptr<const EquationOfState> eos_;
   FlowMode mode_;
   bool realGas_ = false; // conduits follow the EOS's own isentrope (not the perfect-gas forms)
-  // Real-gas tables by (A2/A1, fL/D), kept while a conduit uses them.
-  mutable std::map<std::pair<double, double>, std::shared_ptr<const RealGasCharacteristic>> realGasTables_;
+  // Real-gas tables by (A2/A1, fL/D, dv, intervals), kept for the run.
+  mutable std::map<std::tuple<double, double, double, int>, std::shared_ptr<const RealGasCharacteristic>>
+      realGasTables_;
   GasViscosity viscosity_;
   std::unique_ptr<ConduitAtlas> atlas_; // shared crack tables, when enabled
   std::vector<ChamberEntry> chambers_;

@@ -8,6 +8,19 @@
 
 namespace blast::gas {
 
+// How finely a real-gas conduit's flux Phi(Pb/P0, ln Z) is tabulated (RealGasCharacteristic):
+// the default keeps the interpolation error <= 2e-5; a conduit whose geometry is itself rounded
+// (a crack, whose f L / D lies within 2.5 % of its own) can take a coarser table that costs a
+// fraction of the time to build.
+struct CharacteristicResolution {
+  double nonIdealitySpacing = 1.0 / 32.0; // dv in ln Z
+  int intervals = 128;                    // in Pb/P0
+
+  // dv = 1/8 and 16 intervals: <= 2e-4 of the flux (tests/gas/RealGasConduitTest.cpp), ~4x faster.
+  static CharacteristicResolution coarse() { return {1.0 / 8.0, 16}; }
+  friend bool operator==(const CharacteristicResolution &, const CharacteristicResolution &) = default;
+};
+
 struct ConduitSpec {
   std::string name;
   int from = -1; // chamber index; positive mass flow goes from `from` to `to`
@@ -15,6 +28,7 @@ struct ConduitSpec {
   ConduitGeometry geometry; // inlet at `from`, outlet at `to`
   FrictionLaw friction;     // constant: geometry.darcyFriction; reynolds: f(Re) with the network's viscosity
   std::string opensOn;      // event name ("bullet_exit"): closed until it fires; empty: open
+  CharacteristicResolution resolution; // of a real-gas conduit's table
 };
 
 // The flow through a conduit at one instant.

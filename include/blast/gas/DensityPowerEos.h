@@ -28,10 +28,13 @@ public:
   [[nodiscard]] double pressureTemperatureDerivative(double density, double temperature) const override;
 
 private:
+  [[nodiscard]] double densityPower(double density) const; // rho^(b-1)
+
   double gamma_;
   double gasConstant_;
   double a_;
   double b_;
+  int integerPower_ = 0; // b - 1 when it is an integer <= 8, else 0
 };
 
 } // namespace blast::gas
