@@ -102,6 +102,7 @@ void CrackChambers::update(const solid::SolidModel &solid, const solid::CrackNet
     faceOfEdge.emplace(cracks.faces[i].edge, static_cast<int>(i));
   }
   std::map<std::pair<int, int>, int> junction; // chambers joined by a merge -> the face where they meet
+  const auto meshNode = solid.meshNodes();
   const auto ownerOf = [&](const solid::CrackFace &f) {
     const auto found = owner_.find(f.edge);
     return found == owner_.end() ? -1 : found->second;
@@ -153,7 +154,8 @@ void CrackChambers::update(const solid::SolidModel &solid, const solid::CrackNet
       chambers_.push_back(c);
       reach.emplace_back();
     }
-    int previous = -1;
+    std::unordered_map<int, std::pair<int, int>> meeting; // mesh node -> (first owner there, its face)
+    meeting.reserve(2 * crack.orderedFaces.size());
     bool left = false;
     for (int i : crack.orderedFaces) {
       const auto &f = cracks.faces[i];
@@ -166,10 +168,21 @@ void CrackChambers::update(const solid::SolidModel &solid, const solid::CrackNet
         owner_.emplace(f.edge, owner);
       }
       current = owner;
-      if (previous >= 0 && previous != owner) {
-        junction[std::minmax(previous, owner)] = i;
+      // Chambers meet where faces of both share a node of the mesh (the faces' order is by hop
+      // distance, not along one path, so neighbours in it need not touch).
+      for (int node : {f.sideA[0], f.sideA[1]}) {
+        auto &[first, firstFace] =
+            meeting.try_emplace(meshNode[static_cast<std::size_t>(node)], -1, -1).first->second;
+        if (first < 0) {
+          first = owner;
+          firstFace = i;
+        } else if (first != owner) {
+          const auto pair = std::minmax(first, owner);
+          const int narrower =
+              aperture(cracks.faces[static_cast<std::size_t>(firstFace)]) < aperture(f) ? firstFace : i;
+          junction[pair] = narrower;
+        }
       }
-      previous = owner;
       auto &r = reach[static_cast<std::size_t>(owner)];
       const auto m = middle(f);
       const double w = aperture(f);

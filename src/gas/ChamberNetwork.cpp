@@ -322,6 +322,10 @@ void ChamberNetwork::setConduitOpen(int conduit, bool open) {
   conduits_.at(conduit).open = open;
 }
 
+bool ChamberNetwork::conduitOpen(int conduit) const {
+  return conduits_.at(conduit).open;
+}
+
 std::size_t ChamberNetwork::stateSize() const {
   return static_cast<std::size_t>(dynamicSlots_) + kAccumulators;
 }

@@ -73,6 +73,7 @@ public:
   // A conduit's geometry changed (a crack opened): rebuilds its flow characteristics.
   void setConduitGeometry(int conduit, const ConduitGeometry &geometry);
   void setConduitOpen(int conduit, bool open);
+  [[nodiscard]] bool conduitOpen(int conduit) const;
   // The gas viscosity used by conduits whose friction follows the Reynolds number.
   void setViscosity(const GasViscosity &viscosity) { viscosity_ = viscosity; }
   [[nodiscard]] const GasViscosity &viscosity() const { return viscosity_; }

@@ -1,0 +1,147 @@
+// Cracks as chambers of the gas network: each crack that opens on the hole gets a chamber of its
+// volume (aperture x length x thickness inside the effective zone) fed through a mouth conduit;
+// cracks that merge keep their gas where it is and are linked; a crack leaving the zone vents.
+// The crack network is written by hand (faces placed on mesh nodes), so each case is exact.
+#include "blast/coupling/CrackChambers.h"
+
+#include "blast/gas/IdealGas.h"
+#include "blast/solid/MeshGenerator.h"
+#include "blast/solid/SolidModel.h"
+
+#include <catch2/catch.hpp>
+
+#include <memory>
+
+using namespace blast;
+using namespace blast::coupling;
+
+namespace {
+
+solid::SolidModel holedBlock() {
+  solid::SolidSettings s;
+  s.analysis = solid::Analysis::PlaneStrain;
+  s.thickness = 1.0;
+  s.material = {2400.0, 2.0e10, 0.1};
+  solid::BlockGeometry g;
+  g.width = 0.4;
+  g.height = 0.4;
+  g.size = 0.04;
+  g.refinementDistance = 0.1;
+  g.holes.push_back({"hole", 0.2, 0.2, 0.05, 0.01});
+  return {solid::MeshGenerator::block(g), s};
+}
+
+// The node nearest to (x, y): a face placed there has its middle at that node.
+int nodeNear(const solid::SolidModel &model, double x, double y) {
+  const auto p = model.positions();
+  int best = 0;
+  for (int n = 0; n < static_cast<int>(model.nodeCount()); ++n) {
+    const double d = std::hypot(p[2 * n] - x, p[2 * n + 1] - y);
+    const double b = std::hypot(p[2 * best] - x, p[2 * best + 1] - y);
+    best = d < b ? n : best;
+  }
+  return best;
+}
+
+solid::CrackFace face(int edge, int node, double opening, double length) {
+  solid::CrackFace f;
+  f.edge = edge;
+  f.sideA = {node, node};
+  f.sideB = {node, node};
+  f.opening = {opening, opening};
+  f.length = length;
+  return f;
+}
+
+// Cracks from face indices, ordered from the hole outwards.
+solid::Crack crack(std::vector<int> ordered, int group) {
+  solid::Crack c;
+  c.faces = ordered;
+  c.orderedFaces = std::move(ordered);
+  c.boundaries = {group};
+  return c;
+}
+
+} // namespace
+
+TEST_CASE("crack chambers: volumes, merges and vents", "[coupling][cracks]") {
+  const auto model = holedBlock();
+  const int group = model.boundaryGroup("hole");
+  gas::ChamberNetwork network(std::make_shared<gas::IdealGas>(1.4, 287.0), gas::FlowMode::consistent);
+  gas::ChamberSpec hole;
+  hole.name = "hole";
+  hole.volume = 5e-4;
+  hole.pressure = 1e7;
+  const int chamber = network.addChamber(hole, gas::VolumeLaw::external);
+  gas::ChamberSpec air;
+  air.name = "atmosphere";
+  air.reservoir = true;
+  const int atmosphere = network.addChamber(air);
+  // The zone: a circle of 0.1 m around the hole's centre.
+  CrackChambers cracks(chamber, group, BoundaryPart{}, atmosphere, EffectiveZone::circle({0.2, 0.2}, 0.1),
+                       0.02, 1e-9, 1e-3);
+  const int inside1 = nodeNear(model, 0.26, 0.2);
+  const int inside2 = nodeNear(model, 0.28, 0.2);
+  const int inside3 = nodeNear(model, 0.14, 0.2);
+  const int outside = nodeNear(model, 0.38, 0.2);
+  const double w = 1e-4;
+  const double l = 0.01;
+
+  // Two cracks of two faces each: two chambers of 2 w l (thickness 1 m), two mouth conduits.
+  solid::CrackNetwork two;
+  two.faces = {face(10, inside1, w, l), face(11, inside2, w, l), face(20, inside3, w, l),
+               face(21, inside3, w, l)};
+  two.cracks = {crack({0, 1}, group), crack({2, 3}, group)};
+  std::vector<int> loaded(two.faces.size(), -1);
+  cracks.update(model, two, network, 0.0, 0.0, loaded);
+  REQUIRE(cracks.chambers().size() == 2);
+  CHECK(cracks.chambers()[0].volume == Approx(2 * w * l).epsilon(1e-12));
+  CHECK(cracks.chambers()[1].volume == Approx(2 * w * l).epsilon(1e-12));
+  CHECK(network.conduitCount() == 2);
+  CHECK(loaded == std::vector<int>{cracks.chambers()[0].chamber, cracks.chambers()[0].chamber,
+                                   cracks.chambers()[1].chamber, cracks.chambers()[1].chamber});
+  CHECK(cracks.openCracks() == 2);
+  CHECK(network.conduitCount() == 2); // two separate cracks: no link
+
+  // They merge through a new face: each keeps its own faces (the second chamber's gas is not
+  // squeezed into the floor volume), the new face goes to the crack it grew from, and a link joins
+  // the two chambers.
+  solid::CrackNetwork merged;
+  // The new face runs from the first crack's tip (inside2) to the second's (inside3).
+  auto bridge = face(30, inside2, w, l);
+  bridge.sideA[1] = inside3;
+  merged.faces = {face(10, inside1, w, l), face(11, inside2, w, l), bridge, face(21, inside3, w, l),
+                  face(20, inside3, w, l)};
+  merged.cracks = {crack({0, 1, 2, 3, 4}, group)};
+  loaded.assign(merged.faces.size(), -1);
+  cracks.update(model, merged, network, 1e-6, 1e-6, loaded);
+  REQUIRE(cracks.chambers().size() == 2);
+  CHECK(cracks.chambers()[0].volume == Approx(3 * w * l).epsilon(1e-12));
+  CHECK(cracks.chambers()[1].volume == Approx(2 * w * l).epsilon(1e-12));
+  CHECK(cracks.chambers()[0].rate == Approx(w * l / 1e-6).epsilon(1e-12));
+  CHECK(cracks.chambers()[1].rate == Approx(0.0).margin(1e-18));
+  REQUIRE(network.conduitCount() == 3);
+  CHECK(network.conduitOpen(2));
+  CHECK(network.conduit(2).from == cracks.chambers()[0].chamber);
+  CHECK(network.conduit(2).to == cracks.chambers()[1].chamber);
+  // Both mouths still feed their chambers.
+  CHECK(network.conduitOpen(cracks.chambers()[0].conduit));
+  CHECK(network.conduitOpen(cracks.chambers()[1].conduit));
+
+  // Apart again: the link closes. The first crack now leaves the zone: its faces outside carry no
+  // gas and do not count, and it vents to the atmosphere through the aperture where it leaves.
+  solid::CrackNetwork vented;
+  vented.faces = {face(10, inside1, w, l), face(11, inside2, w, l), face(12, outside, 2 * w, l),
+                  face(20, inside3, w, l), face(21, inside3, w, l)};
+  vented.cracks = {crack({0, 1, 2}, group), crack({3, 4}, group)};
+  loaded.assign(vented.faces.size(), -1);
+  cracks.update(model, vented, network, 2e-6, 1e-6, loaded);
+  CHECK_FALSE(network.conduitOpen(2));
+  CHECK(cracks.chambers()[0].volume == Approx(2 * w * l).epsilon(1e-12));
+  CHECK(loaded[2] == -1);
+  REQUIRE(cracks.chambers()[0].vent >= 0);
+  CHECK(network.conduitOpen(cracks.chambers()[0].vent));
+  CHECK(network.conduit(cracks.chambers()[0].vent).to == atmosphere);
+  CHECK(cracks.ventArea() == Approx(2 * w).epsilon(1e-12));
+  CHECK(cracks.chambers()[1].vent < 0);
+}
