@@ -253,17 +253,27 @@ struct NetworkIntegrator::Impl {
     }
   }
 
+  // After an event (a detonation cell: the state jumps) the first step is estimated afresh.
   void reset() {
+    check(ARKStepSetInitStep(arkode, options.initialStep > 0.0 ? options.initialStep : 0.0),
+          "ARKStepSetInitStep");
     check(ARKStepReset(arkode, t, y), "ARKStepReset");
     ++restarts;
   }
 
+  // Changed values with a continuous state (a coupling's next macro step: new volume rates): the
+  // method restarts with its last step size, which the error test then adapts, instead of
+  // climbing again from an estimate (several steps per macro step in a coupled run).
   void restart() {
     if (network.structureVersion() != structureVersion) {
       resize();
-    } else {
-      reset();
+      return;
     }
+    sunrealtype last = 0.0;
+    check(ARKStepGetLastStep(arkode, &last), "ARKStepGetLastStep");
+    check(ARKStepSetInitStep(arkode, last > 0.0 ? last : options.initialStep), "ARKStepSetInitStep");
+    check(ARKStepReset(arkode, t, y), "ARKStepReset");
+    ++restarts;
   }
 
   void advanceTo(double target) {
