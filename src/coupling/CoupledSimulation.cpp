@@ -70,6 +70,7 @@ CoupledSimulation::CoupledSimulation(std::unique_ptr<solid::SolidModel> solid,
       vent.to = coupling.atmosphere;
       vent.geometry = {0.0, 0.0, 1.0, 0.0, coupling.crackFriction}; // closed until a crack leaves the zone
       vent.resolution = gas::CharacteristicResolution::coarse();
+      vent.linearFlowDeficit = gas::kCrackLinearFlowDeficit;
       states_[c].ventConduit = network_->addConduit(vent);
       network_->setConduitOpen(states_[c].ventConduit, false);
     }

@@ -147,8 +147,9 @@ void CrackChambers::update(const solid::SolidModel &solid, const solid::CrackNet
       conduit.name = spec.name + "_mouth";
       conduit.from = chamber_;
       conduit.to = c.chamber;
-      conduit.geometry = {0.0, 0.0, 1.0, 0.0, friction_};           // closed until its geometry is set below
-      conduit.resolution = gas::CharacteristicResolution::coarse(); // its f L / D is rounded anyway
+      conduit.geometry = {0.0, 0.0, 1.0, 0.0, friction_}; // closed until its geometry is set below
+      conduit.resolution = gas::CharacteristicResolution::coarse();
+      conduit.linearFlowDeficit = gas::kCrackLinearFlowDeficit; // its f L / D is rounded anyway
       c.conduit = network.addConduit(conduit);
       current = static_cast<int>(chambers_.size());
       chambers_.push_back(c);
@@ -240,6 +241,7 @@ void CrackChambers::update(const solid::SolidModel &solid, const solid::CrackNet
         vent.to = atmosphere_;
         vent.geometry = ventGeometry;
         vent.resolution = gas::CharacteristicResolution::coarse();
+        vent.linearFlowDeficit = gas::kCrackLinearFlowDeficit;
         c.vent = network.addConduit(vent);
         c.ventGeometry = ventGeometry;
         c.ventOpen = true;
@@ -281,6 +283,7 @@ void CrackChambers::update(const solid::SolidModel &solid, const solid::CrackNet
       conduit.to = b.chamber;
       conduit.geometry = geometry;
       conduit.resolution = gas::CharacteristicResolution::coarse();
+      conduit.linearFlowDeficit = gas::kCrackLinearFlowDeficit;
       link.conduit = network.addConduit(conduit);
       link.geometry = geometry;
       link.open = true;

@@ -59,8 +59,8 @@ constexpr std::size_t kAccumulators = 3; // vented mass, vented energy, work
 // linear in (1 - Pb/P0) through the point where the two meet: a numerical regularisation, which
 // changes Phi = mdot/(A rho0 c0) by at most c sqrt(delta)/4 <= sqrt(2) sqrt(delta)/4 = 7e-4
 // (c <= sqrt(2/gamma) < sqrt(2)), and nothing above the threshold. Conduits whose friction follows
-// the Reynolds number need none: their laminar flux is linear in the pressure difference.
-constexpr double kLinearFlowDeficit = 4e-6;
+// the Reynolds number need none: their laminar flux is linear in the pressure difference. The
+// deficit is the conduit's own (ConduitSpec::linearFlowDeficit, 4e-6 unless set).
 
 // The flux of a conduit with Reynolds-number friction, the upstream chamber at rho0 c0 and T0.
 // Not on the shared crack tables: the root finder's probes of f(Re) land in new grid cells of the
@@ -73,23 +73,24 @@ ViscousConduitSolution viscousFlow(const ConduitSpec &spec, bool forward, double
   return solveViscousConduit(geometry, gamma, ratio, mode, spec.friction, scale);
 }
 
-ConduitCharacteristic::Flux regularisedFlux(const ConduitCharacteristic &characteristic, double ratio) {
+ConduitCharacteristic::Flux regularisedFlux(const ConduitCharacteristic &characteristic, double ratio,
+                                            double band) {
   const double deficit = 1.0 - ratio;
-  if (deficit >= kLinearFlowDeficit) {
+  if (deficit >= band) {
     return characteristic.evaluateFlux(ratio);
   }
-  const double matched = characteristic.evaluateFlux(1.0 - kLinearFlowDeficit).massFlux;
-  return {matched * std::max(deficit, 0.0) / kLinearFlowDeficit, -matched / kLinearFlowDeficit};
+  const double matched = characteristic.evaluateFlux(1.0 - band).massFlux;
+  return {matched * std::max(deficit, 0.0) / band, -matched / band};
 }
 
-ConduitSolution regularised(const ConduitCharacteristic &characteristic, double ratio) {
+ConduitSolution regularised(const ConduitCharacteristic &characteristic, double ratio, double band) {
   const double deficit = 1.0 - ratio;
-  if (deficit >= kLinearFlowDeficit) {
+  if (deficit >= band) {
     return characteristic.evaluate(ratio);
   }
-  ConduitSolution at = characteristic.evaluate(1.0 - kLinearFlowDeficit);
-  const double scale = std::max(deficit, 0.0) / kLinearFlowDeficit;
-  at.massFluxSlope = -at.massFlux / kLinearFlowDeficit;
+  ConduitSolution at = characteristic.evaluate(1.0 - band);
+  const double scale = std::max(deficit, 0.0) / band;
+  at.massFluxSlope = -at.massFlux / band;
   at.massFlux *= scale;
   at.machIn *= scale;
   at.machOut *= scale;
@@ -99,25 +100,25 @@ ConduitSolution regularised(const ConduitCharacteristic &characteristic, double 
 
 // The same regularisation for a real gas's characteristic at the upstream non-ideality v.
 RealGasCharacteristic::Flux regularisedRealFlux(const RealGasCharacteristic &characteristic, double ratio,
-                                                double v) {
+                                                double v, double band) {
   const double deficit = 1.0 - ratio;
-  if (deficit >= kLinearFlowDeficit) {
+  if (deficit >= band) {
     return characteristic.evaluateFlux(ratio, v);
   }
-  const RealGasCharacteristic::Flux matched = characteristic.evaluateFlux(1.0 - kLinearFlowDeficit, v);
-  const double scale = std::max(deficit, 0.0) / kLinearFlowDeficit;
-  return {matched.massFlux * scale, -matched.massFlux / kLinearFlowDeficit,
-          matched.massFluxNonIdealitySlope * scale};
+  const RealGasCharacteristic::Flux matched = characteristic.evaluateFlux(1.0 - band, v);
+  const double scale = std::max(deficit, 0.0) / band;
+  return {matched.massFlux * scale, -matched.massFlux / band, matched.massFluxNonIdealitySlope * scale};
 }
 
-ConduitSolution regularisedReal(const RealGasCharacteristic &characteristic, double ratio, double v) {
+ConduitSolution regularisedReal(const RealGasCharacteristic &characteristic, double ratio, double v,
+                                double band) {
   const double deficit = 1.0 - ratio;
-  if (deficit >= kLinearFlowDeficit) {
+  if (deficit >= band) {
     return characteristic.evaluate(ratio, v);
   }
-  ConduitSolution at = characteristic.evaluate(1.0 - kLinearFlowDeficit, v);
-  const double scale = std::max(deficit, 0.0) / kLinearFlowDeficit;
-  at.massFluxSlope = -at.massFlux / kLinearFlowDeficit;
+  ConduitSolution at = characteristic.evaluate(1.0 - band, v);
+  const double scale = std::max(deficit, 0.0) / band;
+  at.massFluxSlope = -at.massFlux / band;
   at.massFlux *= scale;
   at.machIn *= scale;
   at.machOut *= scale;
@@ -214,6 +215,9 @@ int ChamberNetwork::addConduit(const ConduitSpec &spec) {
   }
   if (chambers_[spec.from].slot < 0 && chambers_[spec.to].slot < 0) {
     throw InputError("conduit '" + spec.name + "' joins two reservoirs");
+  }
+  if (!(spec.linearFlowDeficit > 0.0 && spec.linearFlowDeficit <= 0.01)) {
+    throw InputError("conduit '" + spec.name + "': the linear-flow band must be in (0, 0.01]");
   }
   ConduitEntry entry;
   entry.spec = spec;
@@ -407,6 +411,19 @@ std::vector<double> ChamberNetwork::stateScales() const {
     totalMass += scale[entry.slot];
     totalEnergy += scale[entry.slot + 1];
   }
+  // A chamber that starts (nearly) empty and is filled or emptied by its conduits (a crack
+  // chamber, a vented vessel near the end) is measured against a share of the network's gas, not
+  // its own few micrograms: otherwise its absolute tolerance, ~1e-14 kg, resolves its fast
+  // quasi-steady exchange in steps of nanoseconds. 1e-4 of the network's gas keeps the absolute
+  // error of such a chamber at 1e-4 x absolute_tolerance of all the gas.
+  const double massFloor = 1e-4 * totalMass;
+  const double energyFloor = 1e-4 * totalEnergy;
+  for (const auto &entry : chambers_) {
+    if (entry.slot >= 0) {
+      scale[entry.slot] = std::max(scale[entry.slot], massFloor);
+      scale[entry.slot + 1] = std::max(scale[entry.slot + 1], energyFloor);
+    }
+  }
   for (const auto &body : bodies_) {
     scale[body.slot] = std::max(body.spec.travel, 1e-6);
     scale[body.slot + 1] = std::max(std::sqrt(2.0 * totalEnergy / body.spec.mass), 1e-3);
@@ -590,7 +607,8 @@ ChamberNetwork::ConduitEvaluation ChamberNetwork::evaluateConduit(int k, bool wi
   if (!withDerivatives) {
     const ConduitSolution solution =
         viscous ? viscousSolution->flow
-                : regularised(forward ? *entry.forward : reverseCharacteristic(entry), ratio);
+                : regularised(forward ? *entry.forward : reverseCharacteristic(entry), ratio,
+                              entry.spec.linearFlowDeficit);
     result.flow.massFlow = sign * area * densitySound * solution.massFlux;
     result.flow.energyFlow = result.flow.massFlow * su.enthalpy;
     result.flow.machIn = solution.machIn;
@@ -601,7 +619,8 @@ ChamberNetwork::ConduitEvaluation ChamberNetwork::evaluateConduit(int k, bool wi
   const ConduitCharacteristic::Flux solution =
       viscous
           ? ConduitCharacteristic::Flux{viscousSolution->flow.massFlux, viscousSolution->flow.massFluxSlope}
-          : regularisedFlux(forward ? *entry.forward : reverseCharacteristic(entry), ratio);
+          : regularisedFlux(forward ? *entry.forward : reverseCharacteristic(entry), ratio,
+                            entry.spec.linearFlowDeficit);
   // Phi of a viscous conduit also depends on rho0 c0 through Re0 (viscosity at fixed T0).
   const double densitySoundGain = viscous ? 1.0 + viscousSolution->scaleLogSlope : 1.0;
   result.flow.massFlow = sign * area * densitySound * solution.massFlux;
@@ -662,11 +681,12 @@ void ChamberNetwork::conduitMassFlow(int k, double &massFlow, double &energyFlow
   const std::size_t down = forward ? to : from;
   const double area = forward ? entry.spec.geometry.inletArea : entry.spec.geometry.outletArea;
   const double ratio = a.pressure[down] / a.pressure[up];
-  const double flux =
-      viscous ? viscousFlow(entry.spec, forward, eos_->gamma(), mode_, viscosity_,
-                            a.density[up] * a.soundSpeed[up], a.temperature[up], ratio)
-                    .flow.massFlux
-              : regularisedFlux(forward ? *entry.forward : reverseCharacteristic(entry), ratio).massFlux;
+  const double flux = viscous ? viscousFlow(entry.spec, forward, eos_->gamma(), mode_, viscosity_,
+                                            a.density[up] * a.soundSpeed[up], a.temperature[up], ratio)
+                                    .flow.massFlux
+                              : regularisedFlux(forward ? *entry.forward : reverseCharacteristic(entry),
+                                                ratio, entry.spec.linearFlowDeficit)
+                                    .massFlux;
   massFlow = (forward ? area : -area) * a.density[up] * a.soundSpeed[up] * flux;
   energyFlow = massFlow * a.enthalpy[up];
 }
@@ -1011,7 +1031,7 @@ ChamberNetwork::ConduitEvaluation ChamberNetwork::evaluateRealGasConduit(int k, 
   const double ratio = sd.pressure / su.pressure;
   const double densitySound = su.density * su.soundSpeed;
   if (!withDerivatives) {
-    const ConduitSolution solution = regularisedReal(characteristic, ratio, v);
+    const ConduitSolution solution = regularisedReal(characteristic, ratio, v, entry.spec.linearFlowDeficit);
     result.flow.massFlow = sign * area * densitySound * solution.massFlux;
     result.flow.energyFlow = result.flow.massFlow * su.enthalpy;
     result.flow.machIn = solution.machIn;
@@ -1019,7 +1039,8 @@ ChamberNetwork::ConduitEvaluation ChamberNetwork::evaluateRealGasConduit(int k, 
     result.flow.choked = solution.choked;
     return result;
   }
-  const RealGasCharacteristic::Flux solution = regularisedRealFlux(characteristic, ratio, v);
+  const RealGasCharacteristic::Flux solution =
+      regularisedRealFlux(characteristic, ratio, v, entry.spec.linearFlowDeficit);
   result.flow.massFlow = sign * area * densitySound * solution.massFlux;
   result.flow.energyFlow = result.flow.massFlow * su.enthalpy;
   fluxDerivatives(result, forward, sign * area, densitySound, solution.massFlux, 1.0, solution.massFluxSlope,
@@ -1046,10 +1067,10 @@ void ChamberNetwork::realGasMassFlow(int k, double &massFlow, double &energyFlow
   const double ratio = a.pressure[down] / a.pressure[up];
   const double deficit = 1.0 - ratio;
   // regularisedRealFlux() without the slopes.
-  const double flux = deficit >= kLinearFlowDeficit
-                          ? characteristic.massFlux(ratio, a.nonIdeality[up])
-                          : characteristic.massFlux(1.0 - kLinearFlowDeficit, a.nonIdeality[up]) *
-                                std::max(deficit, 0.0) / kLinearFlowDeficit;
+  const double band = entry.spec.linearFlowDeficit;
+  const double flux = deficit >= band ? characteristic.massFlux(ratio, a.nonIdeality[up])
+                                      : characteristic.massFlux(1.0 - band, a.nonIdeality[up]) *
+                                            std::max(deficit, 0.0) / band;
   massFlow = (forward ? area : -area) * a.density[up] * a.soundSpeed[up] * flux;
   energyFlow = massFlow * a.enthalpy[up];
 }

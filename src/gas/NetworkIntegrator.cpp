@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <exception>
 #include <utility>
 #include <vector>
@@ -34,6 +35,9 @@ struct NetworkIntegrator::Impl {
   long resizes = 0;
   std::vector<IntegratorEvent> events;
   long restarts = 0;
+  // Counted here: ARKODE's linear-solver and Newton counters restart with each new solver object.
+  long implicitCalls = 0;
+  long jacobianCalls = 0;
   // The first exception thrown inside a callback; rethrown once ARKODE returns.
   std::exception_ptr failure;
   std::string lastRecoverable;
@@ -89,11 +93,13 @@ struct NetworkIntegrator::Impl {
   }
   static int implicitPart(sunrealtype time, N_Vector state, N_Vector rate, void *user) noexcept {
     auto *self = static_cast<Impl *>(user);
+    ++self->implicitCalls;
     return self->guarded([&] { self->network.implicitRhs(time, self->view(state), self->view(rate)); });
   }
   static int jacobianOf(sunrealtype time, N_Vector state, N_Vector /*rate*/, SUNMatrix matrix, void *user,
                         N_Vector /*tmp1*/, N_Vector /*tmp2*/, N_Vector /*tmp3*/) noexcept {
     auto *self = static_cast<Impl *>(user);
+    ++self->jacobianCalls;
     return self->guarded([&] {
       const SparsePattern &pattern = self->network.jacobianPattern();
       sunindextype *columns = SUNSparseMatrix_IndexPointers(matrix);
@@ -145,6 +151,9 @@ struct NetworkIntegrator::Impl {
     setTolerances();
     attachLinearSolver();
     check(ARKStepSetMaxNumSteps(arkode, options.maxSteps), "ARKStepSetMaxNumSteps");
+    if (const char *iters = std::getenv("BLAST_NEWTON_ITERS")) {
+      check(ARKStepSetMaxNonlinIters(arkode, std::atoi(iters)), "ARKStepSetMaxNonlinIters");
+    }
     if (options.maxStep > 0.0) {
       check(ARKStepSetMaxStep(arkode, options.maxStep), "ARKStepSetMaxStep");
     }
@@ -176,6 +185,11 @@ struct NetworkIntegrator::Impl {
         SUNMatDestroy(matrix);
       }
       throw SolverError("could not create the sparse KLU linear solver");
+    }
+    // AMD on A + A^T: the network's pattern is structurally symmetric (each conduit couples its two
+    // chambers both ways), where AMD orders for less fill than the default COLAMD.
+    if (std::getenv("BLAST_KLU_AMD") != nullptr && SUNLinSol_KLUSetOrdering(solver, 0) != 0) {
+      throw SolverError("could not set the KLU ordering");
     }
     // ARKODE drops its interface to the old solver here; the old objects are ours to free after.
     const int flag = ARKStepSetLinearSolver(arkode, solver, matrix);
@@ -261,19 +275,15 @@ struct NetworkIntegrator::Impl {
     ++restarts;
   }
 
-  // Changed values with a continuous state (a coupling's next macro step: new volume rates): the
-  // method restarts with its last step size, which the error test then adapts, instead of
-  // climbing again from an estimate (several steps per macro step in a coupled run).
+  // Changed values with a continuous state (a coupling's next macro step: new volume rates, a
+  // conduit's geometry): the right-hand side changes, the state does not. The method is one-step,
+  // so it goes on as it is (its step size, its Jacobian until Newton asks for a new one) and the
+  // error test meets the change; a reset would force a new Jacobian and KLU factorisation and a
+  // fresh climb of the step size at every macro step.
   void restart() {
     if (network.structureVersion() != structureVersion) {
       resize();
-      return;
     }
-    sunrealtype last = 0.0;
-    check(ARKStepGetLastStep(arkode, &last), "ARKStepGetLastStep");
-    check(ARKStepSetInitStep(arkode, last > 0.0 ? last : options.initialStep), "ARKStepSetInitStep");
-    check(ARKStepReset(arkode, t, y), "ARKStepReset");
-    ++restarts;
   }
 
   void advanceTo(double target) {
@@ -343,7 +353,7 @@ IntegratorStatistics NetworkIntegrator::statistics() const {
   ARKStepGetNumRhsEvals(mem, &s.explicitRhsEvaluations, &s.implicitRhsEvaluations);
   ARKStepGetNumNonlinSolvIters(mem, &s.newtonIterations);
   ARKStepGetNumLinSolvSetups(mem, &s.linearSetups);
-  ARKStepGetNumJacEvals(mem, &s.jacobianEvaluations);
+  s.jacobianEvaluations = impl_->jacobianCalls;
   s.restarts = impl_->restarts;
   s.resizes = impl_->resizes;
   return s;

@@ -29,7 +29,18 @@ struct ConduitSpec {
   FrictionLaw friction;     // constant: geometry.darcyFriction; reynolds: f(Re) with the network's viscosity
   std::string opensOn;      // event name ("bullet_exit"): closed until it fires; empty: open
   CharacteristicResolution resolution; // of a real-gas conduit's table
+  // Below this deficit 1 - Pb/P0 the flux is taken linear in it (ChamberNetwork.cpp): 4e-6 changes
+  // Phi by <= 7e-4 there. A crack's flow near equilibrium is laminar, linear in the pressure
+  // difference: a crack conduit may take a wider band (kCrackLinearFlowDeficit).
+  double linearFlowDeficit = 4e-6;
 };
+
+// The band of crack conduits: within 1e-3 of pressure equilibrium a micron-wide slit's flow is
+// laminar (Re -> 0 with the velocity; Poiseuille: linear in Delta P), not the constant-friction
+// sqrt(Delta P) law, whose unbounded slope there makes every Newton iteration of a network of
+// linked cracks fail. Changes Phi by <= sqrt(2) sqrt(1e-3) / 4 = 1.1e-2 of the choked scale, and
+// only within 0.1 % of equilibrium.
+inline constexpr double kCrackLinearFlowDeficit = 1e-3;
 
 // The flow through a conduit at one instant.
 struct ConduitFlow {
