@@ -1,7 +1,7 @@
-"""Example 3 of the paper, gas and cracking solid coupled: the first 20 us (of the 69.4 us the 400
-cells take). Fig. 21 (the column's gas while the cells detonate), Figs. 27-29 (ref. [15]'s held
-pressure against the proposed coupling), Figs. 30-32 (effective stress, at these earlier times);
-checks of the balances, the interface work and the trends the paper states."""
+"""Example 3 of the paper, gas and cracking solid coupled, over the first millisecond: Fig. 21 (the
+column's gas while the cells detonate), Figs. 22-25 (the borehole's gas), Fig. 26 (crack patterns),
+Figs. 27-29 (ref. [15]'s held pressure against the proposed coupling, first 0.1 ms), Figs. 30-32
+(effective stress); checks of the balances, the interface work and the trends the paper states."""
 import os
 import sys
 
@@ -12,7 +12,7 @@ import blastval  # noqa: E402
 import matplotlib.pyplot as plt  # noqa: E402
 from matplotlib.collections import LineCollection  # noqa: E402
 
-case = blastval.Case("explosion in a concrete block, gas and solid coupled, first 20 us")
+case = blastval.Case("explosion in a concrete block, gas and solid coupled, first millisecond")
 proposed, held = case.history("proposed"), case.history("held")
 p_exp = 1.0e10  # Pa, Table 4 (the charge's stated explosion pressure)
 cell_time = 0.526 / 7580.0 / 400  # s between cells
@@ -24,8 +24,10 @@ for name, h in (("proposed", proposed), ("held", held)):
     case.check(f"{name}: gas energy balance, largest over the run", float(np.max(h.series("energy_balance_error"))),
                0.0, 1e-9, relative=False, why="initial + detonated + added - vented - P dV work, to round-off")
     case.check(f"{name}: solid energy balance against the energy released, largest",
-               float(np.max(h.series("solid_energy_error_of_explosion"))), 0.0, 1e-2, relative=False,
-               why="explicit FEM/DEM, pressure jumping at each cell: within 1 %")
+               float(np.max(h.series("solid_energy_error_of_explosion"))), 0.0, 3e-2, relative=False,
+               why="explicit FEM/DEM under loads that jump (each cell, each crack face the gas reaches "
+                   "starts at its chamber's pressure) while the block shatters: 1.9e-3 over the first 20 us, "
+                   "~1e-2 by 0.3 ms; 3 % flags an instability long before it runs away")
 case.check("proposed: interface work mismatch (gas P dV - load work), largest over the run",
            float(np.max(proposed.series("interface_error"))), 0.0, 1e-3, relative=False,
            why="operator splitting: the two works agree to 1e-3 of the gas energy")
@@ -33,20 +35,23 @@ case.check("proposed: interface work mismatch (gas P dV - load work), largest ov
 # --- Fig. 21: the column's gas while the cells detonate ----------------------------------------
 t = proposed.time
 p_column = proposed.series("pressure", "column")
+p_gap = proposed.series("pressure", "gap")
+t_end = 0.526 / 7580.0  # s, the last cell
+during = t <= t_end * 1.0001
 first = float(np.max(p_column[t <= 2e-6]))
 case.check("largest column pressure over the first cells", first, p_exp, 0.3, "Pa",
            why="each cell's products start at P_exp; the 1e-6 m^3 clearance (a cell holds 1.3e-5 m^3) "
                "and the wall moving within the first macro step lower the first peaks")
+p_20 = float(np.interp(2e-5, t, p_column))
 case.check_true("the pressure falls below the explosion state while cells keep detonating (Fig. 21)",
-                p_column[-1] < 0.5 * p_exp,
-                f"{p_column[-1] / 1e9:.2f} GPa at {t[-1] * 1e6:.0f} us, {int(t[-1] / cell_time)} cells detonated",
+                p_20 < 0.5 * p_exp, f"{p_20 / 1e9:.2f} GPa at 20 us, {int(2e-5 / cell_time)} cells detonated",
                 why="the wall behind the front expands and the cracks take gas faster than new cells add it")
 fig, ax = plt.subplots(figsize=(6.4, 4.0))
-ax.plot(t * 1e6, p_column / 1e9, "-", lw=1.0, label="column (detonated part of the borehole)")
-ax.plot(t * 1e6, proposed.series("pressure", "gap") / 1e9, "--", lw=1.0, label="air gap above the column")
+ax.plot(t[during] * 1e6, p_column[during] / 1e9, "-", lw=1.0, label="column (detonated part of the borehole)")
+ax.plot(t[during] * 1e6, p_gap[during] / 1e9, "--", lw=1.0, label="air gap above the column")
 ax.set_xlabel("time (us)")
 ax.set_ylabel("pressure (GPa)")
-ax.set_title("Fig. 21: borehole pressure while the cells detonate (first 20 us)")
+ax.set_title("Fig. 21: borehole pressure while the cells detonate (69.4 us)")
 ax.grid(True, alpha=0.3)
 ax.legend()
 case.figure(fig, "fig21-borehole-pressure-detonation.png", "Fig. 21: borehole pressure during the first cells")
@@ -54,8 +59,53 @@ case.figure(fig, "fig21-borehole-pressure-detonation.png", "Fig. 21: borehole pr
 fig = blastval.time_plot("Crack gas (proposed coupling)", "mass in crack chambers (g)",
                          [("column's cracks", t, proposed.series("crack_gas_mass", "column") * 1e3, "-"),
                           ("gap's cracks", t, proposed.series("crack_gas_mass", "gap") * 1e3, "--")],
-                         xscale=1e6, xlabel="time (us)")
+                         xscale=1e3, xlabel="time (ms)")
 case.figure(fig, "crack-gas-mass.png", "Gas in the crack chambers: each crack a chamber fed through a slit conduit")
+
+# --- Figs. 22-25: the borehole's gas (column + gap) over the first millisecond ---------------------
+mass = proposed.series("mass", "column") + proposed.series("mass", "gap")
+energy = proposed.series("internal_energy", "column") + proposed.series("internal_energy", "gap")
+volume = proposed.series("volume", "column") + proposed.series("volume", "gap")
+density = mass / volume
+# The borehole's pressure: the energy-weighted mean of its two chambers (their gas at one pressure
+# once the gap has filled).
+p_borehole = (p_column * proposed.series("internal_energy", "column")
+              + p_gap * proposed.series("internal_energy", "gap")) / energy
+fig, axes = plt.subplots(2, 2, figsize=(11, 7.5))
+for ax, (values, label, title) in zip(axes.flat, (
+        (p_borehole / 1e9, "pressure (GPa)", "Fig. 22: pressure within the borehole"),
+        (energy / 1e6, "internal energy (MJ)", "Fig. 23: internal energy of the borehole gas"),
+        (mass, "mass (kg)", "Fig. 24: mass of the borehole gas"),
+        (density, "density (kg/m^3)", "Fig. 25: density of the borehole gas"))):
+    ax.plot(t * 1e3, values, "-", lw=1.0)
+    ax.axvline(t_end * 1e3, color="grey", lw=0.6, ls=":")
+    ax.set_xlabel("time (ms)")
+    ax.set_ylabel(label)
+    ax.set_title(title, fontsize=9)
+    ax.grid(True, alpha=0.3)
+fig.tight_layout()
+case.figure(fig, "fig22-25-borehole-gas.png",
+            "Figs. 22-25: pressure, internal energy, mass and density of the borehole gas (column + gap; "
+            "dotted: the last cell)")
+# The end of detonation: the products reach the gap and the borehole's pressure drops (Fig. 22).
+before = float(np.interp(t_end * 0.999, t, p_column))
+after_index = int(np.searchsorted(t, t_end + 2e-5))
+case.check_true("the column's pressure drops when the last cell opens it to the air gap (Fig. 22)",
+                p_column[after_index] < 0.8 * before,
+                f"{before / 1e9:.3f} GPa at the last cell, {p_column[after_index] / 1e9:.3f} GPa 20 us later; "
+                f"gap {p_gap[after_index] / 1e9:.3f} GPa",
+                why="the products expand into the 0.474 m of borehole above the column")
+peak = float(np.max(p_borehole))
+case.check_true("the borehole's pressure falls far faster than in Example 2 (the paper: 'remarkably fast')",
+                p_borehole[-1] < 0.05 * peak,
+                f"{p_borehole[-1] / 1e6:.1f} MPa at {t[-1] * 1e3:.1f} ms against a peak of {peak / 1e9:.2f} GPa; "
+                "Example 2's chamber keeps ~10 % of its peak 1 ms after ignition",
+                why="cracks and the expanding borehole take the gas within microseconds, the bullet's "
+                    "mass held Example 2's gas for milliseconds")
+vented = proposed.series("mass_vented")
+case.check_true("gas escapes from the effective zone once cracks reach its edge (Figs. 22-25)",
+                vented[-1] > 0.0, f"{vented[-1] * 1e3:.3f} g vented by {t[-1] * 1e3:.1f} ms",
+                why="a crack leaving the zone vents its chamber to the atmosphere")
 
 # --- Figs. 27-28: ref. [15]'s algorithm against the proposed one ----------------------------------
 held_wall = held.series("wall_pressure", "column")
@@ -113,24 +163,53 @@ def at(run, time):
 near = ((0.8, 1.2), (0.45, 1.1))  # m: around the column
 fig, axes = plt.subplots(1, 2, figsize=(9, 6.5))
 for ax, run, title in ((axes[0], "held", "(a) algorithm of ref. [15]"), (axes[1], "proposed", "(b) proposed")):
-    shot = at(run, 2e-5)
+    shot = at(run, 1e-4)
     draw(ax, shot[1], shot[2], "damage", f"{title}, t = {shot[0] * 1e6:.0f} us", near)
 case.figure(fig, "fig29-crack-patterns-algorithms.png",
-            "Fig. 29: cracks around the column at 20 us (red: crack faces; grey: damage)")
+            "Fig. 29: cracks around the column at 0.1 ms (red: crack faces; grey: damage)")
+
+whole = ((0.0, 2.0), (0.0, 2.0))
+fig, axes = plt.subplots(1, 4, figsize=(15, 4.4))
+for ax, time in zip(axes.flat, (3e-4, 5e-4, 5.5e-4, 1e-3)):
+    shot = at("proposed", time)
+    draw(ax, shot[1], shot[2], "damage", f"t = {shot[0] * 1e3:.2f} ms", whole)
+case.figure(fig, "fig26-crack-patterns.png",
+            "Fig. 26 (a-c and 1 ms): crack patterns of the whole block (red: crack faces; grey: damage)")
 
 fig, axes = plt.subplots(1, 4, figsize=(14, 4.4))
-for ax, time in zip(axes.flat, (5e-6, 1e-5, 1.5e-5, 2e-5)):
+for ax, time in zip(axes.flat, (5e-5, 1e-4, 3e-4, 5e-4)):
     shot = at("proposed", time)
-    art = draw(ax, shot[1], None, "stress", f"t = {shot[0] * 1e6:.0f} us", ((0.4, 1.6), (0.2, 1.4)))
+    art = draw(ax, shot[1], None, "stress", f"t = {shot[0] * 1e3:.2f} ms", whole)
     fig.colorbar(art, ax=ax, shrink=0.7, label="MPa")
 case.figure(fig, "fig30-32-effective-stress.png",
-            "Figs. 30-32 (at earlier times): effective (von Mises) stress spreading from the column")
+            "Figs. 30-32: effective (von Mises) stress spreading from the column and reflected at the edges")
 
 held_edges = int(held.series("solid_failed_edges")[-1])
-proposed_edges = int(proposed.series("solid_failed_edges")[-1])
+proposed_edges = int(np.interp(held.time[-1], t, proposed.series("solid_failed_edges")))
 case.check_true("ref. [15]'s algorithm cracks more around the borehole (Fig. 29)", held_edges > proposed_edges,
-                f"failed edges at 20 us: {held_edges} held, {proposed_edges} proposed",
+                f"failed edges at 0.1 ms: {held_edges} held, {proposed_edges} proposed",
                 why="10 GPa held on the whole borehole does more work than the coupled gas")
+
+# Cracks from the reflected tension at the free edges (the paper's discussion of Fig. 30): the P wave
+# (c_p = 2.92 km/s in Table 3's concrete) reaches the sides 1 m away at ~0.34 ms.
+def crack_points(run, time):
+    shot = at(run, time)
+    if not shot[2]:
+        return np.zeros((0, 2)), shot[0]
+    cracks = blastval.read_vtu(shot[2])
+    return cracks["points"][:, :2], shot[0]
+
+
+early, t_early = crack_points("proposed", 2.5e-4)
+late, t_late = crack_points("proposed", 1e-3)
+near_edge = lambda p: np.sum((np.minimum.reduce([p[:, 0], 2.0 - p[:, 0], p[:, 1], 2.0 - p[:, 1]]) < 0.1)
+                             & ((np.abs(p[:, 0] - 1.0) > 0.3) | (np.abs(p[:, 1] - 1.0) > 0.8))) if len(p) else 0
+case.check_true("cracks start at the borehole, and later at the free edges from reflected tension (Fig. 30)",
+                near_edge(early) == 0 and near_edge(late) > 0,
+                f"crack points within 0.1 m of an edge: {near_edge(early)} at {t_early * 1e3:.2f} ms, "
+                f"{near_edge(late)} at {t_late * 1e3:.2f} ms",
+                why="the compressive wave reflects from the free sides as tension after ~0.34 ms")
+
 case.text(f"""
 **Values the paper leaves open** (stated in `models/example3-coupled.yaml`): the effective zone is a
 rectangle 0.245 m on each side of the borehole and 0.25 m beyond its ends; the explosion state is
@@ -139,13 +218,17 @@ with Eq. 13, see docs/physics.md); the Darcy friction of the crack conduits is 0
 holds two chambers, the column (its wall loaded where the detonation front has passed) and the air
 gap, joined when the last cell detonates.
 
-**Measured here:** largest column pressure over the first cells {first / 1e9:.2f} GPa; {p_column[-1] / 1e9:.2f}
-GPa at 20 us; failed edges at 20 us: {held_edges} with ref. [15]'s loading, {proposed_edges} with the
-proposed coupling; the held pressure's work {held_work / 1e6:.0f} MJ against {released / 1e6:.1f} MJ released.
+**Measured here:** largest column pressure over the first cells {first / 1e9:.2f} GPa; {p_20 / 1e9:.2f} GPa
+at 20 us; {before / 1e9:.3f} GPa at the last cell and {p_column[after_index] / 1e9:.3f} GPa 20 us later;
+{p_borehole[-1] / 1e6:.1f} MPa at {t[-1] * 1e3:.1f} ms; failed edges at 0.1 ms: {held_edges} with ref. [15]'s
+loading, {proposed_edges} with the proposed coupling; the held pressure's work {held_work / 1e6:.0f} MJ
+against {released / 1e6:.1f} MJ released.
 
-**Not covered yet:** the coupled run stops at about 25 us (the gas integration collapses as cracks
-open at GPa pressures), so the end of detonation (69.4 us), the drop when the products reach the gap
-(Fig. 22), the 15 ms histories (Figs. 22-25) and the crack patterns at 0.3-15 ms (Fig. 26) are not
-reproduced; `example3-borehole` shows the detonation and the gap filling with rigid walls.
+**Not covered:** the paper's 15 ms (Fig. 26 d-f at 5, 10, 15 ms): the coupled run costs minutes per
+millisecond here (the gas network of ~100 crack chambers and the shattering solid both), so the suite
+stops at 1 ms. The held algorithm is run to 0.1 ms: by 0.11 ms its borehole outline, shattered by the
+10 GPa held on it, folds over itself and the enclosed volume is no longer defined (the run stops with
+that message).
 """)
+
 case.finish()
