@@ -297,6 +297,18 @@ std::vector<double> CoupledSimulation::measureVolumes() {
   return v;
 }
 
+std::vector<double> CoupledSimulation::crackJumps() const {
+  std::vector<double> joined;
+  for (const auto &chambers : crackChambers_) {
+    if (chambers) {
+      for (const auto &crack : chambers->chambers()) {
+        joined.push_back(crack.joinedFrom);
+      }
+    }
+  }
+  return joined;
+}
+
 std::vector<double> CoupledSimulation::drivenRates() const {
   std::vector<double> rate(driven_.size(), 0.0);
   for (std::size_t c = 0; c < couplings_.size(); ++c) {
@@ -369,14 +381,23 @@ double CoupledSimulation::macroStep(double limit) {
     }
     solidSeconds_ += seconds(solidStart);
   };
+  std::vector<double> half; // Strang: the volumes at the middle of the step
   // The wall at t1: the cracks the gas reaches (when due; new crack chambers start at their
   // volume) and the volumes, so that the gas does its P dV work along every change of its volume.
   const auto measureWall = [&] {
     // While the pressure is held, the gas stays out of the cracks (ref. [15]'s algorithm).
     if ((macroSteps_ + 1) % settings_.crackUpdateInterval == 0 && !holding(t1)) {
+      const std::size_t before = start.size();
       updateCracks(t1, t1 - lastCrackUpdate_);
       lastCrackUpdate_ = t1;
-      for (std::size_t i = start.size(); i < driven_.size(); ++i) {
+      // Crack volume the gas reached (or lost) at once: set before the gas moves on, without work.
+      const auto joined = crackJumps();
+      for (std::size_t i = couplings_.size(); i < before; ++i) {
+        const double jump = joined[i - couplings_.size()] - volumes_[i];
+        (settings_.splitting == Splitting::lie ? start[i] : half[i]) += jump;
+        measuredBefore[i] += jump;
+      }
+      for (std::size_t i = before; i < driven_.size(); ++i) {
         start.push_back(volumes_[i]);
         measuredBefore.push_back(volumes_[i]);
       }
@@ -401,7 +422,7 @@ double CoupledSimulation::macroStep(double limit) {
     advanceGas(t0, t1, start, heldBefore ? start : end);
   } else {
     const auto rate = drivenRates();
-    std::vector<double> half(driven_.size());
+    half.assign(driven_.size(), 0.0);
     for (std::size_t i = 0; i < driven_.size(); ++i) {
       half[i] = heldBefore ? start[i] : std::max(start[i] + 0.5 * span * rate[i], 0.5 * start[i]);
     }

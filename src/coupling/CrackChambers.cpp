@@ -85,7 +85,7 @@ void CrackChambers::update(const solid::SolidModel &solid, const solid::CrackNet
   const auto width = [&](double r) { return axisymmetric ? 2.0 * std::numbers::pi * r : thickness; };
   struct Reach {
     double volume = 0.0, length = 0.0, mouth = 0.0, apertureLength = 0.0, ventAperture = 0.0,
-           mouthWidth = 0.0, ventWidth = 0.0;
+           mouthWidth = 0.0, ventWidth = 0.0, joined = 0.0;
   };
   std::vector<Reach> reach(chambers_.size());
   const auto aperture = [](const solid::CrackFace &f) {
@@ -102,6 +102,7 @@ void CrackChambers::update(const solid::SolidModel &solid, const solid::CrackNet
     faceOfEdge.emplace(cracks.faces[i].edge, static_cast<int>(i));
   }
   std::map<std::pair<int, int>, int> junction; // chambers joined by a merge -> the face where they meet
+  std::unordered_map<int, Counted> counted;    // faces the gas reaches now
   const auto meshNode = solid.meshNodes();
   const auto ownerOf = [&](const solid::CrackFace &f) {
     const auto found = owner_.find(f.edge);
@@ -196,11 +197,27 @@ void CrackChambers::update(const solid::SolidModel &solid, const solid::CrackNet
         continue;
       }
       faceChamber[static_cast<std::size_t>(i)] = chambers_[static_cast<std::size_t>(owner)].chamber;
+      const double faceVolume = w * f.length * width(m[0]);
       r.length += f.length;
       r.apertureLength += w * f.length;
-      r.volume += w * f.length * width(m[0]);
+      r.volume += faceVolume;
+      const auto before = counted_.find(f.edge);
+      if (before == counted_.end()) {
+        r.joined += faceVolume; // a face the gas did not reach at the last update
+      } else {
+        (void)before; // a face counted before: its change of volume is wall motion
+      }
+      counted[f.edge] = {owner, faceVolume};
     }
   }
+  // Faces counted at the last update and no longer (out of the zone, closed off): their volume
+  // leaves the chamber with them.
+  for (const auto &[edge, last] : counted_) {
+    if (counted.find(edge) == counted.end()) {
+      reach[static_cast<std::size_t>(last.owner)].joined -= last.volume;
+    }
+  }
+  counted_ = std::move(counted);
   // Each chamber's own mouth: the face it started from.
   for (std::size_t k = 0; k < chambers_.size(); ++k) {
     const auto found = faceOfEdge.find(chambers_[k].mouthEdge);
@@ -214,7 +231,10 @@ void CrackChambers::update(const solid::SolidModel &solid, const solid::CrackNet
     auto &c = chambers_[k];
     const auto &r = reach[k];
     const double volume = std::max(r.volume, floorVolume_);
-    c.rate = sinceLast > 0.0 ? (volume - c.volume) / sinceLast : 0.0;
+    // The volume the gas reaches at once (faces joined or lost, no wall work: a free expansion)
+    // and the rest, the walls' motion since the last update.
+    c.joinedFrom = std::max(c.volume + r.joined, floorVolume_);
+    c.rate = sinceLast > 0.0 ? (volume - c.joinedFrom) / sinceLast : 0.0;
     c.volume = volume;
     c.length = r.length;
     c.mouth = r.mouth;

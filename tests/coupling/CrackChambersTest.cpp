@@ -118,8 +118,11 @@ TEST_CASE("crack chambers: volumes, merges and vents", "[coupling][cracks]") {
   REQUIRE(cracks.chambers().size() == 2);
   CHECK(cracks.chambers()[0].volume == Approx(3 * w * l).epsilon(1e-12));
   CHECK(cracks.chambers()[1].volume == Approx(2 * w * l).epsilon(1e-12));
-  CHECK(cracks.chambers()[0].rate == Approx(w * l / 1e-6).epsilon(1e-12));
-  CHECK(cracks.chambers()[1].rate == Approx(0.0).margin(1e-18));
+  // The new face was already open: its volume joins at once (a free expansion), not with the walls.
+  CHECK(cracks.chambers()[0].joinedFrom == Approx(3 * w * l).epsilon(1e-12));
+  CHECK(cracks.chambers()[0].rate == Approx(0.0).margin(1e-12));
+  CHECK(cracks.chambers()[1].joinedFrom == Approx(2 * w * l).epsilon(1e-12));
+  CHECK(cracks.chambers()[1].rate == Approx(0.0).margin(1e-12));
   REQUIRE(network.conduitCount() == 3);
   CHECK(network.conduitOpen(2));
   CHECK(network.conduit(2).from == cracks.chambers()[0].chamber);
@@ -138,10 +141,22 @@ TEST_CASE("crack chambers: volumes, merges and vents", "[coupling][cracks]") {
   cracks.update(model, vented, network, 2e-6, 1e-6, loaded);
   CHECK_FALSE(network.conduitOpen(2));
   CHECK(cracks.chambers()[0].volume == Approx(2 * w * l).epsilon(1e-12));
+  // The bridge face is lost and its volume with it; the face out of the zone never counted.
+  CHECK(cracks.chambers()[0].joinedFrom == Approx(2 * w * l).epsilon(1e-12));
   CHECK(loaded[2] == -1);
   REQUIRE(cracks.chambers()[0].vent >= 0);
   CHECK(network.conduitOpen(cracks.chambers()[0].vent));
   CHECK(network.conduit(cracks.chambers()[0].vent).to == atmosphere);
   CHECK(cracks.ventArea() == Approx(2 * w).epsilon(1e-12));
   CHECK(cracks.chambers()[1].vent < 0);
+
+  // The second crack opens to twice its aperture: wall motion, at the rate the walls moved.
+  solid::CrackNetwork opened = vented;
+  opened.faces[3].opening = {2 * w, 2 * w};
+  opened.faces[4].opening = {2 * w, 2 * w};
+  loaded.assign(opened.faces.size(), -1);
+  cracks.update(model, opened, network, 3e-6, 1e-6, loaded);
+  CHECK(cracks.chambers()[1].joinedFrom == Approx(2 * w * l).epsilon(1e-12));
+  CHECK(cracks.chambers()[1].rate == Approx(2 * w * l / 1e-6).epsilon(1e-12));
+  CHECK(cracks.chambers()[1].volume == Approx(4 * w * l).epsilon(1e-12));
 }

@@ -2,6 +2,7 @@
 // independent integrations, the perfect-gas limit, and the tabulated characteristic Phi(r, ln Z).
 #include "blast/gas/RealGasConduit.h"
 
+#include "blast/gas/Conduit.h"
 #include "blast/gas/ConduitSolver.h"
 #include "blast/gas/DensityPowerEos.h"
 #include "blast/gas/IdealGas.h"
@@ -292,5 +293,33 @@ TEST_CASE("real-gas conduit: every back pressure gives finite, monotone fluxes",
         }
       }
     }
+  }
+}
+
+TEST_CASE("real-gas characteristic: the coarse tables of crack conduits", "[gas][conduit][real-gas]") {
+  // Constant-area slits with friction (a crack's mouth conduit) across the friction parameters of
+  // Example 3's cracks, at Table 4's temperature scale and densities up to the explosion state.
+  const auto eos = nitroglycerin();
+  const auto coarse = CharacteristicResolution::coarse();
+  const double t0 = 3300.0;
+  for (const double frictionParameter : {0.5, 10.0, 500.0}) {
+    const ConduitGeometry slit{1e-4, 1e-4, frictionParameter * 2e-4 / 0.02, 2e-4, 0.02};
+    const RealGasCharacteristic table(slit, eos, FlowMode::consistent, coarse.nonIdealitySpacing,
+                                      coarse.intervals);
+    double worst = 0.0;
+    for (const double rho0 : {1.0, 130.0, 450.0, 700.0, 1000.0, 1500.0}) {
+      const double p0 = eos->pressure(rho0, t0);
+      const double v = RealGasCharacteristic::nonIdeality(rho0, t0, p0, eos->gasConstant());
+      const RealGasConduit exact(slit, *eos, rho0, t0, FlowMode::consistent);
+      for (int i = 0; i <= 40; ++i) {
+        const double r = 0.999 * i / 40.0 - 1e-9 * (i % 3);
+        const double direct = exact.solve(r).massFlux;
+        worst = std::max(worst, std::abs(table.evaluateFlux(r, v).massFlux - direct) / direct);
+      }
+    }
+    INFO("fL/D " << frictionParameter << " worst " << worst);
+    // Hermite in ln Z at dv = 1/8 (O(dv^3)) and 16 intervals in u: measured <= 1.6e-4 (at fL/D 0.5);
+    // the crack's own f L / D is rounded by up to 2.5 %, a flux change of ~1e-2.
+    CHECK(worst < 3e-4);
   }
 }

@@ -29,12 +29,16 @@ namespace blast::coupling {
 [[nodiscard]] double sharedCrackLength(double length, double diameter, double friction);
 
 struct CrackChamber {
-  int chamber = -1;                  // in the gas network
-  int conduit = -1;                  // from the coupled chamber into the crack
-  int vent = -1;                     // from the crack to the atmosphere, or -1
-  int mouthEdge = -1;                // failed edge of the face the crack entered by
-  double volume = 0.0;               // m^3 at the last update (at least the floor)
-  double rate = 0.0;                 // m^3/s over the last update
+  int chamber = -1;    // in the gas network
+  int conduit = -1;    // from the coupled chamber into the crack
+  int vent = -1;       // from the crack to the atmosphere, or -1
+  int mouthEdge = -1;  // failed edge of the face the crack entered by
+  double volume = 0.0; // m^3 at the last update (at least the floor)
+  double rate = 0.0;   // m^3/s over the last update, of the walls' motion
+  // The volume at the start of the last update's interval once the faces the gas reached or lost
+  // in it are counted (m^3): the gas expands into a newly connected, already open crack without
+  // work on the walls, so a coupling sets this volume at once and moves the rest with the walls.
+  double joinedFrom = 0.0;
   double length = 0.0;               // m, reached
   double mouth = 0.0;                // m, aperture at the mouth
   double aperture = 0.0;             // m, mean over the reached faces
@@ -80,6 +84,11 @@ private:
   double tolerance_;
   std::vector<CrackChamber> chambers_;
   std::unordered_map<int, int> owner_; // failed-edge id -> index into chambers_
+  struct Counted {
+    int owner = -1;      // index into chambers_
+    double volume = 0.0; // m^3 at the last update
+  };
+  std::unordered_map<int, Counted> counted_; // faces the gas reached at the last update
   struct Link {
     int conduit = -1;
     bool open = false;
