@@ -17,6 +17,7 @@
 #include <iomanip>
 #include <memory>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -87,7 +88,14 @@ CaseResult runCase(const fs::path &caseDir, const fs::path &outDir, const Valida
   fs::create_directories(outDir / "runs");
   std::fprintf(stderr, "validate %s: %zu model runs\n", result.name.c_str(), runs.size());
   for (const auto &run : runs) {
-    const int status = runModelFile(run.model, (outDir / "runs" / run.name).string(), run.overrides, true);
+    int status = 0;
+    try {
+      status = runModelFile(run.model, (outDir / "runs" / run.name).string(), run.overrides, true);
+    } catch (const InputError &) {
+      throw;
+    } catch (const std::exception &e) {
+      throw std::runtime_error("model run '" + run.name + "': " + e.what());
+    }
     if (status != 0) {
       result.failure = "model run '" + run.name + "' exited with status " + std::to_string(status);
       return result;

@@ -1,5 +1,5 @@
-# FEM/DEM solid library. Contact and fragment sources come from contact.cmake (another engineer's file).
-include(${CMAKE_CURRENT_SOURCE_DIR}/contact.cmake OPTIONAL)
+# FEM/DEM solid library. Contact and fragment sources are listed in contact.cmake.
+include(${CMAKE_CURRENT_SOURCE_DIR}/contact.cmake)
 set(BLAST_SOLID_SOURCES
     Mesh.cpp MeshGenerator.cpp ElasticMaterial.cpp CohesiveLaw.cpp RankineCriterion.cpp TimeTable.cpp
     BoundaryConditions.cpp EnergyBalance.cpp CrackNetwork.cpp SolidModel.cpp SolidHistory.cpp VtuWriter.cpp SolidRun.cpp)
@@ -11,7 +11,3 @@ blast_add_library(solid SOURCES ${BLAST_SOLID_SOURCES} ${BLAST_SOLID_CONTACT_SOU
                   PUBLIC_DEPS blastfdem::io blastfdem::core Eigen3::Eigen
                   PRIVATE_DEPS ${BLAST_SOLID_PRIVATE_DEPS})
 target_include_directories(blast_solid PRIVATE ${GMSH_INCLUDE_DIR})
-if(NOT BLAST_SOLID_CONTACT_SOURCES)
-  # Until the contact implementation exists, contact is unavailable (enabling it throws).
-  target_compile_definitions(blast_solid PRIVATE BLAST_SOLID_NO_CONTACT=1)
-endif()

@@ -38,15 +38,6 @@ void unite(std::vector<int> &parent, int a, int b) {
   }
 }
 
-// Kinematics of one CST: F from current and reference edges, its closest rotation R, and the
-// co-rotational (Biot) strain U - I with U = R^T F. The energy W = V (lambda/2 tr(e)^2 + mu e:e) is
-// isotropic in U, so P = R T with T = lambda tr(e) I + 2 mu e (exact under rigid rotations).
-struct ElementKinematics {
-  double F11, F12, F21, F22, Fzz;
-  double c, s;
-  double e11, e22, e12, ezz;
-};
-
 } // namespace
 
 SolidModel::SolidModel(Mesh mesh, SolidSettings settings)
@@ -122,9 +113,6 @@ SolidModel::SolidModel(Mesh mesh, SolidSettings settings)
   recomputeMasses();
   updateFragments();
   if (settings_.contact.enabled) {
-#ifdef BLAST_SOLID_NO_CONTACT
-    throw Error("solid: contact is not available in this build");
-#else
     ContactParameters p;
     p.penaltyStiffness = settings_.contact.penaltyFactor * settings_.material.youngsModulus;
     p.friction = settings_.contact.friction;
@@ -136,7 +124,6 @@ SolidModel::SolidModel(Mesh mesh, SolidSettings settings)
     p.axisymmetric = settings_.analysis == Analysis::Axisymmetric;
     contact_ = std::make_unique<ContactModel>(p);
     updateContactSurface();
-#endif
   }
   updateTimeStep(true);
 }
@@ -442,11 +429,9 @@ void SolidModel::updateTimeStep(bool contactChanged) {
     }
     inverseSquare += omega2 / 4.0;
   }
-#ifndef BLAST_SOLID_NO_CONTACT
   if (contact_ && contactChanged) {
     contactTimeStep_ = contact_->stableTimeStep(x_, mass_);
   }
-#endif
   if (std::isfinite(contactTimeStep_)) {
     inverseSquare += 1.0 / (contactTimeStep_ * contactTimeStep_);
   }
@@ -557,11 +542,9 @@ void SolidModel::computeForces(bool accumulateWork) {
   if (!loadFaces_.empty() || (crackPressure_ && !interfaces_.empty())) {
     loadForces(accumulateWork);
   }
-#ifndef BLAST_SOLID_NO_CONTACT
   if (contact_) {
     contact_->addForces(x_, v_, lastTimeStep_, force_);
   }
-#endif
 }
 
 void SolidModel::cohesiveForces(bool /*accumulateWork*/) {
@@ -1044,7 +1027,6 @@ void SolidModel::duplicateNode(int node) {
 }
 
 void SolidModel::updateFragments() {
-#ifndef BLAST_SOLID_NO_CONTACT
   // Triangles on mesh nodes are joined across every edge of the mesh, so only the separated
   // failed edges split fragments (a cohesive edge with duplicated nodes still holds).
   std::vector<std::array<int, 3>> meshTriangles(triangles_.size());
@@ -1061,31 +1043,9 @@ void SolidModel::updateFragments() {
   }
   const auto fragments = Fragments::compute(meshTriangles, separated, mesh_.nodeCount());
   triangleFragment_.assign(fragments.triangleFragment().begin(), fragments.triangleFragment().end());
-#else
-  std::vector<int> parent(triangles_.size());
-  std::iota(parent.begin(), parent.end(), 0);
-  for (std::size_t e = 0; e < edgeTriangle_.size(); ++e) {
-    const auto &pair = edgeTriangle_[e];
-    if (pair[1] < 0 || (edgeInterface_[e] >= 0 && interfaces_[edgeInterface_[e]].separated)) {
-      continue;
-    }
-    unite(parent, pair[0], pair[1]);
-  }
-  triangleFragment_.assign(triangles_.size(), -1);
-  std::vector<int> id(triangles_.size(), -1);
-  int next = 0;
-  for (std::size_t t = 0; t < triangles_.size(); ++t) {
-    const int root = findRoot(parent, static_cast<int>(t));
-    if (id[root] < 0) {
-      id[root] = next++;
-    }
-    triangleFragment_[t] = id[root];
-  }
-#endif
 }
 
 void SolidModel::updateContactSurface() {
-#ifndef BLAST_SOLID_NO_CONTACT
   if (!contact_) {
     return;
   }
@@ -1105,7 +1065,6 @@ void SolidModel::updateContactSurface() {
   }
   // The mesh node of each node: twins at a crack mouth or junction are paired like a shared node.
   contact_->setSurface(std::move(faces), std::move(fragment), nodeCount(), meshNode_);
-#endif
 }
 
 // ----------------------------------------------------------------------------------------------
@@ -1203,12 +1162,10 @@ EnergyBalance SolidModel::energies() const {
     e.cohesiveStored += face.stored[0] + face.stored[1];
     e.fractureDissipated += face.dissipated[0] + face.dissipated[1];
   }
-#ifndef BLAST_SOLID_NO_CONTACT
   if (contact_) {
     e.contactStored = contact_->penaltyEnergy();
     e.frictionDissipated = contact_->frictionDissipated();
   }
-#endif
   e.dampingDissipated = dampingDissipated_;
   e.externalWork = externalWork_ + constraintWork_ + gravityWork + insertionEnergy_;
   e.initial = initialEnergy_;

@@ -161,7 +161,7 @@ std::unique_ptr<SolidModel> build(const io::InputNode &solid, std::vector<std::s
   if (solid.has("gravity")) {
     settings.gravity = readPair(solid, "gravity", Range::any(), "m/s^2");
   }
-  settings.timeStepSafety = solid.number("time_step_safety", 0.5, Range::open(0.0, 1.0), "1");
+  settings.timeStepSafety = solid.number("time_step_safety", 0.5, Range{0.0, 1.0, true, false}, "1");
   settings.threads = static_cast<int>(solid.integer("threads", 0, Range::closed(0, 1024)));
 
   Mesh mesh = readMesh(solid, closedBoundaries);

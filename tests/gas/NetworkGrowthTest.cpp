@@ -328,7 +328,8 @@ TEST_CASE("A restart without changes continues the same solution", "[gas][networ
     b.advanceTo(0.05 * i);
     b.restart();
   }
-  CHECK(b.statistics().restarts == 6);
+  // Nothing changed: the one-step method goes on as it is (no reset, no resize).
+  CHECK(b.statistics().restarts == 0);
   CHECK(b.statistics().resizes == 0);
   // Tolerance: both at rtol 1e-10 on a contractive problem, with different step sequences: they
   // agree to a small multiple of rtol (1.2e-11 measured).

@@ -15,8 +15,9 @@
 // restart() carries the state over to the new layout exactly (ChamberNetwork::carryState),
 // resizes ARKODE's memory in place (ARKStepResize: the step size, options and statistics are
 // kept), rebuilds the Jacobian pattern, the sparse matrix and the KLU solver (so its symbolic
-// analysis is redone), the tolerances and the root functions. Without a structural change it
-// only restarts the method (values changed: a volume, a geometry, a conduit opened or closed).
+// analysis is redone), the tolerances and the root functions. Without a structural change (values
+// changed: a volume law, a geometry, a conduit opened or closed) the state is continuous and the
+// one-step method goes on as it is, with its step size and Jacobian; its error test meets the change.
 // advanceTo carries a structural change over by itself; state() has the old layout until then.
 #include "blast/gas/ChamberNetwork.h"
 
@@ -44,7 +45,7 @@ struct IntegratorStatistics {
   long newtonIterations = 0;
   long linearSetups = 0;
   long jacobianEvaluations = 0;
-  long restarts = 0; // after events and restart()
+  long restarts = 0; // of the method: after events and structural changes
   long resizes = 0;  // the network changed structure during the run
 };
 

@@ -25,8 +25,9 @@ struct FractureSettings {
   double fractureEnergy = 0.0;  // G_f, J/m^2
   double shearStrength = 0.0;   // Pa; > 0 enables mixed-mode insertion and shear opening
   Softening softening = Softening::Linear;
-  // Initial cohesive penalty stiffness = penaltyFactor * E / (edge length), which sets the end of
-  // the stiff initial branch f_t / stiffness (a small fraction of the critical opening).
+  // Initial cohesive penalty stiffness = penaltyFactor * 2.5 mu / (edge length), mu the larger shear
+  // modulus of the edge's two triangles (2.5 mu = E at nu = 0.25); it sets the end of the stiff
+  // initial branch f_t / stiffness (a small fraction of the critical opening).
   double penaltyFactor = 10.0; // 1
   int checkInterval = 1;       // steps between insertion checks
   Initiation initiation = Initiation::PrincipalStress;
