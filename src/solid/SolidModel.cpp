@@ -1168,7 +1168,9 @@ EnergyBalance SolidModel::energies() const {
   }
   e.dampingDissipated = dampingDissipated_;
   e.externalWork = externalWork_ + constraintWork_ + gravityWork + insertionEnergy_;
-  e.initial = initialEnergy_;
+  // Before the first step the state is the initial one (an initial velocity included): nothing has
+  // been exchanged yet.
+  e.initial = !started_ && steps_ == 0 ? e.kinetic + e.strain : initialEnergy_;
   return e;
 }
 

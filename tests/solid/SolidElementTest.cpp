@@ -137,6 +137,20 @@ TEST_CASE("a spinning free body keeps its shape and energy (large rotations are 
   REQUIRE(e.kinetic > 0.9 * e.initial);
 }
 
+TEST_CASE("a body given an initial velocity starts in balance", "[solid][energy]") {
+  // The balance's initial energy is the state before the first step, an initial velocity included:
+  // a free block moving at 1 m/s was once reported as 100 % out of balance at t = 0.
+  SolidModel model(Mesh::rectangle(0.0, 0.0, 1.0, 1.0, 4, 4), concrete());
+  model.setVelocity(1.0, 0.0);
+  const auto before = model.energies();
+  REQUIRE(before.kinetic > 0.0);
+  CHECK(before.initial == before.kinetic);
+  CHECK(before.relativeError() == 0.0);
+  model.advanceTo(1e-4);
+  // A rigid translation: no strain, kinetic energy constant to round-off.
+  CHECK(model.energies().relativeError() < 1e-12);
+}
+
 TEST_CASE("P wave arrives at the plane-strain wave speed (about 2.92 km/s for Table 3 concrete)",
           "[solid][wave]") {
   // Uniaxial strain: rollers on top and bottom, a velocity step at the left end. The half-amplitude
