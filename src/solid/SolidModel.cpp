@@ -442,7 +442,8 @@ void SolidModel::updateTimeStep(bool contactChanged) {
 // forces
 
 template <bool Axisymmetric, bool StoreStress>
-void SolidModel::elementForces(std::size_t begin, std::size_t end, double *force) {
+SolidModel::Inversion SolidModel::elementForces(std::size_t begin, std::size_t end, double *force) {
+  Inversion worst;
   const double *x = x_.data();
   const auto *tris = triangles_.data();
   const auto *shape = inverseShape_.data();
@@ -458,6 +459,10 @@ void SolidModel::elementForces(std::size_t begin, std::size_t end, double *force
     const double e2x = x[2 * k] - x0, e2y = x[2 * k + 1] - y0;
     const double F11 = e1x * a + e2x * c, F12 = e1x * b + e2x * d;
     const double F21 = e1y * a + e2y * c, F22 = e1y * b + e2y * d;
+    const double planeJ = F11 * F22 - F12 * F21;
+    if (planeJ < worst.jacobian) {
+      worst = {planeJ, t};
+    }
     // Closest rotation of F (2D polar decomposition) and the stretch U = R^T F.
     const double cs = F11 + F22, sn = F21 - F12;
     const double inv = 1.0 / std::sqrt(cs * cs + sn * sn);
@@ -490,12 +495,12 @@ void SolidModel::elementForces(std::size_t begin, std::size_t end, double *force
     force[2 * k] += f2x + radial;
     force[2 * k + 1] += f2y;
     if constexpr (StoreStress) {
-      const double J = (F11 * F22 - F12 * F21) * Fzz;
-      const double invJ = 1.0 / J;
+      const double invJ = 1.0 / (planeJ * Fzz);
       stress[t] = {(P11 * F11 + P12 * F12) * invJ, (P21 * F21 + P22 * F22) * invJ,
                    (P11 * F21 + P12 * F22) * invJ};
     }
   }
+  return worst;
 }
 
 void SolidModel::computeForces(bool accumulateWork) {
@@ -504,14 +509,14 @@ void SolidModel::computeForces(bool accumulateWork) {
   const bool store = settings_.fracture.enabled;
   const auto kernel = [&](std::size_t begin, std::size_t end, double *out) {
     if (axisymmetric) {
-      store ? elementForces<true, true>(begin, end, out) : elementForces<true, false>(begin, end, out);
-    } else {
-      store ? elementForces<false, true>(begin, end, out) : elementForces<false, false>(begin, end, out);
+      return store ? elementForces<true, true>(begin, end, out) : elementForces<true, false>(begin, end, out);
     }
+    return store ? elementForces<false, true>(begin, end, out) : elementForces<false, false>(begin, end, out);
   };
+  Inversion worst;
   if (threadForces_.empty()) {
     std::fill(force_.begin(), force_.end(), 0.0);
-    kernel(0, nt, force_.data());
+    worst = kernel(0, nt, force_.data());
   } else {
 #ifdef _OPENMP
     const int threads = static_cast<int>(threadForces_.size());
@@ -521,7 +526,11 @@ void SolidModel::computeForces(bool accumulateWork) {
       const auto id = static_cast<std::size_t>(omp_get_thread_num());
       const std::size_t chunk = (nt + threadForces_.size() - 1) / threadForces_.size();
       const std::size_t begin = std::min(nt, id * chunk), end = std::min(nt, begin + chunk);
-      kernel(begin, end, threadForces_[id].data());
+      const Inversion local = kernel(begin, end, threadForces_[id].data());
+#pragma omp critical(blast_solid_inversion)
+      if (local.jacobian < worst.jacobian) {
+        worst = local;
+      }
 #pragma omp barrier
       // Race-free scatter: each thread filled its own buffer; sum and clear them here.
 #pragma omp for schedule(static)
@@ -535,6 +544,15 @@ void SolidModel::computeForces(bool accumulateWork) {
       }
     }
 #endif
+  }
+  if (!(worst.jacobian > 0.0)) {
+    // A triangle turned inside out (J <= 0): its forces are meaningless and the run cannot go on.
+    const auto &tri = triangles_[worst.triangle];
+    const double cx = (x_[2 * tri[0]] + x_[2 * tri[1]] + x_[2 * tri[2]]) / 3.0;
+    const double cy = (x_[2 * tri[0] + 1] + x_[2 * tri[1] + 1] + x_[2 * tri[2] + 1]) / 3.0;
+    throw SolverError("solid: triangle " + std::to_string(worst.triangle) + " at (" + std::to_string(cx) + ", " +
+                      std::to_string(cy) + ") m is inverted (J = " + std::to_string(worst.jacobian) +
+                      ") at t = " + std::to_string(time_) + " s: the time step or the loads are too large");
   }
   if (!interfaces_.empty()) {
     cohesiveForces(accumulateWork);

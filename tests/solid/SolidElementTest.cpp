@@ -151,6 +151,14 @@ TEST_CASE("a body given an initial velocity starts in balance", "[solid][energy]
   CHECK(model.energies().relativeError() < 1e-12);
 }
 
+TEST_CASE("an inverted triangle stops the run and is named", "[solid][element]") {
+  // One node driven through the opposite edge at 1e5 m/s: the triangle turns inside out within a
+  // few steps, and the run must stop rather than go on with meaningless forces.
+  SolidModel model(Mesh::rectangle(0.0, 0.0, 0.1, 0.1, 1, 1), concrete());
+  model.setNodeVelocity(0, 1e5, 1e5);
+  CHECK_THROWS_WITH(model.advanceTo(1e-5), Catch::Contains("is inverted"));
+}
+
 TEST_CASE("P wave arrives at the plane-strain wave speed (about 2.92 km/s for Table 3 concrete)",
           "[solid][wave]") {
   // Uniaxial strain: rollers on top and bottom, a velocity step at the left end. The half-amplitude

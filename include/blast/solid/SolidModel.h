@@ -162,8 +162,12 @@ private:
   void computeReferenceGeometry();
   void recomputeMasses();
   void computeForces(bool accumulateWork);
+  struct Inversion {
+    double jacobian = std::numeric_limits<double>::infinity(); // smallest in-plane det F
+    std::size_t triangle = 0;
+  };
   template <bool Axisymmetric, bool StoreStress>
-  void elementForces(std::size_t begin, std::size_t end, double *force);
+  Inversion elementForces(std::size_t begin, std::size_t end, double *force);
   void cohesiveForces(bool accumulateWork);
   void loadForces(bool accumulateWork);
   void applyConstraints(double time);
