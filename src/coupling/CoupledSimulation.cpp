@@ -279,7 +279,10 @@ std::vector<double> CoupledSimulation::measureVolumes() {
     states_[c].holeVolume = e.volume;
     states_[c].holeRate = e.rate;
     v[c] = e.volume + (couplings_[c].cracks == CrackFlow::lumped ? states_[c].crackVolume : 0.0);
-    if (!(v[c] > 0.0)) {
+    // While the pressure is held the gas keeps its undeformed volume and the measurement only books
+    // the held pressure's work: an outline that the held 10 GPa has shattered and folded over itself
+    // matters from the release on.
+    if (!(v[c] > 0.0) && !holding(solid_->time())) {
       throw SolverError("coupling: the gas volume of chamber '" +
                         network_->chamber(couplings_[c].chamber).name + "' is " + std::to_string(v[c]) +
                         " m^3 at t = " + std::to_string(solid_->time()) + " s (the solid has closed it)");
@@ -393,9 +396,13 @@ double CoupledSimulation::macroStep(double limit) {
       // Crack volume the gas reached (or lost) at once: set before the gas moves on, without work.
       const auto joined = crackJumps();
       for (std::size_t i = couplings_.size(); i < before; ++i) {
-        const double jump = joined[i - couplings_.size()] - volumes_[i];
-        (settings_.splitting == Splitting::lie ? start[i] : half[i]) += jump;
-        measuredBefore[i] += jump;
+        // Lie: the step's gas starts at the joined volume; Strang: its second half starts there
+        // plus the walls' motion over the first half (kept positive).
+        double &from = settings_.splitting == Splitting::lie ? start[i] : half[i];
+        const double joinedFrom = joined[i - couplings_.size()];
+        const double target = std::max(joinedFrom + (from - volumes_[i]), 0.5 * joinedFrom);
+        measuredBefore[i] += target - from;
+        from = target;
       }
       for (std::size_t i = before; i < driven_.size(); ++i) {
         start.push_back(volumes_[i]);

@@ -240,15 +240,22 @@ void CrackChambers::update(const solid::SolidModel &solid, const solid::CrackNet
     c.mouth = r.mouth;
     c.aperture = r.length > 0.0 ? r.apertureLength / r.length : 0.0;
     c.ventAperture = r.ventAperture;
-    const double reachLength = std::max(0.5 * r.length, 2.0 * r.mouth);
-    const double meanAperture = 0.5 * (c.mouth + c.aperture);
+    c.longest = std::max(c.longest, r.length);
+    // A closed mouth still leaks, through the aperture that spreads the floor volume over the
+    // longest reach: the gas a closing crack holds goes back to its chamber instead of being
+    // crushed into the floor volume (GPa pockets that pushed the faces apart, step after step).
+    const double leak =
+        r.mouthWidth > 0.0 ? floorVolume_ / (std::max(c.longest, 1e-2) * r.mouthWidth) : 0.0;
+    const double mouth = std::max(c.mouth, leak);
+    const double reachLength = std::max(0.5 * r.length, 2.0 * mouth);
+    const double meanAperture = 0.5 * (mouth + std::max(c.aperture, leak));
     // A slit of the mouth's aperture (constant area: the Fanno relations, whose characteristic is
     // quick to rebuild as the crack opens), with the crack's mean hydraulic diameter.
     const double mouthDiameter = gas::slitHydraulicDiameter(meanAperture);
-    const gas::ConduitGeometry mouthGeometry{c.mouth * r.mouthWidth, c.mouth * r.mouthWidth,
+    const gas::ConduitGeometry mouthGeometry{mouth * r.mouthWidth, mouth * r.mouthWidth,
                                              sharedCrackLength(reachLength, mouthDiameter, friction_),
                                              mouthDiameter, friction_};
-    setGeometry(network, c.conduit, mouthGeometry, c.geometry, c.open, c.mouth > 0.0 && r.length > 0.0);
+    setGeometry(network, c.conduit, mouthGeometry, c.geometry, c.open, mouth > 0.0);
     if (atmosphere_ >= 0 && c.ventAperture > 0.0) {
       const double ventDiameter = gas::slitHydraulicDiameter(c.ventAperture);
       const gas::ConduitGeometry ventGeometry{c.ventAperture * r.ventWidth, c.ventAperture * r.ventWidth,

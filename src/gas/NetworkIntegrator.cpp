@@ -151,9 +151,6 @@ struct NetworkIntegrator::Impl {
     setTolerances();
     attachLinearSolver();
     check(ARKStepSetMaxNumSteps(arkode, options.maxSteps), "ARKStepSetMaxNumSteps");
-    if (const char *iters = std::getenv("BLAST_NEWTON_ITERS")) {
-      check(ARKStepSetMaxNonlinIters(arkode, std::atoi(iters)), "ARKStepSetMaxNonlinIters");
-    }
     if (options.maxStep > 0.0) {
       check(ARKStepSetMaxStep(arkode, options.maxStep), "ARKStepSetMaxStep");
     }
@@ -185,11 +182,6 @@ struct NetworkIntegrator::Impl {
         SUNMatDestroy(matrix);
       }
       throw SolverError("could not create the sparse KLU linear solver");
-    }
-    // AMD on A + A^T: the network's pattern is structurally symmetric (each conduit couples its two
-    // chambers both ways), where AMD orders for less fill than the default COLAMD.
-    if (std::getenv("BLAST_KLU_AMD") != nullptr && SUNLinSol_KLUSetOrdering(solver, 0) != 0) {
-      throw SolverError("could not set the KLU ordering");
     }
     // ARKODE drops its interface to the old solver here; the old objects are ours to free after.
     const int flag = ARKStepSetLinearSolver(arkode, solver, matrix);

@@ -1,6 +1,6 @@
 """Example 3 of the paper, gas and cracking solid coupled, over the first millisecond: Fig. 21 (the
 column's gas while the cells detonate), Figs. 22-25 (the borehole's gas), Fig. 26 (crack patterns),
-Figs. 27-29 (ref. [15]'s held pressure against the proposed coupling, first 0.1 ms), Figs. 30-32
+Figs. 27-29 (ref. [15]'s held pressure against the proposed coupling, first 0.08 ms), Figs. 30-32
 (effective stress); checks of the balances, the interface work and the trends the paper states."""
 import os
 import sys
@@ -110,7 +110,13 @@ case.check_true("gas escapes from the effective zone once cracks reach its edge 
 # --- Figs. 27-28: ref. [15]'s algorithm against the proposed one ----------------------------------
 held_wall = held.series("wall_pressure", "column")
 case.check("held: the wall carries the explosion pressure until detonation ends",
-           float(np.min(held_wall[held.time > 0])), p_exp, 1e-12, "Pa", why="ref. [15]'s algorithm, prescribed")
+           float(np.min(held_wall[(held.time > 0) & (held.time < t_end * 0.999)])), p_exp, 1e-12, "Pa",
+           why="ref. [15]'s algorithm, prescribed")
+released_pressure = float(held.series("pressure", "column")[-1])
+case.check_true("held: at the release the pressure drops far below the explosion pressure (Fig. 27)",
+                released_pressure < 0.1 * p_exp,
+                f"{released_pressure / 1e6:.0f} MPa at {held.time[-1] * 1e6:.0f} us",
+                why="the gas expands at once into the borehole the held 10 GPa has widened")
 released = float(held.series("energy_detonated")[-1])
 held_work = float(held.series("interface_held_work")[-1])
 case.check_true("held: the held pressure does more work than the explosive has released (ref. [15] criticised)",
@@ -163,10 +169,11 @@ def at(run, time):
 near = ((0.8, 1.2), (0.45, 1.1))  # m: around the column
 fig, axes = plt.subplots(1, 2, figsize=(9, 6.5))
 for ax, run, title in ((axes[0], "held", "(a) algorithm of ref. [15]"), (axes[1], "proposed", "(b) proposed")):
-    shot = at(run, 1e-4)
+    shot = at(run, held.time[-1])
     draw(ax, shot[1], shot[2], "damage", f"{title}, t = {shot[0] * 1e6:.0f} us", near)
 case.figure(fig, "fig29-crack-patterns-algorithms.png",
-            "Fig. 29: cracks around the column at 0.1 ms (red: crack faces; grey: damage)")
+            f"Fig. 29: cracks around the column at {held.time[-1] * 1e6:.0f} us, just after detonation ends "
+            "(red: crack faces; grey: damage)")
 
 whole = ((0.0, 2.0), (0.0, 2.0))
 fig, axes = plt.subplots(1, 4, figsize=(15, 4.4))
@@ -187,7 +194,7 @@ case.figure(fig, "fig30-32-effective-stress.png",
 held_edges = int(held.series("solid_failed_edges")[-1])
 proposed_edges = int(np.interp(held.time[-1], t, proposed.series("solid_failed_edges")))
 case.check_true("ref. [15]'s algorithm cracks more around the borehole (Fig. 29)", held_edges > proposed_edges,
-                f"failed edges at 0.1 ms: {held_edges} held, {proposed_edges} proposed",
+                f"failed edges at {held.time[-1] * 1e6:.0f} us: {held_edges} held, {proposed_edges} proposed",
                 why="10 GPa held on the whole borehole does more work than the coupled gas")
 
 # Cracks from the reflected tension at the free edges (the paper's discussion of Fig. 30): the P wave
@@ -220,15 +227,16 @@ gap, joined when the last cell detonates.
 
 **Measured here:** largest column pressure over the first cells {first / 1e9:.2f} GPa; {p_20 / 1e9:.2f} GPa
 at 20 us; {before / 1e9:.3f} GPa at the last cell and {p_column[after_index] / 1e9:.3f} GPa 20 us later;
-{p_borehole[-1] / 1e6:.1f} MPa at {t[-1] * 1e3:.1f} ms; failed edges at 0.1 ms: {held_edges} with ref. [15]'s
+{p_borehole[-1] / 1e6:.1f} MPa at {t[-1] * 1e3:.1f} ms; failed edges at {held.time[-1] * 1e6:.0f} us: {held_edges} with ref. [15]'s
 loading, {proposed_edges} with the proposed coupling; the held pressure's work {held_work / 1e6:.0f} MJ
 against {released / 1e6:.1f} MJ released.
 
 **Not covered:** the paper's 15 ms (Fig. 26 d-f at 5, 10, 15 ms): the coupled run costs minutes per
 millisecond here (the gas network of ~100 crack chambers and the shattering solid both), so the suite
-stops at 1 ms. The held algorithm is run to 0.1 ms: by 0.11 ms its borehole outline, shattered by the
-10 GPa held on it, folds over itself and the enclosed volume is no longer defined (the run stops with
-that message).
+stops at 1 ms. The held algorithm is run to 0.08 ms, just past the release at 69.4 us: between 0.04
+and 0.11 ms (the instant depends on the records' landing steps) its borehole outline, shattered by
+the 10 GPa held on it, folds over itself, and after the release the enclosed volume is no longer
+defined (the run stops with that message).
 """)
 
 case.finish()

@@ -7,9 +7,10 @@
 // way to its volume's centre; D = 2 w, Eq. 22 for a slit). A crack that leaves the zone vents its
 // chamber to the atmosphere through a slit of its aperture there. The faces a crack's gas reaches
 // carry that crack chamber's pressure. Cracks are recognised over time by their failed edges
-// (stable ids): a crack keeps its chamber as it grows; cracks that merge keep theirs; a crack whose
-// mouth closes closes its conduit. New crack chambers start with the atmosphere's state (booked as
-// gas added by the network's growth) and are added while the run goes on.
+// (stable ids): a crack keeps its chamber as it grows; cracks that merge keep theirs and are
+// linked; a crack whose mouth closes keeps a leak of the floor volume's aperture, through which
+// its gas returns. New crack chambers start with the atmosphere's state (booked as gas added by
+// the network's growth) and are added while the run goes on.
 #include "blast/coupling/BoundaryPart.h"
 #include "blast/coupling/EffectiveZone.h"
 #include "blast/gas/ChamberNetwork.h"
@@ -40,6 +41,7 @@ struct CrackChamber {
   // work on the walls, so a coupling sets this volume at once and moves the rest with the walls.
   double joinedFrom = 0.0;
   double length = 0.0;               // m, reached
+  double longest = 0.0;              // m, the longest reach so far
   double mouth = 0.0;                // m, aperture at the mouth
   double aperture = 0.0;             // m, mean over the reached faces
   double ventAperture = 0.0;         // m, where the crack leaves the zone (0: inside)
