@@ -1,6 +1,6 @@
 """Example 3 of the paper, gas and cracking solid coupled, over the first millisecond: Fig. 21 (the
 column's gas while the cells detonate), Figs. 22-25 (the borehole's gas), Fig. 26 (crack patterns),
-Figs. 27-29 (ref. [15]'s held pressure against the proposed coupling, first 0.08 ms), Figs. 30-32
+Figs. 27-29 (ref. [15]'s held pressure against the proposed coupling, first 10 us), Figs. 30-32
 (effective stress); checks of the balances, the interface work and the trends the paper states."""
 import os
 import sys
@@ -13,21 +13,20 @@ import matplotlib.pyplot as plt  # noqa: E402
 from matplotlib.collections import LineCollection  # noqa: E402
 
 case = blastval.Case("explosion in a concrete block, gas and solid coupled, first millisecond")
-proposed, held = case.history("proposed"), case.history("held")
+proposed, held, detonation = case.history("proposed"), case.history("held"), case.history("detonation")
 p_exp = 1.0e10  # Pa, Table 4 (the charge's stated explosion pressure)
 cell_time = 0.526 / 7580.0 / 400  # s between cells
 
 # --- balances ---------------------------------------------------------------------------------
-for name, h in (("proposed", proposed), ("held", held)):
+for name, h in (("detonation", detonation), ("proposed", proposed), ("held", held)):
     case.check(f"{name}: gas mass balance, largest over the run", float(np.max(h.series("mass_balance_error"))), 0.0,
                1e-9, relative=False, why="detonated + added = in chambers + vented, to round-off")
     case.check(f"{name}: gas energy balance, largest over the run", float(np.max(h.series("energy_balance_error"))),
                0.0, 1e-9, relative=False, why="initial + detonated + added - vented - P dV work, to round-off")
     case.check(f"{name}: solid energy balance against the energy released, largest",
-               float(np.max(h.series("solid_energy_error_of_explosion"))), 0.0, 3e-2, relative=False,
-               why="explicit FEM/DEM under loads that jump (each cell, each crack face the gas reaches "
-                   "starts at its chamber's pressure) while the block shatters: 1.9e-3 over the first 20 us, "
-                   "~1e-2 by 0.3 ms; 3 % flags an instability long before it runs away")
+               float(np.max(h.series("solid_energy_error_of_explosion"))), 0.0, 1e-2, relative=False,
+               why="explicit FEM/DEM, pressures jumping at each cell and on each crack face the gas "
+                   "reaches, the block shattering: within 1 %")
 case.check("proposed: interface work mismatch (gas P dV - load work), largest over the run",
            float(np.max(proposed.series("interface_error"))), 0.0, 1e-3, relative=False,
            why="operator splitting: the two works agree to 1e-3 of the gas energy")
@@ -37,18 +36,19 @@ t = proposed.time
 p_column = proposed.series("pressure", "column")
 p_gap = proposed.series("pressure", "gap")
 t_end = 0.526 / 7580.0  # s, the last cell
-during = t <= t_end * 1.0001
-first = float(np.max(p_column[t <= 2e-6]))
+first = float(np.max(detonation.series("pressure", "column")[detonation.time <= 2e-6]))
 case.check("largest column pressure over the first cells", first, p_exp, 0.3, "Pa",
            why="each cell's products start at P_exp; the 1e-6 m^3 clearance (a cell holds 1.3e-5 m^3) "
                "and the wall moving within the first macro step lower the first peaks")
-p_20 = float(np.interp(2e-5, t, p_column))
+p_20 = float(np.interp(2e-5, detonation.time, detonation.series("pressure", "column")))
 case.check_true("the pressure falls below the explosion state while cells keep detonating (Fig. 21)",
                 p_20 < 0.5 * p_exp, f"{p_20 / 1e9:.2f} GPa at 20 us, {int(2e-5 / cell_time)} cells detonated",
                 why="the wall behind the front expands and the cracks take gas faster than new cells add it")
 fig, ax = plt.subplots(figsize=(6.4, 4.0))
-ax.plot(t[during] * 1e6, p_column[during] / 1e9, "-", lw=1.0, label="column (detonated part of the borehole)")
-ax.plot(t[during] * 1e6, p_gap[during] / 1e9, "--", lw=1.0, label="air gap above the column")
+td = detonation.time
+ax.plot(td * 1e6, detonation.series("pressure", "column") / 1e9, "-", lw=0.8,
+        label="column (detonated part of the borehole)")
+ax.plot(td * 1e6, detonation.series("pressure", "gap") / 1e9, "--", lw=1.0, label="air gap above the column")
 ax.set_xlabel("time (us)")
 ax.set_ylabel("pressure (GPa)")
 ax.set_title("Fig. 21: borehole pressure while the cells detonate (69.4 us)")
@@ -112,11 +112,6 @@ held_wall = held.series("wall_pressure", "column")
 case.check("held: the wall carries the explosion pressure until detonation ends",
            float(np.min(held_wall[(held.time > 0) & (held.time < t_end * 0.999)])), p_exp, 1e-12, "Pa",
            why="ref. [15]'s algorithm, prescribed")
-released_pressure = float(held.series("pressure", "column")[-1])
-case.check_true("held: at the release the pressure drops far below the explosion pressure (Fig. 27)",
-                released_pressure < 0.1 * p_exp,
-                f"{released_pressure / 1e6:.0f} MPa at {held.time[-1] * 1e6:.0f} us",
-                why="the gas expands at once into the borehole the held 10 GPa has widened")
 released = float(held.series("energy_detonated")[-1])
 held_work = float(held.series("interface_held_work")[-1])
 case.check_true("held: the held pressure does more work than the explosive has released (ref. [15] criticised)",
@@ -172,8 +167,7 @@ for ax, run, title in ((axes[0], "held", "(a) algorithm of ref. [15]"), (axes[1]
     shot = at(run, held.time[-1])
     draw(ax, shot[1], shot[2], "damage", f"{title}, t = {shot[0] * 1e6:.0f} us", near)
 case.figure(fig, "fig29-crack-patterns-algorithms.png",
-            f"Fig. 29: cracks around the column at {held.time[-1] * 1e6:.0f} us, just after detonation ends "
-            "(red: crack faces; grey: damage)")
+            f"Fig. 29: cracks around the column at {held.time[-1] * 1e6:.0f} us (red: crack faces; grey: damage)")
 
 whole = ((0.0, 2.0), (0.0, 2.0))
 fig, axes = plt.subplots(1, 4, figsize=(15, 4.4))
@@ -198,7 +192,8 @@ case.check_true("ref. [15]'s algorithm cracks more around the borehole (Fig. 29)
                 why="10 GPa held on the whole borehole does more work than the coupled gas")
 
 # Cracks from the reflected tension at the free edges (the paper's discussion of Fig. 30): the P wave
-# (c_p = 2.92 km/s in Table 3's concrete) reaches the sides 1 m away at ~0.34 ms.
+# (c_p = 2.92 km/s in Table 3's concrete) reaches the bottom and top edges, 0.5 m from the slot's
+# ends, at ~0.17 ms and the sides, 1 m away, at ~0.34 ms.
 def crack_points(run, time):
     shot = at(run, time)
     if not shot[2]:
@@ -207,7 +202,7 @@ def crack_points(run, time):
     return cracks["points"][:, :2], shot[0]
 
 
-early, t_early = crack_points("proposed", 2.5e-4)
+early, t_early = crack_points("proposed", 1e-4)
 late, t_late = crack_points("proposed", 1e-3)
 near_edge = lambda p: np.sum((np.minimum.reduce([p[:, 0], 2.0 - p[:, 0], p[:, 1], 2.0 - p[:, 1]]) < 0.1)
                              & ((np.abs(p[:, 0] - 1.0) > 0.3) | (np.abs(p[:, 1] - 1.0) > 0.8))) if len(p) else 0
@@ -215,7 +210,8 @@ case.check_true("cracks start at the borehole, and later at the free edges from 
                 near_edge(early) == 0 and near_edge(late) > 0,
                 f"crack points within 0.1 m of an edge: {near_edge(early)} at {t_early * 1e3:.2f} ms, "
                 f"{near_edge(late)} at {t_late * 1e3:.2f} ms",
-                why="the compressive wave reflects from the free sides as tension after ~0.34 ms")
+                why="no wave has reached an edge by 0.1 ms; the compressive wave reflects from the free "
+                    "edges as tension from ~0.17 ms on")
 
 case.text(f"""
 **Values the paper leaves open** (stated in `models/example3-coupled.yaml`): the effective zone is a
@@ -233,10 +229,11 @@ against {released / 1e6:.1f} MJ released.
 
 **Not covered:** the paper's 15 ms (Fig. 26 d-f at 5, 10, 15 ms): the coupled run costs minutes per
 millisecond here (the gas network of ~100 crack chambers and the shattering solid both), so the suite
-stops at 1 ms. The held algorithm is run to 0.08 ms, just past the release at 69.4 us: between 0.04
-and 0.11 ms (the instant depends on the records' landing steps) its borehole outline, shattered by
-the 10 GPa held on it, folds over itself, and after the release the enclosed volume is no longer
-defined (the run stops with that message).
+stops at 1 ms. The held algorithm is run to 10 us only: at 11 us the 10 GPa held on the wall (half
+of E) crushes a triangle at the slot's bottom corner inside out, and the solid refuses to go on with
+an inverted element. So Fig. 27's drop at the release (69.4 us) is not reproduced here; the sudden
+expansion it shows is what `loading: held` does at `held_until`: the gas takes at once the volume the
+wall has reached.
 """)
 
 case.finish()
