@@ -244,8 +244,7 @@ void CrackChambers::update(const solid::SolidModel &solid, const solid::CrackNet
     // A closed mouth still leaks, through the aperture that spreads the floor volume over the
     // longest reach: the gas a closing crack holds goes back to its chamber instead of being
     // crushed into the floor volume (GPa pockets that pushed the faces apart, step after step).
-    const double leak =
-        r.mouthWidth > 0.0 ? floorVolume_ / (std::max(c.longest, 1e-2) * r.mouthWidth) : 0.0;
+    const double leak = r.mouthWidth > 0.0 ? floorVolume_ / (std::max(c.longest, 1e-2) * r.mouthWidth) : 0.0;
     const double mouth = std::max(c.mouth, leak);
     const double reachLength = std::max(0.5 * r.length, 2.0 * mouth);
     const double meanAperture = 0.5 * (mouth + std::max(c.aperture, leak));

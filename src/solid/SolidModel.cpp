@@ -550,8 +550,8 @@ void SolidModel::computeForces(bool accumulateWork) {
     const auto &tri = triangles_[worst.triangle];
     const double cx = (x_[2 * tri[0]] + x_[2 * tri[1]] + x_[2 * tri[2]]) / 3.0;
     const double cy = (x_[2 * tri[0] + 1] + x_[2 * tri[1] + 1] + x_[2 * tri[2] + 1]) / 3.0;
-    throw SolverError("solid: triangle " + std::to_string(worst.triangle) + " at (" + std::to_string(cx) + ", " +
-                      std::to_string(cy) + ") m is inverted (J = " + std::to_string(worst.jacobian) +
+    throw SolverError("solid: triangle " + std::to_string(worst.triangle) + " at (" + std::to_string(cx) +
+                      ", " + std::to_string(cy) + ") m is inverted (J = " + std::to_string(worst.jacobian) +
                       ") at t = " + std::to_string(time_) + " s: the time step or the loads are too large");
   }
   if (!interfaces_.empty()) {
