@@ -2,6 +2,7 @@
 
 #include "blast/core/Error.h"
 #include "blast/gas/GasModel.h"
+#include "blast/io/RunLimits.h"
 #include "blast/solid/SolidRun.h"
 
 namespace blast::coupling {
@@ -79,8 +80,8 @@ CoupledModel loadCoupledModel(const io::InputNode &root) {
   }
   model.snapshotInterval = model.endTime / 20.0;
   if (const auto output = root.optionalChild("output")) {
-    model.snapshotInterval =
-        output->number("snapshot_interval", model.snapshotInterval, Range::positive(), "s");
+    model.snapshotInterval = output->number("snapshot_interval", model.snapshotInterval,
+                                            Range::atLeast(model.endTime / io::kMostSnapshots), "s");
   }
 
   const auto coupling = root.child("coupling");

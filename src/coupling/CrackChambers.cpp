@@ -148,9 +148,9 @@ void CrackChambers::update(const solid::SolidModel &solid, const solid::CrackNet
       conduit.name = spec.name + "_mouth";
       conduit.from = chamber_;
       conduit.to = c.chamber;
-      conduit.geometry = {0.0, 0.0, 1.0, 0.0, friction_}; // closed until its geometry is set below
-      conduit.resolution = gas::CharacteristicResolution::coarse();
-      conduit.linearFlowDeficit = gas::kCrackLinearFlowDeficit; // its f L / D is rounded anyway
+      conduit.geometry = {0.0, 0.0, 1.0, 0.0, friction_};           // closed until its geometry is set below
+      conduit.resolution = gas::CharacteristicResolution::coarse(); // its f L / D is rounded anyway
+      conduit.linearFlowDeficit = gas::kCrackLinearFlowDeficit;
       c.conduit = network.addConduit(conduit);
       current = static_cast<int>(chambers_.size());
       chambers_.push_back(c);
@@ -201,11 +201,10 @@ void CrackChambers::update(const solid::SolidModel &solid, const solid::CrackNet
       r.length += f.length;
       r.apertureLength += w * f.length;
       r.volume += faceVolume;
-      const auto before = counted_.find(f.edge);
-      if (before == counted_.end()) {
-        r.joined += faceVolume; // a face the gas did not reach at the last update
-      } else {
-        (void)before; // a face counted before: its change of volume is wall motion
+      // A face the gas did not reach at the last update joins at once; a face it reached then
+      // changes its volume by wall motion.
+      if (counted_.find(f.edge) == counted_.end()) {
+        r.joined += faceVolume;
       }
       counted[f.edge] = {owner, faceVolume};
     }

@@ -1,6 +1,7 @@
 #include "blast/gas/GasModel.h"
 
 #include "blast/core/Error.h"
+#include "blast/io/RunLimits.h"
 
 #include <filesystem>
 #include <unordered_set>
@@ -254,7 +255,9 @@ GasModel loadGasModel(const io::InputNode &root, const EosRegistry &registry) {
   }
 
   const io::InputNode solver = root.child("solver");
-  model.endTime = solver.number("end_time", Range::positive(), "s");
+  // At most 1e6 s (11.6 days of simulated time), at most 1e7 records: a run that could never end, or
+  // whose records could not be written, is refused here rather than run.
+  model.endTime = solver.number("end_time", Range{0.0, io::kLongestEndTime, true, false}, "s");
   model.integrator.relativeTolerance = solver.number("relative_tolerance", 1e-8, Range::open(0.0, 1e-2), "1");
   model.integrator.absoluteTolerance =
       solver.number("absolute_tolerance", 1e-10, Range::open(0.0, 1e-2), "1");
@@ -263,10 +266,8 @@ GasModel loadGasModel(const io::InputNode &root, const EosRegistry &registry) {
   model.outputInterval = model.endTime / 1000.0;
   if (const auto output = root.optionalChild("output")) {
     model.outputInterval =
-        output->number("interval", model.outputInterval, Range::closed(0.0, model.endTime), "s");
-    if (!(model.outputInterval > 0.0)) {
-      output->fail("interval", "must be > 0 s");
-    }
+        output->number("interval", model.outputInterval,
+                       Range::closed(model.endTime / io::kMostRecords, model.endTime), "s");
   }
   return model;
 }

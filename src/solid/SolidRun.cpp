@@ -3,6 +3,7 @@
 #include "blast/core/Error.h"
 #include "blast/core/Progress.h"
 #include "blast/io/HistoryFile.h"
+#include "blast/io/RunLimits.h"
 #include "blast/solid/MeshGenerator.h"
 #include "blast/solid/SolidHistory.h"
 #include "blast/solid/TimeTable.h"
@@ -244,13 +245,15 @@ int runSolidModel(const io::InputNode &root, const SolidRunOptions &options) {
   std::vector<std::string> closed;
   auto model = build(solid, closed);
   const auto solver = root.child("solver");
-  const double endTime = solver.number("end_time", Range::positive(), "s");
+  const double endTime = solver.number("end_time", Range{0.0, io::kLongestEndTime, true, false}, "s");
   const double fixedStep = solver.number("time_step", 0.0, Range::nonNegative(), "s");
   const auto output = root.optionalChild("output");
   const double historyInterval =
-      output ? output->number("interval", endTime / 1000.0, Range::positive(), "s") : endTime / 1000.0;
-  const double snapshotInterval =
-      output ? output->number("snapshot_interval", endTime / 20.0, Range::positive(), "s") : endTime / 20.0;
+      output ? output->number("interval", endTime / 1000.0, Range::atLeast(endTime / io::kMostRecords), "s")
+             : endTime / 1000.0;
+  const double snapshotInterval = output ? output->number("snapshot_interval", endTime / 20.0,
+                                                          Range::atLeast(endTime / io::kMostSnapshots), "s")
+                                         : endTime / 20.0;
   root.checkUnknownKeys();
 
   if (fixedStep > 0.0) {

@@ -28,4 +28,10 @@ if(TARGET blastfdem)
                          run ${PROJECT_SOURCE_DIR}/models/vessel-blowdown.yaml -o ${PROJECT_SOURCE_DIR}/README.md)
   blast_run_command_test("an override of a missing path exits 2" 2 "key 'eos\\.gama'"
                          run ${PROJECT_SOURCE_DIR}/models/vessel-blowdown.yaml -o ${out}/set --set eos.gama=1.3)
+  blast_run_command_test("an end time that could never be reached exits 2 with the range" 2
+                         "key 'solver\\.end_time': value 1e\\+308 is out of range; allowed \\(0, 1e\\+06\\]"
+                         run ${PROJECT_SOURCE_DIR}/models/vessel-blowdown.yaml -o ${out}/endless --set solver.end_time=1e308)
+  blast_run_command_test("more than 1e7 records exit 2 with the range" 2
+                         "key 'output\\.interval': value 2e-20 is out of range; allowed \\[2e-08, 0\\.2\\]"
+                         run ${PROJECT_SOURCE_DIR}/models/vessel-blowdown.yaml -o ${out}/records --set output.interval=2e-20)
 endif()
