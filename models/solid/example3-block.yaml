@@ -30,7 +30,7 @@ solid:
     fracture_energy: 110.0     # J/m^2 (Table 3 G_f)
     softening: linear          # linear | bilinear (Petersson)
     initiation: principal_stress # principal_stress | edge_traction
-    penalty_factor: 10.0       # 1: cohesive penalty = factor x E / edge length
+    penalty_factor: 10.0       # 1: cohesive penalty = factor x 2.5 mu / edge length
     check_interval: 1          # steps between crack insertion checks
   contact:
     # On: crack and fragment faces handed over to contact (cohesive faces keep their own pair
