@@ -73,6 +73,13 @@ Mesh readMesh(const io::InputNode &solid, std::vector<std::string> &closedBounda
       if (cells.size() != 2) {
         r.fail("cells", "needs two counts [nx, ny]");
       }
+      if (cells[0] != std::floor(cells[0]) || cells[1] != std::floor(cells[1])) {
+        r.fail("cells", "needs whole numbers of cells [nx, ny]");
+      }
+      // Two triangles per cell: 1e7 cells (2e7 triangles, a few GB) is the most a run is let build.
+      if (cells[0] * cells[1] > 1e7) {
+        r.fail("cells", "nx x ny = " + std::to_string(cells[0] * cells[1]) + " cells; allowed at most 1e7");
+      }
       return Mesh::rectangle(origin[0], origin[1], r.number("width", Range::positive(), "m"),
                              r.number("height", Range::positive(), "m"), static_cast<int>(cells[0]),
                              static_cast<int>(cells[1]));

@@ -87,5 +87,13 @@ TEST_CASE("bad solid input names the key", "[solid][run][input]") {
   check(std::string(model).replace(model.find("title:"), 6, "colour: red\ntitle:"), "colour");
   check(std::string(model).replace(model.find("rectangle:"), 10, "file: nowhere.msh\n    rectangle:"),
         "mesh");
+  // Counts of cells are whole and bounded (1.5 was truncated, 1e5 x 1e5 hung building the mesh).
+  check(std::string(model).replace(model.find("cells: [20, 5]"), 14, "cells: [1.5, 5]"), "cells");
+  check(std::string(model).replace(model.find("cells: [20, 5]"), 14, "cells: [100000, 100000]"), "cells");
+  // A run that could never end, or whose records could not all be written, is refused.
+  check(std::string(model).replace(model.find("end_time: 2.0e-4"), 16, "end_time: 1.0e308"), "end_time");
+  check(std::string(model).replace(model.find("interval: 2.0e-5"), 16, "interval: 2.0e-20"), "interval");
+  check(std::string(model).replace(model.find("snapshot_interval: 1.0e-4"), 25, "snapshot_interval: 1.0e-30"),
+        "snapshot_interval");
   std::filesystem::remove_all(out);
 }
