@@ -105,7 +105,15 @@ CurveTarget readCurve(const InputNode &node, const std::string &name, const fs::
   if (valueColumn < 0) {
     node.fail("value_column", "no column '" + valueName + "' in " + csvPath + " (columns: " + columns + ")");
   }
-  if (!table.unit(timeColumn).empty() && table.unit(timeColumn) != "s") {
+  // Units are stated, so that a curve in kPa cannot be fitted to a series in Pa unnoticed.
+  for (const int column : {timeColumn, valueColumn}) {
+    if (table.unit(column).empty()) {
+      node.fail(column == timeColumn ? "time_column" : "value_column",
+                "the column '" + table.headers()[static_cast<std::size_t>(column)] + "' of " + csvPath +
+                    " has no unit; write it in brackets, e.g. 'time [s]', 'pressure [Pa]'");
+    }
+  }
+  if (table.unit(timeColumn) != "s") {
     node.fail("time_column", "the time column of " + csvPath + " is in [" + table.unit(timeColumn) +
                                  "]; it must be in seconds [s]");
   }

@@ -43,7 +43,9 @@ CsvTable CsvTable::load(const std::string &path) {
 
 CsvTable CsvTable::fromString(const std::string &text, const std::string &sourceName) {
   CsvTable table;
-  std::istringstream in(text);
+  // A UTF-8 byte-order mark (spreadsheets write one) is not part of the first header.
+  const std::string bom = "\xEF\xBB\xBF";
+  std::istringstream in(text.compare(0, bom.size(), bom) == 0 ? text.substr(bom.size()) : text);
   std::string line;
   int lineNumber = 0;
   bool haveHeader = false;

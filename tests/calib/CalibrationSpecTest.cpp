@@ -158,6 +158,17 @@ TEST_CASE("Bad calibration files end with an InputError naming file, line and ke
           "no column 't'");
     fails(replaced(calibrationText(), "csv: ref.csv", "csv: missing.csv"), "targets[0].csv", "cannot open");
   }
+  SECTION("a reference column without a unit") {
+    const Files files;
+    files.dir.write("ref.csv", "time [s],pressure\n0.0,1.0e6\n0.001,8.0e5\n0.002,6.5e5\n");
+    try {
+      (void)CalibrationSpec::load(files.calibration(
+          replaced(calibrationText(), "value_column: pressure [Pa]", "value_column: pressure")));
+      FAIL("no InputError");
+    } catch (const InputError &e) {
+      CHECK_THAT(e.what(), Catch::Contains("targets[0].value_column") && Catch::Contains("has no unit"));
+    }
+  }
   SECTION("other mistakes") {
     fails(replaced(calibrationText(), "lower: 1.0e-3", "lower: 0.0"), "parameters[1].lower", "log scale");
     fails(replaced(calibrationText(), "algorithm: crs2", "algorithm: simplex"), "algorithm", "bobyqa");

@@ -32,3 +32,9 @@ TEST_CASE("Malformed CSV rows are errors naming the file and line", "[calib][csv
   CHECK_THROWS_WITH(CsvTable::fromString("t [s],p [Pa]\n0,nan\n", "bad.csv"), Catch::Contains("finite"));
   CHECK_THROWS_AS(CsvTable::load("/nonexistent/x.csv"), blast::Error);
 }
+
+TEST_CASE("A CSV written with a byte-order mark reads its first header", "[calib][csv]") {
+  const auto table = CsvTable::fromString("\xEF\xBB\xBFtime [s],pressure [Pa]\n0.0,1.0e5\n", "bom.csv");
+  CHECK(table.find("time") == 0);
+  CHECK(table.unit(0) == "s");
+}
