@@ -53,8 +53,8 @@ std::vector<double> CurveTarget::modelAtReference(const RunOutput &run) const {
     throw Error("the model series " + key_.text() + " is empty or does not match the time axis");
   }
   if (!units_.empty() && !series.units.empty() && units_ != series.units) {
-    throw Error("curve target '" + name_ + "': the reference is in [" + units_ + "] but the model's " +
-                key_.text() + " is in [" + series.units + "]");
+    throw InputError("curve target '" + name_ + "': the reference is in [" + units_ + "] but the model's " +
+                     key_.text() + " is in [" + series.units + "]");
   }
   // Round-off in the last written record must not make an endpoint "uncovered".
   const double slack = 1e-9 * std::max(std::fabs(t.back() - t.front()), 1e-300);

@@ -114,6 +114,8 @@ Evaluation Objective::assess(std::span<const double> x, std::vector<RunResult> r
         evaluation.residuals.push_back(scalars_[s].residual(c, results[caseRuns_[s][c]].output));
       }
     }
+  } catch (const InputError &e) {
+    return failed(x, e.what(), true); // the targets do not fit the model (units): bad input, once
   } catch (const std::exception &e) {
     return failed(x, e.what(), false);
   }

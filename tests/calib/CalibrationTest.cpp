@@ -166,6 +166,19 @@ TEST_CASE("A model that rejects the initial input aborts the calibration", "[cal
   CHECK_THROWS_WITH(calibration.run(), Catch::Contains("rejects its input") && Catch::Contains("eos.gamma"));
 }
 
+TEST_CASE("A reference in other units than the model's series is bad input found at once",
+          "[calib][calibration]") {
+  // The reference in kPa against a pressure in Pa: every evaluation would fail; the first stops it.
+  const Setup setup("bobyqa");
+  (void)setup.dir.write("ref.csv", "time [s],pressure [kPa]\n0.001,900\n0.002,800\n");
+  const auto spec = CalibrationSpec::load(setup.calibration);
+  test::AnalyticEvaluator evaluator(
+      {{"eos.gamma", 1.4}, {"conduits.orifice.inlet_area", 1e-4}, {"charges.0.mass", 0.01}}, blowdownRun);
+  Calibration calibration(spec, evaluator, nullptr);
+  CHECK_THROWS_AS(calibration.run(), blast::InputError);
+  CHECK_THROWS_WITH(calibration.run(), Catch::Contains("[kPa]") && Catch::Contains("[Pa]"));
+}
+
 TEST_CASE("Scalar targets run one model per case, in parallel, and fit all cases", "[calib][calibration]") {
   // max work = 1e5 m gamma (1 - e^-2) for charges m = 5, 10, 15 g; references made with
   // gamma = 1.3, so the fit must return gamma = 1.3 and zero misfit.
