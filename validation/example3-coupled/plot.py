@@ -118,10 +118,13 @@ case.check_true("held: the held pressure does more work than the explosive has r
                 held_work > released, f"{held_work / 1e6:.0f} MJ of work against {released / 1e6:.1f} MJ released",
                 why="a pressure held at 10 GPa on a moving wall takes its energy from nowhere")
 fig, axes = plt.subplots(1, 2, figsize=(11, 4.0))
+# Both over the held run's span, the proposed coupling from the finely recorded detonation run.
 for ax, h, title in ((axes[0], held, "Fig. 27: algorithm of ref. [15] (held until detonation ends)"),
-                     (axes[1], proposed, "Fig. 28: proposed algorithm")):
-    ax.plot(h.time * 1e6, h.series("wall_pressure", "column") / 1e9, "-", label="pressure on the column's wall")
-    ax.plot(h.time * 1e6, h.series("pressure", "column") / 1e9, "--", label="column gas pressure")
+                     (axes[1], detonation, "Fig. 28: proposed algorithm")):
+    shown = h.time <= held.time[-1] * (1 + 1e-9)
+    ax.plot(h.time[shown] * 1e6, h.series("wall_pressure", "column")[shown] / 1e9, "-",
+            label="pressure on the column's wall")
+    ax.plot(h.time[shown] * 1e6, h.series("pressure", "column")[shown] / 1e9, "--", label="column gas pressure")
     ax.set_xlabel("time (us)")
     ax.set_ylabel("pressure (GPa)")
     ax.set_title(title, fontsize=9)
