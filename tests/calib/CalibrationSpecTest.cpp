@@ -159,10 +159,10 @@ TEST_CASE("Bad calibration files end with an InputError naming file, line and ke
     fails(replaced(calibrationText(), "csv: ref.csv", "csv: missing.csv"), "targets[0].csv", "cannot open");
   }
   SECTION("a reference column without a unit") {
-    const Files files;
-    files.dir.write("ref.csv", "time [s],pressure\n0.0,1.0e6\n0.001,8.0e5\n0.002,6.5e5\n");
+    const Files unitless;
+    unitless.dir.write("ref.csv", "time [s],pressure\n0.0,1.0e6\n0.001,8.0e5\n0.002,6.5e5\n");
     try {
-      (void)CalibrationSpec::load(files.calibration(
+      (void)CalibrationSpec::load(unitless.calibration(
           replaced(calibrationText(), "value_column: pressure [Pa]", "value_column: pressure")));
       FAIL("no InputError");
     } catch (const InputError &e) {
