@@ -90,11 +90,11 @@ CoupledRunSummary runCoupledModel(const io::InputNode &root, const CoupledRunOpt
         summary.wallSeconds, summary.solidSeconds, summary.gasSeconds, summary.couplingSeconds);
     const auto integration = sim.integrator().statistics();
     std::printf(
-        "  gas network: %d chambers, %d conduits at the end; %ld failed steps, %ld Newton iterations, "
-        "%ld linear setups, %ld Jacobians, %ld restarts, %ld resizes\n",
+        // (ARKODE's Newton and linear-setup counters restart at each resize of a growing network.)
+        "  gas network: %d chambers, %d conduits at the end; %ld failed steps, %ld Jacobians, %ld restarts, "
+        "%ld resizes\n",
         sim.network().chamberCount(), sim.network().conduitCount(), integration.failedSteps,
-        integration.newtonIterations, integration.linearSetups, integration.jacobianEvaluations,
-        integration.restarts, integration.resizes);
+        integration.jacobianEvaluations, integration.restarts, integration.resizes);
     std::printf(
         "  gas mass balance:   initial %.6e + detonated %.6e - vented %.6e = %.6e kg; in gas %.6e kg; "
         "relative error %.2e\n",

@@ -64,14 +64,10 @@ CoupledSimulation::CoupledSimulation(std::unique_ptr<solid::SolidModel> solid,
                   "' must vent to a reservoir");
     }
     if (coupling.atmosphere >= 0 && coupling.cracks == CrackFlow::lumped) {
-      gas::ConduitSpec vent;
-      vent.name = network_->chamber(coupling.chamber).name + "_crack_vent";
-      vent.from = coupling.chamber;
-      vent.to = coupling.atmosphere;
-      vent.geometry = {0.0, 0.0, 1.0, 0.0, coupling.crackFriction}; // closed until a crack leaves the zone
-      vent.resolution = gas::CharacteristicResolution::coarse();
-      vent.linearFlowDeficit = gas::kCrackLinearFlowDeficit;
-      states_[c].ventConduit = network_->addConduit(vent);
+      // Closed until a crack leaves the zone.
+      states_[c].ventConduit = network_->addConduit(
+          crackConduit(network_->chamber(coupling.chamber).name + "_crack_vent", coupling.chamber,
+                       coupling.atmosphere, {0.0, 0.0, 1.0, 0.0, coupling.crackFriction}));
       network_->setConduitOpen(states_[c].ventConduit, false);
     }
     driven_.push_back(coupling.chamber);
@@ -300,7 +296,7 @@ std::vector<double> CoupledSimulation::measureVolumes() {
   return v;
 }
 
-std::vector<double> CoupledSimulation::crackJumps() const {
+std::vector<double> CoupledSimulation::crackJoinedVolumes() const {
   std::vector<double> joined;
   for (const auto &chambers : crackChambers_) {
     if (chambers) {
@@ -394,7 +390,7 @@ double CoupledSimulation::macroStep(double limit) {
       updateCracks(t1, t1 - lastCrackUpdate_);
       lastCrackUpdate_ = t1;
       // Crack volume the gas reached (or lost) at once: set before the gas moves on, without work.
-      const auto joined = crackJumps();
+      const auto joined = crackJoinedVolumes();
       for (std::size_t i = couplings_.size(); i < before; ++i) {
         // Lie: the step's gas starts at the joined volume; Strang: its second half starts there
         // plus the walls' motion over the first half (kept positive).

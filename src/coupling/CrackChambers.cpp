@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <utility>
 
 namespace blast::coupling {
 
@@ -52,6 +53,17 @@ double sharedCrackLength(double length, double diameter, double friction) {
   const double step = std::log(1.05);
   const double parameter = friction * length / diameter;
   return std::exp(std::round(std::log(parameter) / step) * step) * diameter / friction;
+}
+
+gas::ConduitSpec crackConduit(std::string name, int from, int to, const gas::ConduitGeometry &geometry) {
+  gas::ConduitSpec conduit;
+  conduit.name = std::move(name);
+  conduit.from = from;
+  conduit.to = to;
+  conduit.geometry = geometry;
+  conduit.resolution = gas::CharacteristicResolution::coarse();
+  conduit.linearFlowDeficit = gas::kCrackLinearFlowDeficit;
+  return conduit;
 }
 
 void CrackChambers::setGeometry(gas::ChamberNetwork &network, int conduit,
@@ -144,14 +156,9 @@ void CrackChambers::update(const solid::SolidModel &solid, const solid::CrackNet
       network.setExternalVolume(c.chamber, t, floorVolume_, 0.0);
       c.volume = floorVolume_;
       c.mouthEdge = mouthFace.edge;
-      gas::ConduitSpec conduit;
-      conduit.name = spec.name + "_mouth";
-      conduit.from = chamber_;
-      conduit.to = c.chamber;
-      conduit.geometry = {0.0, 0.0, 1.0, 0.0, friction_};           // closed until its geometry is set below
-      conduit.resolution = gas::CharacteristicResolution::coarse(); // its f L / D is rounded anyway
-      conduit.linearFlowDeficit = gas::kCrackLinearFlowDeficit;
-      c.conduit = network.addConduit(conduit);
+      // Closed until its geometry is set below.
+      c.conduit = network.addConduit(
+          crackConduit(spec.name + "_mouth", chamber_, c.chamber, {0.0, 0.0, 1.0, 0.0, friction_}));
       current = static_cast<int>(chambers_.size());
       chambers_.push_back(c);
       reach.emplace_back();
@@ -243,6 +250,7 @@ void CrackChambers::update(const solid::SolidModel &solid, const solid::CrackNet
     // A closed mouth still leaks, through the aperture that spreads the floor volume over the
     // longest reach: the gas a closing crack holds goes back to its chamber instead of being
     // crushed into the floor volume (GPa pockets that pushed the faces apart, step after step).
+    // (a reach of at least 1 cm, so that a crack just born does not leak wide open).
     const double leak = r.mouthWidth > 0.0 ? floorVolume_ / (std::max(c.longest, 1e-2) * r.mouthWidth) : 0.0;
     const double mouth = std::max(c.mouth, leak);
     const double reachLength = std::max(0.5 * r.length, 2.0 * mouth);
@@ -260,14 +268,8 @@ void CrackChambers::update(const solid::SolidModel &solid, const solid::CrackNet
                                               sharedCrackLength(reachLength, ventDiameter, friction_),
                                               ventDiameter, friction_};
       if (c.vent < 0) {
-        gas::ConduitSpec vent;
-        vent.name = network.chamber(c.chamber).name + "_vent";
-        vent.from = c.chamber;
-        vent.to = atmosphere_;
-        vent.geometry = ventGeometry;
-        vent.resolution = gas::CharacteristicResolution::coarse();
-        vent.linearFlowDeficit = gas::kCrackLinearFlowDeficit;
-        c.vent = network.addConduit(vent);
+        c.vent = network.addConduit(
+            crackConduit(network.chamber(c.chamber).name + "_vent", c.chamber, atmosphere_, ventGeometry));
         c.ventGeometry = ventGeometry;
         c.ventOpen = true;
       } else {
@@ -302,14 +304,9 @@ void CrackChambers::update(const solid::SolidModel &solid, const solid::CrackNet
       if (!(w > 0.0)) {
         continue;
       }
-      gas::ConduitSpec conduit;
-      conduit.name = network.chamber(a.chamber).name + "_link_" + std::to_string(pair.second);
-      conduit.from = a.chamber;
-      conduit.to = b.chamber;
-      conduit.geometry = geometry;
-      conduit.resolution = gas::CharacteristicResolution::coarse();
-      conduit.linearFlowDeficit = gas::kCrackLinearFlowDeficit;
-      link.conduit = network.addConduit(conduit);
+      link.conduit = network.addConduit(
+          crackConduit(network.chamber(a.chamber).name + "_link_" + std::to_string(pair.second), a.chamber,
+                       b.chamber, geometry));
       link.geometry = geometry;
       link.open = true;
       continue;

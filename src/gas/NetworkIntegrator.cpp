@@ -35,8 +35,7 @@ struct NetworkIntegrator::Impl {
   long resizes = 0;
   std::vector<IntegratorEvent> events;
   long restarts = 0;
-  // Counted here: ARKODE's linear-solver and Newton counters restart with each new solver object.
-  long implicitCalls = 0;
+  // Counted here: ARKODE's Jacobian counter restarts with each new linear solver (each resize).
   long jacobianCalls = 0;
   // The first exception thrown inside a callback; rethrown once ARKODE returns.
   std::exception_ptr failure;
@@ -93,7 +92,6 @@ struct NetworkIntegrator::Impl {
   }
   static int implicitPart(sunrealtype time, N_Vector state, N_Vector rate, void *user) noexcept {
     auto *self = static_cast<Impl *>(user);
-    ++self->implicitCalls;
     return self->guarded([&] { self->network.implicitRhs(time, self->view(state), self->view(rate)); });
   }
   static int jacobianOf(sunrealtype time, N_Vector state, N_Vector /*rate*/, SUNMatrix matrix, void *user,
@@ -261,8 +259,6 @@ struct NetworkIntegrator::Impl {
 
   // After an event (a detonation cell: the state jumps) the first step is estimated afresh.
   void reset() {
-    check(ARKStepSetInitStep(arkode, options.initialStep > 0.0 ? options.initialStep : 0.0),
-          "ARKStepSetInitStep");
     check(ARKStepReset(arkode, t, y), "ARKStepReset");
     ++restarts;
   }

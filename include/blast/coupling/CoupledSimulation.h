@@ -134,8 +134,9 @@ private:
   // Volumes of the driven chambers (the coupled ones, then the crack chambers) on the solid now.
   [[nodiscard]] std::vector<double> measureVolumes();
   [[nodiscard]] std::vector<double> drivenRates() const;
-  // Per crack chamber (in driven order), the volume its last update joined at once.
-  [[nodiscard]] std::vector<double> crackJumps() const;
+  // Per crack chamber (in driven order), its volume once the faces its last update joined or lost
+  // are counted (CrackChamber::joinedFrom).
+  [[nodiscard]] std::vector<double> crackJoinedVolumes() const;
   [[nodiscard]] double gasWork() const;
 
   std::unique_ptr<solid::SolidModel> solid_;

@@ -29,6 +29,12 @@ namespace blast::coupling {
 // then share real-gas flow tables).
 [[nodiscard]] double sharedCrackLength(double length, double diameter, double friction);
 
+// A conduit through a crack (a mouth, a vent, a link between crack chambers): its f L / D is
+// rounded (sharedCrackLength), so it takes the coarse real-gas table, and its flow is laminar near
+// equilibrium (gas::kCrackLinearFlowDeficit).
+[[nodiscard]] gas::ConduitSpec crackConduit(std::string name, int from, int to,
+                                            const gas::ConduitGeometry &geometry);
+
 struct CrackChamber {
   int chamber = -1;    // in the gas network
   int conduit = -1;    // from the coupled chamber into the crack

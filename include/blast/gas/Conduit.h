@@ -18,7 +18,6 @@ struct CharacteristicResolution {
 
   // dv = 1/8 and 16 intervals: <= 2e-4 of the flux (tests/gas/RealGasConduitTest.cpp), ~4x faster.
   static CharacteristicResolution coarse() { return {1.0 / 8.0, 16}; }
-  friend bool operator==(const CharacteristicResolution &, const CharacteristicResolution &) = default;
 };
 
 struct ConduitSpec {

@@ -42,8 +42,8 @@ struct IntegratorStatistics {
   long failedSteps = 0;
   long explicitRhsEvaluations = 0;
   long implicitRhsEvaluations = 0;
-  long newtonIterations = 0;
-  long linearSetups = 0;
+  long newtonIterations = 0; // since the last resize (ARKODE's solver objects are new then)
+  long linearSetups = 0;     // since the last resize
   long jacobianEvaluations = 0;
   long restarts = 0; // of the method: after events and structural changes
   long resizes = 0;  // the network changed structure during the run
