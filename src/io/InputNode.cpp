@@ -40,6 +40,56 @@ std::size_t editDistance(const std::string &a, const std::string &b) {
   return row[b.size()];
 }
 
+// YAML that yaml-cpp reads leniently but a model file must not contain: a key written twice (the
+// first would win silently), a key that is not a plain name, an empty value (it would take the
+// default silently), a tag. Thrown as an InputError at the offending line.
+// Aliases share nodes, so a small file can expand to billions of them: the walk counts what it
+// visits and refuses a document past kMaxNodes.
+constexpr long kMaxNodes = 2'000'000;
+
+void checkStrict(const YAML::Node &node, const std::string &path, const std::string &file, long &visited) {
+  if (++visited > kMaxNodes) {
+    throw InputError(file, lineOf(node), path,
+                     "the document expands to more than " + std::to_string(kMaxNodes) +
+                         " values (aliases repeating blocks?); a model file is far smaller");
+  }
+  const auto where = [&](const std::string &key) { return path.empty() ? key : path + "." + key; };
+  const std::string &tag = node.Tag();
+  if (!tag.empty() && tag != "?" && tag != "!") {
+    throw InputError(file, lineOf(node), path,
+                     "YAML tags ('" + tag + "') are not read; write the plain value");
+  }
+  if (node.IsMap()) {
+    std::map<std::string, int> seen;
+    for (const auto &entry : node) {
+      if (!entry.first.IsScalar()) {
+        throw InputError(file, lineOf(entry.first), path,
+                         "a key must be a plain name, not a list or a mapping");
+      }
+      const std::string &key = entry.first.Scalar();
+      const auto [first, inserted] = seen.emplace(key, lineOf(entry.first));
+      if (!inserted) {
+        throw InputError(file, lineOf(entry.first), where(key),
+                         "duplicate key (first written at line " + std::to_string(first->second) +
+                             "); write each key once");
+      }
+      if (entry.second.IsNull()) {
+        throw InputError(file, lineOf(entry.first), where(key),
+                         "empty value; write a value or leave the key out for its default");
+      }
+      checkStrict(entry.second, where(key), file, visited);
+    }
+  } else if (node.IsSequence()) {
+    for (std::size_t i = 0; i < node.size(); ++i) {
+      const std::string item = path + "[" + std::to_string(i) + "]";
+      if (node[i].IsNull()) {
+        throw InputError(file, lineOf(node[i]), item, "empty list entry");
+      }
+      checkStrict(node[i], item, file, visited);
+    }
+  }
+}
+
 std::string formatNumber(double value) {
   std::ostringstream out;
   out << value;
@@ -128,10 +178,18 @@ InputNode InputNode::fromString(const std::string &text, const std::string &sour
   auto document = std::make_shared<Document>();
   document->file = sourceName;
   try {
-    YAML::Node root = YAML::Load(text);
+    const std::vector<YAML::Node> documents = YAML::LoadAll(text);
+    if (documents.size() > 1) {
+      throw InputError(sourceName, lineOf(documents[1]), "",
+                       "a second YAML document (after '---' or '...') would not be read; a model file is "
+                       "one document");
+    }
+    YAML::Node root = documents.empty() ? YAML::Node() : documents.front();
     if (!root.IsMap()) {
       throw InputError(sourceName, 1, "", "the document must be a mapping of keys to values");
     }
+    long visited = 0;
+    checkStrict(root, "", sourceName, visited);
     return {root, document, ""};
   } catch (const YAML::Exception &e) {
     throw InputError(sourceName, e.mark.line >= 0 ? e.mark.line + 1 : 0, "", "YAML syntax error: " + e.msg);
@@ -211,9 +269,11 @@ double InputNode::toNumber(const YAML::Node &value, const std::string &key, cons
   } catch (const std::exception &) {
     used = 0;
   }
-  if (used == 0 || used != raw.size()) {
+  // std::stod would also read hexadecimal ("0x1p4"): a model file states decimal numbers.
+  if (used == 0 || used != raw.size() || raw.find_first_of("xX") != std::string::npos) {
     failAt(value, key,
-           "'" + raw + "' is not a number; expected a value in " + range.describe() + " [" + unit + "]");
+           "'" + raw + "' is not a number (in decimal); expected a value in " + range.describe() + " [" +
+               unit + "]");
   }
   if (!std::isfinite(number) || !range.contains(number)) {
     failAt(value, key,

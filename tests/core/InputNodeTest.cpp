@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <sstream>
 
 using blast::InputError;
 using blast::Range;
@@ -86,4 +87,52 @@ TEST_CASE("Overrides address map keys, named list entries and indices", "[io][in
   CHECK_THROWS_AS(InputNode::loadFile(path.string(), {"conduits.vent.friction=1"}), InputError);
   CHECK_THROWS_AS(InputNode::loadFile(path.string(), {"eos=1"}), InputError);
   std::filesystem::remove(path);
+}
+
+TEST_CASE("InputNode refuses YAML that yaml-cpp would read leniently", "[io][input]") {
+  // Each: the text, the line the message must name, and words it must contain.
+  struct Case {
+    std::string text;
+    int line;
+    std::string words;
+  };
+  const std::vector<Case> cases{
+      {"a: 1\nb: 2\na: 3\n", 3, "key 'a': duplicate key (first written at line 1)"},
+      {"a: {b: 1, b: 2}\n", 1, "key 'a.b': duplicate key"},
+      {"a: 1\n...\nb: 2\n", 3, "a second YAML document"},
+      {"a: 1\n---\nb: 2\n", 3, "a second YAML document"},
+      {"a: !custom 1\n", 1, "key 'a': YAML tags ('!custom') are not read"},
+      {"a: !!str 1\n", 1, "YAML tags"},
+      {"a:\nb: 1\n", 1, "key 'a': empty value"},
+      {"a: [1, ~]\n", 1, "key 'a[1]': empty list entry"},
+      {"[1, 2]: 3\n", 1, "a key must be a plain name"},
+  };
+  for (const auto &c : cases) {
+    INFO(c.text);
+    const std::string message = messageOf([&] { (void)InputNode::fromString(c.text, "m.yaml"); });
+    CHECK_THAT(message, Catch::Contains("m.yaml:" + std::to_string(c.line)));
+    CHECK_THAT(message, Catch::Contains(c.words));
+  }
+  // Hexadecimal numbers are refused where a number is read (std::stod would take them).
+  const auto root = InputNode::fromString("a: 0x10\nb: 0x1p4\n", "m.yaml");
+  CHECK_THAT(messageOf([&] { (void)root.number("a", Range::any(), "m"); }),
+             Catch::Contains("'0x10' is not a number (in decimal)"));
+  CHECK_THAT(messageOf([&] { (void)root.number("b", Range::any(), "m"); }), Catch::Contains("m.yaml:2"));
+  // A trailing document end alone is harmless.
+  CHECK_NOTHROW(InputNode::fromString("a: 1\n...\n", "m.yaml"));
+}
+
+TEST_CASE("InputNode refuses an alias bomb before expanding it", "[io][input]") {
+  // Nine levels of ten aliases each: 1e9 values from a few hundred bytes.
+  std::ostringstream text;
+  text << "l0: &l0 [x, x, x, x, x, x, x, x, x, x]\n";
+  for (int level = 1; level <= 9; ++level) {
+    text << 'l' << level << ": &l" << level << " [";
+    for (int k = 0; k < 10; ++k) {
+      text << (k > 0 ? ", *l" : "*l") << level - 1;
+    }
+    text << "]\n";
+  }
+  CHECK_THAT(messageOf([&] { (void)InputNode::fromString(text.str(), "m.yaml"); }),
+             Catch::Contains("expands to more than"));
 }
