@@ -149,6 +149,7 @@ int validate(const ValidateArguments &arguments) {
   std::vector<CaseResult> results;
   for (const auto &caseDir : cases) {
     CaseResult result;
+    const auto caseStart = std::chrono::steady_clock::now();
     try {
       result = runCase(caseDir, out / caseDir.filename(), arguments);
     } catch (const InputError &) {
@@ -156,6 +157,7 @@ int validate(const ValidateArguments &arguments) {
     } catch (const std::exception &e) {
       result.name = caseDir.filename().string();
       result.failure = e.what();
+      result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - caseStart).count();
     }
     std::fprintf(stderr, "validate %s: %s (%.1f s)%s%s\n", result.name.c_str(),
                  result.passed ? "PASS" : "FAIL", result.seconds, result.failure.empty() ? "" : ": ",

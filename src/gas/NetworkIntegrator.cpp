@@ -259,6 +259,8 @@ struct NetworkIntegrator::Impl {
 
   // After an event (a detonation cell: the state jumps) the first step is estimated afresh.
   void reset() {
+    check(ARKStepSetInitStep(arkode, options.initialStep > 0.0 ? options.initialStep : 0.0),
+          "ARKStepSetInitStep");
     check(ARKStepReset(arkode, t, y), "ARKStepReset");
     ++restarts;
   }
