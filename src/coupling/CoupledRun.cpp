@@ -95,6 +95,9 @@ CoupledRunSummary runCoupledModel(const io::InputNode &root, const CoupledRunOpt
         "%ld resizes\n",
         sim.network().chamberCount(), sim.network().conduitCount(), integration.failedSteps,
         integration.jacobianEvaluations, integration.restarts, integration.resizes);
+    std::printf("  solid: %zu failed edges, %zu eroded debris triangles (%.6e J)\n",
+                sim.solid().failedEdgeCount(), sim.solid().erodedTriangleCount(),
+                sim.solid().energies().eroded);
     std::printf(
         "  gas mass balance:   initial %.6e + detonated %.6e - vented %.6e = %.6e kg; in gas %.6e kg; "
         "relative error %.2e\n",
@@ -105,11 +108,12 @@ CoupledRunSummary runCoupledModel(const io::InputNode &root, const CoupledRunOpt
         gas.initialEnergy, gas.detonatedEnergy, gas.ventedEnergy, gas.work, gas.expectedEnergy(),
         gas.gasEnergy, gas.energyError());
     std::printf(
-        "  solid energy balance: kinetic %.6e + strain %.6e + cohesive %.6e + contact %.6e + dissipated "
+        "  solid energy balance: kinetic %.6e + strain %.6e + cohesive %.6e + contact %.6e + dissipated and "
+        "eroded "
         "%.6e vs work %.6e + initial %.6e J; relative error %.2e\n",
         energy.kinetic, energy.strain, energy.cohesiveStored, energy.contactStored,
-        energy.fractureDissipated + energy.frictionDissipated + energy.dampingDissipated, energy.externalWork,
-        energy.initial, energy.relativeError());
+        energy.fractureDissipated + energy.frictionDissipated + energy.dampingDissipated + energy.eroded,
+        energy.externalWork, energy.initial, energy.relativeError());
     std::printf(
         "  interface: gas P dV work %.6e J, work of the gas loads on the solid %.6e J, held-pressure work "
         "%.6e J; mismatch %.2e of the gas energy (largest step %.3e J)\n",

@@ -14,6 +14,7 @@ SolidHistory::SolidHistory(io::HistoryWriter &writer, std::vector<std::string> v
       writer_.addSeries(prefix + "fracture_dissipated", "J", "energy dissipated by cohesive cracking");
   friction_ = writer_.addSeries(prefix + "friction_dissipated", "J", "energy dissipated by contact friction");
   damping_ = writer_.addSeries(prefix + "damping_dissipated", "J", "energy dissipated by mass damping");
+  eroded_ = writer_.addSeries(prefix + "eroded_energy", "J", "energy that left with eroded debris");
   work_ =
       writer_.addSeries(prefix + "external_work", "J", "work of loads, prescribed velocities and gravity");
   residual_ = writer_.addSeries(prefix + "energy_residual", "J", "energy balance residual");
@@ -23,6 +24,7 @@ SolidHistory::SolidHistory(io::HistoryWriter &writer, std::vector<std::string> v
   separated_ = writer_.addSeries(prefix + "separated_edges", "1", "failed edges with no cohesion left");
   crackLength_ = writer_.addSeries(prefix + "crack_length", "m", "total length of the failed edges");
   fragments_ = writer_.addSeries(prefix + "fragments", "1", "number of fragments");
+  erodedTriangles_ = writer_.addSeries(prefix + "eroded_triangles", "1", "number of eroded debris triangles");
   timeStep_ = writer_.addSeries(prefix + "time_step", "s", "time step");
   volumes_.reserve(volumeBoundaries_.size());
   for (const auto &name : volumeBoundaries_) {
@@ -40,6 +42,7 @@ void SolidHistory::write(const SolidModel &model) {
   writer_.write(fracture_, e.fractureDissipated);
   writer_.write(friction_, e.frictionDissipated);
   writer_.write(damping_, e.dampingDissipated);
+  writer_.write(eroded_, e.eroded);
   writer_.write(work_, e.externalWork);
   writer_.write(residual_, e.residual());
   writer_.write(relative_, e.relativeError());
@@ -52,6 +55,7 @@ void SolidHistory::write(const SolidModel &model) {
   writer_.write(separated_, separated);
   writer_.write(crackLength_, network.totalLength());
   writer_.write(fragments_, static_cast<double>(model.fragments().size()));
+  writer_.write(erodedTriangles_, static_cast<double>(model.erodedTriangleCount()));
   writer_.write(timeStep_, model.timeStep());
   for (std::size_t i = 0; i < volumeBoundaries_.size(); ++i) {
     writer_.write(volumes_[i], model.enclosedVolume(volumeBoundaries_[i]));

@@ -55,6 +55,9 @@ SolidModel::SolidModel(Mesh mesh, SolidSettings settings)
   if (!(settings_.timeStepSafety > 0.0 && settings_.timeStepSafety <= 1.0)) {
     throw Error("solid: the time step safety factor must be in (0, 1]");
   }
+  if (!(settings_.erosionJacobian >= 0.0 && settings_.erosionJacobian < 1.0)) {
+    throw Error("solid: the erosion area ratio must be in [0, 1)");
+  }
   if (settings_.analysis == Analysis::Axisymmetric) {
     for (std::size_t i = 0; i < mesh_.nodeCount(); ++i) {
       if (mesh_.nodes[2 * i] < -1e-12) {
@@ -96,6 +99,7 @@ SolidModel::SolidModel(Mesh mesh, SolidSettings settings)
     }
     stress_.assign(triangles_.size(), {0.0, 0.0, 0.0});
   }
+  eroded_.assign(triangles_.size(), 0);
   int threads = 1;
 #ifdef _OPENMP
   threads = settings_.threads > 0 ? settings_.threads : omp_get_max_threads();
@@ -451,7 +455,11 @@ SolidModel::Inversion SolidModel::elementForces(std::size_t begin, std::size_t e
   const int *material = material_.data();
   const auto *lame = lame_.data();
   auto *stress = StoreStress ? stress_.data() : nullptr;
+  const char *eroded = eroded_.data();
   for (std::size_t t = begin; t < end; ++t) {
+    if (eroded[t] != 0) {
+      continue;
+    }
     const int i = tris[t][0], j = tris[t][1], k = tris[t][2];
     const double a = shape[t][0], b = shape[t][1], c = shape[t][2], d = shape[t][3];
     const double x0 = x[2 * i], y0 = x[2 * i + 1];
@@ -545,7 +553,9 @@ void SolidModel::computeForces(bool accumulateWork) {
     }
 #endif
   }
-  if (!(worst.jacobian > 0.0)) {
+  if (settings_.erosionJacobian > 0.0 && !(worst.jacobian > settings_.erosionJacobian)) {
+    collectDebris(); // throws for a triangle inside out that is not free debris
+  } else if (!(worst.jacobian > 0.0)) {
     // A triangle turned inside out (J <= 0): its forces are meaningless and the run cannot go on.
     const auto &tri = triangles_[worst.triangle];
     const double cx = (x_[2 * tri[0]] + x_[2 * tri[1]] + x_[2 * tri[2]]) / 3.0;
@@ -689,8 +699,11 @@ void SolidModel::loadForces(bool accumulateWork) {
   if (crackPressure_) {
     for (std::size_t i = 0; i < interfaces_.size(); ++i) {
       auto &face = interfaces_[i];
-      const double p = crackPressure_(time_, static_cast<int>(i));
       const auto &tri = edgeTriangle_[face.edge];
+      if (eroded_[tri[0]] != 0 || eroded_[tri[1]] != 0) {
+        continue; // no crack left there: the network reports it closed
+      }
+      const double p = crackPressure_(time_, static_cast<int>(i));
       const auto sideA = edgeNodes(tri[0], edgeLocal_[face.edge][0]);
       const auto sideB = edgeNodes(tri[1], edgeLocal_[face.edge][1]);
       for (int side = 0; side < 2; ++side) {
@@ -770,6 +783,7 @@ double SolidModel::stepWith(double dt) {
     c.previousVelocity = v_[c.dof];
   }
   kick(0.5 * dt);
+  freezeErodedNodes();
   applyConstraints(time_ + 0.5 * dt);
   for (auto &c : constraints_) {
     c.halfVelocity = v_[c.dof];
@@ -813,12 +827,16 @@ double SolidModel::stepWith(double dt) {
     updateTimeStep(true);
   }
   kick(0.5 * dt);
+  freezeErodedNodes();
   applyConstraints(time_);
   for (const auto &c : constraints_) {
     const double m = mass_[c.dof / 2];
     const double total = force_[c.dof] + m * g[c.dof % 2];
     const double kineticChange = 0.5 * m * (v_[c.dof] * v_[c.dof] - c.previousVelocity * c.previousVelocity);
     constraintWork_ += kineticChange - 0.5 * (c.previousForce + total) * dt * c.halfVelocity;
+  }
+  if (!debris_.empty()) {
+    erodeDebris();
   }
   return dt;
 }
@@ -1077,12 +1095,95 @@ void SolidModel::updateContactSurface() {
       continue;
     }
     for (int side = 0; side < (free ? 1 : 2); ++side) {
+      if (eroded_[pair[side]] != 0) {
+        continue;
+      }
       faces.push_back(edgeNodes(pair[side], edgeLocal_[e][side]));
       fragment.push_back(triangleFragment_[pair[side]]);
     }
   }
   // The mesh node of each node: twins at a crack mouth or junction are paired like a shared node.
   contact_->setSurface(std::move(faces), std::move(fragment), nodeCount(), meshNode_);
+}
+
+// ----------------------------------------------------------------------------------------------
+// erosion of crushed debris
+
+double SolidModel::planeJacobian(std::size_t t) const {
+  const CorotationalStrain c = corotationalStrain(t);
+  return c.F11 * c.F22 - c.F12 * c.F21;
+}
+
+bool SolidModel::isFreeDebris(std::size_t t) const {
+  // Its own nodes only, and no edge still bonded: removing it changes no other triangle.
+  for (int k = 0; k < 3; ++k) {
+    if (nodeTriangles_[triangles_[t][k]].size() != 1) {
+      return false;
+    }
+    const int e = triangleEdge_[t][k];
+    if (edgeTriangle_[e][1] >= 0 && (edgeInterface_[e] < 0 || !interfaces_[edgeInterface_[e]].separated)) {
+      return false;
+    }
+  }
+  return true;
+}
+
+void SolidModel::collectDebris() {
+  for (std::size_t t = 0; t < triangles_.size(); ++t) {
+    if (eroded_[t] != 0) {
+      continue;
+    }
+    const double J = planeJacobian(t);
+    if (J > settings_.erosionJacobian) {
+      continue;
+    }
+    if (isFreeDebris(t)) {
+      if (std::find(debris_.begin(), debris_.end(), t) == debris_.end()) {
+        debris_.push_back(t);
+      }
+    } else if (!(J > 0.0)) {
+      const auto &tri = triangles_[t];
+      const double cx = (x_[2 * tri[0]] + x_[2 * tri[1]] + x_[2 * tri[2]]) / 3.0;
+      const double cy = (x_[2 * tri[0] + 1] + x_[2 * tri[1] + 1] + x_[2 * tri[2] + 1]) / 3.0;
+      throw SolverError(
+          "solid: triangle " + std::to_string(t) + " at (" + std::to_string(cx) + ", " + std::to_string(cy) +
+          ") m is inverted (J = " + std::to_string(J) + ") at t = " + std::to_string(time_) +
+          " s and is not free debris (erosion removes only a fragment of one triangle): the time "
+          "step or the loads are too large");
+    }
+  }
+}
+
+void SolidModel::erodeDebris() {
+  // At the end of a step, a consistent state: whatever energy the removal takes (the debris'
+  // kinetic and strain energy, its faces' penalty and contact energy) is booked as eroded.
+  const double before = energies().residual();
+  for (const std::size_t t : debris_) {
+    eroded_[t] = 1;
+    for (int k = 0; k < 3; ++k) {
+      erodedNodes_.push_back(triangles_[t][k]);
+      const int face = edgeInterface_[triangleEdge_[t][k]];
+      if (face >= 0) {
+        interfaces_[face].handedOver = true; // no pair penalty; the live side becomes free surface
+        interfaces_[face].stored = {0.0, 0.0};
+      }
+    }
+  }
+  debris_.clear();
+  freezeErodedNodes();
+  fragmentsDirty_ = false;
+  updateFragments();
+  updateContactSurface();
+  updateTimeStep(true);
+  computeForces(false);
+  erodedEnergy_ += before - energies().residual();
+}
+
+void SolidModel::freezeErodedNodes() {
+  for (const int n : erodedNodes_) {
+    v_[2 * n] = v_[2 * n + 1] = 0.0;
+    invMass_[2 * n] = invMass_[2 * n + 1] = 0.0;
+  }
 }
 
 // ----------------------------------------------------------------------------------------------
@@ -1126,6 +1227,9 @@ double SolidModel::elementStrainEnergy(std::size_t t) const {
 std::vector<std::array<double, 4>> SolidModel::stresses() const {
   std::vector<std::array<double, 4>> out(triangles_.size());
   for (std::size_t t = 0; t < triangles_.size(); ++t) {
+    if (eroded_[t] != 0) {
+      continue;
+    }
     const CorotationalStrain c = corotationalStrain(t);
     const auto &m = lame_[material_[t]];
     // Hooke's law on the co-rotational strain (Biot stress T), then Cauchy sigma = R T F^T / J.
@@ -1172,7 +1276,7 @@ EnergyBalance SolidModel::energies() const {
   double strain = 0.0;
 #pragma omp parallel for reduction(+ : strain) schedule(static) num_threads(threads_) if (threads_ > 1 && nt > 20000)
   for (long t = 0; t < nt; ++t) {
-    strain += elementStrainEnergy(static_cast<std::size_t>(t));
+    strain += eroded_[t] != 0 ? 0.0 : elementStrainEnergy(static_cast<std::size_t>(t));
   }
   e.kinetic = kinetic;
   e.strain = strain;
@@ -1185,6 +1289,7 @@ EnergyBalance SolidModel::energies() const {
     e.frictionDissipated = contact_->frictionDissipated();
   }
   e.dampingDissipated = dampingDissipated_;
+  e.eroded = erodedEnergy_;
   e.externalWork = externalWork_ + constraintWork_ + gravityWork + insertionEnergy_;
   // Before the first step the state is the initial one (an initial velocity included): nothing has
   // been exchanged yet.
@@ -1282,7 +1387,10 @@ CrackNetwork SolidModel::crackNetwork() const {
     out.length = 0.5 * twice;
     tx /= twice;
     ty /= twice;
-    for (int k = 0; k < 2; ++k) {
+    // A face of eroded debris holds no gap: it is reported closed (the frozen debris would
+    // otherwise open a gap as its neighbour moves on).
+    const bool gone = eroded_[tri[0]] != 0 || eroded_[tri[1]] != 0;
+    for (int k = 0; k < 2 && !gone; ++k) {
       const int p = out.sideA[k], q = out.sideB[k];
       const double gx = x_[2 * q] - x_[2 * p], gy = x_[2 * q + 1] - x_[2 * p + 1];
       out.opening[k] = gx * ty - gy * tx;

@@ -171,6 +171,9 @@ std::unique_ptr<SolidModel> build(const io::InputNode &solid, std::vector<std::s
   }
   settings.timeStepSafety = solid.number("time_step_safety", 0.5, Range{0.0, 1.0, true, false}, "1");
   settings.threads = static_cast<int>(solid.integer("threads", 0, Range::closed(0, 1024)));
+  if (const auto erosion = solid.optionalChild("erosion")) {
+    settings.erosionJacobian = erosion->number("min_area_ratio", Range::open(0.0, 1.0), "1");
+  }
 
   Mesh mesh = readMesh(solid, closedBoundaries);
   const auto conditions = solid.optionalList("boundary_conditions");
@@ -316,14 +319,16 @@ int runSolidModel(const io::InputNode &root, const SolidRunOptions &options) {
     progress.finish(model->time(), model->steps());
     // Every run reports its balance.
     const auto e = model->energies();
-    std::printf("solid run to t = %.6g s: %ld steps, %zu failed edges, %zu fragments\n", model->time(),
-                model->steps(), model->failedEdgeCount(), model->fragments().size());
-    std::printf(
-        "  energy balance: kinetic %.6e + strain %.6e + cohesive %.6e + contact %.6e + dissipated %.6e "
-        "vs work %.6e + initial %.6e J; residual %.3e J, relative error %.2e\n",
-        e.kinetic, e.strain, e.cohesiveStored, e.contactStored,
-        e.fractureDissipated + e.frictionDissipated + e.dampingDissipated, e.externalWork, e.initial,
-        e.residual(), e.relativeError());
+    std::printf("solid run to t = %.6g s: %ld steps, %zu failed edges, %zu fragments, %zu eroded triangles "
+                "(%.6e J)\n",
+                model->time(), model->steps(), model->failedEdgeCount(), model->fragments().size(),
+                model->erodedTriangleCount(), e.eroded);
+    std::printf("  energy balance: kinetic %.6e + strain %.6e + cohesive %.6e + contact %.6e + dissipated "
+                "and eroded %.6e "
+                "vs work %.6e + initial %.6e J; residual %.3e J, relative error %.2e\n",
+                e.kinetic, e.strain, e.cohesiveStored, e.contactStored,
+                e.fractureDissipated + e.frictionDissipated + e.dampingDissipated + e.eroded, e.externalWork,
+                e.initial, e.residual(), e.relativeError());
     std::printf("  history: %s, snapshots: %s\n", (out / "history.nc").string().c_str(),
                 snapshots.pvdPath().c_str());
   }

@@ -107,9 +107,12 @@ void VtuWriter::write(const SolidModel &model, std::span<const double> crackPres
       std::copy(tensor, tensor + 9, stressTensor.begin() + static_cast<std::ptrdiff_t>(9 * t));
     }
     std::vector<std::int32_t> fragments(fragment.begin(), fragment.end());
+    const auto erodedFlags = model.erodedTriangles();
+    const std::vector<std::uint8_t> eroded(erodedFlags.begin(), erodedFlags.end());
     xml << "<CellData Tensors=\"stress\" Scalars=\"damage\">\n"
         << data.add("stress", "Float64", 9, stressTensor) << data.add("damage", "Float64", 1, damage)
-        << data.add("fragment", "Int32", 1, fragments) << "</CellData>\n";
+        << data.add("fragment", "Int32", 1, fragments) << data.add("eroded", "UInt8", 1, eroded)
+        << "</CellData>\n";
     xml << "<Points>\n" << data.add("points", "Float64", 3, points) << "</Points>\n";
     std::vector<std::int64_t> connectivity, offsets;
     std::vector<std::uint8_t> types(model.triangleCount(), 5); // VTK_TRIANGLE

@@ -6,6 +6,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <limits>
 #include <map>
 #include <random>
 
@@ -228,4 +229,67 @@ TEST_CASE("energy balance < 1 % under a pressure pulse on a Gmsh block with a ho
   REQUIRE(e.relativeError() < 0.01);
   // The hole's enclosed area grows under the pressure (the coupling's chamber volume).
   REQUIRE(model.enclosedArea("hole") > 3.14159 * 0.05 * 0.05 * 0.95);
+}
+
+namespace {
+
+// Two free triangles 1 m apart: one to be crushed, one moving on at 10 m/s.
+Mesh twoDebris() {
+  Mesh mesh;
+  mesh.nodes = {0.0, 0.0, 0.1, 0.0, 0.0, 0.1};
+  mesh.triangles = {{0, 1, 2}};
+  mesh.triangleRegion = {-1};
+  Mesh other = mesh;
+  other.translate(1.0, 0.0);
+  mesh.append(other);
+  return mesh;
+}
+
+} // namespace
+
+TEST_CASE("Free debris crushed below the erosion area ratio is removed and its energy booked",
+          "[solid][element][erosion]") {
+  SolidSettings settings = concrete();
+  settings.erosionJacobian = 0.2;
+  SolidModel model(twoDebris(), settings);
+  model.setVelocity(10.0, 0.0);
+  model.setNodeVelocity(0, 5e3, 5e3); // through the opposite edge within a few steps
+  const double otherKinetic = 0.5 * (0.1 * 0.1 / 2.0 * 2400.0) * 100.0; // 10 m/s, J per m
+  const double debrisKinetic = model.energies().kinetic - otherKinetic;
+  while (model.erodedTriangleCount() == 0 && model.time() < 1e-3) {
+    model.step();
+  }
+  REQUIRE(model.erodedTriangleCount() == 1);
+  CHECK(model.erodedTriangles()[0] == 1);
+  CHECK(model.erodedTriangles()[1] == 0);
+  // The collapse takes one step at this speed (any speed that beats the elastic resistance
+  // moves a node by about its triangle's size per stable step), and that step's leapfrog error
+  // stays in the residual, as it should. The erosion itself moves the debris' energy into
+  // `eroded` exactly: eroded - residual is what the debris had at the start (no work, no strain).
+  const double residualAtErosion = model.energies().residual();
+  // The run goes on: the eroded nodes stay put, the other triangle moves at 10 m/s untouched.
+  const auto x0 = std::vector<double>(model.positions().begin(), model.positions().begin() + 6);
+  model.advanceTo(model.time() + 1e-4);
+  for (int i = 0; i < 6; ++i) {
+    CHECK(model.positions()[i] == x0[i]);
+    CHECK(model.velocities()[i] == 0.0);
+  }
+  for (int node = 3; node < 6; ++node) {
+    CHECK(model.velocities()[2 * node] == Approx(10.0).epsilon(1e-12));
+    CHECK(model.velocities()[2 * node + 1] == Approx(0.0).margin(1e-9));
+  }
+  const auto e = model.energies();
+  CHECK(e.kinetic == Approx(otherKinetic).epsilon(1e-12));
+  CHECK(e.strain == Approx(0.0).margin(1e-12 * debrisKinetic));
+  CHECK(e.eroded - e.residual() == Approx(debrisKinetic).epsilon(1e-12));
+  CHECK(e.residual() == Approx(residualAtErosion).margin(1e-12 * debrisKinetic));
+}
+
+TEST_CASE("With erosion on, a triangle inside out that is not free debris still stops the run",
+          "[solid][element][erosion]") {
+  SolidSettings settings = concrete();
+  settings.erosionJacobian = 0.2;
+  SolidModel model(Mesh::rectangle(0.0, 0.0, 0.1, 0.1, 1, 1), settings);
+  model.setNodeVelocity(0, 1e5, 1e5);
+  CHECK_THROWS_WITH(model.advanceTo(1e-5), Catch::Contains("is not free debris"));
 }

@@ -22,7 +22,9 @@ public:
 private:
   io::HistoryWriter &writer_;
   std::vector<std::string> volumeBoundaries_;
-  int kinetic_, strain_, cohesive_, contact_, fracture_, friction_, damping_, work_, residual_, relative_;
+  int kinetic_, strain_, cohesive_, contact_, fracture_, friction_, damping_, eroded_, work_, residual_,
+      relative_;
+  int erodedTriangles_;
   int failed_, separated_, crackLength_, fragments_, timeStep_;
   std::vector<int> volumes_;
 };

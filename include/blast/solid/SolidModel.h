@@ -120,6 +120,9 @@ public:
   [[nodiscard]] const std::vector<int> &triangleFragments() const { return triangleFragment_; }
   [[nodiscard]] std::vector<FragmentSummary> fragments() const;
   [[nodiscard]] const ContactModel *contact() const { return contact_.get(); }
+  // Debris removed by erosion (SolidSettings::erosionJacobian): a flag per triangle, and their count.
+  [[nodiscard]] std::span<const char> erodedTriangles() const { return eroded_; }
+  [[nodiscard]] std::size_t erodedTriangleCount() const { return erodedNodes_.size() / 3; }
 
 private:
   struct Interface {
@@ -177,6 +180,11 @@ private:
   void updateFragments();
   void updateContactSurface();
   void updateTimeStep(bool contactChanged);
+  [[nodiscard]] double planeJacobian(std::size_t t) const;
+  [[nodiscard]] bool isFreeDebris(std::size_t t) const;
+  void collectDebris();
+  void erodeDebris();
+  void freezeErodedNodes();
   // Deformation gradient, rotation and co-rotational strain of triangle t (the queries' shared
   // kinematics; the force kernel keeps its own inlined copy for speed).
   struct CorotationalStrain {
@@ -240,6 +248,10 @@ private:
   std::vector<std::vector<int>> meshNodeGroups_;            // boundary groups of each mesh node
   double minimumMass_ = 0.0;
   std::vector<char> flagged_; // insertion candidates (scratch)
+  std::vector<char> eroded_;  // per triangle
+  std::vector<int> erodedNodes_;
+  std::vector<std::size_t> debris_; // free debris to erode at the end of the step
+  double erodedEnergy_ = 0.0;
 };
 
 } // namespace blast::solid

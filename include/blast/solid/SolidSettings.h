@@ -53,7 +53,12 @@ struct SolidSettings {
   double massDamping = 0.0;                // alpha in f = -alpha m v, 1/s
   std::array<double, 2> gravity{0.0, 0.0}; // m/s^2
   double timeStepSafety = 0.5;             // fraction of the stable step, (0, 1]
-  int threads = 0;                         // OpenMP threads; 0: the OpenMP default
+  // Debris erosion: a free fragment of one triangle whose area ratio det F falls to this is removed
+  // (its nodes stop, its faces leave contact and the cracks, its energy is booked as eroded). Debris
+  // colliding at hundreds of m/s in a crushed zone turns inside out within a few steps, which a
+  // three-node triangle cannot represent. 0: never; a triangle turning inside out stops the run.
+  double erosionJacobian = 0.0; // [0, 1)
+  int threads = 0;              // OpenMP threads; 0: the OpenMP default
 };
 
 } // namespace blast::solid
