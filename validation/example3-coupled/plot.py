@@ -114,6 +114,13 @@ case.check("held: the wall carries the explosion pressure until detonation ends"
            why="ref. [15]'s algorithm, prescribed")
 released = float(held.series("energy_detonated")[-1])
 held_work = float(held.series("interface_held_work")[-1])
+# The work the solid receives from the gas loads (its external work: the coupled solid has no other
+# loads, its roller does none; it also holds the small preload of new cohesive faces) against the
+# gas's P dV, for the known gap stated in the report.
+solid_work = {name: float(h.series("solid_external_work")[-1]) for name, h in
+              (("detonation", detonation), ("proposed", proposed))}
+gas_work = {name: float(h.series("interface_gas_work")[-1]) for name, h in
+            (("detonation", detonation), ("proposed", proposed))}
 case.check_true("held: the held pressure does more work than the explosive has released (ref. [15] criticised)",
                 held_work > released, f"{held_work / 1e6:.0f} MJ of work against {released / 1e6:.1f} MJ released",
                 why="a pressure held at 10 GPa on a moving wall takes its energy from nowhere")
@@ -237,6 +244,17 @@ of E) crushes a triangle at the slot's bottom corner inside out, and the solid r
 an inverted element. So Fig. 27's drop at the release (69.4 us) is not reproduced here; the sudden
 expansion it shows is what `loading: held` does at `held_until`: the gas takes at once the volume the
 wall has reached.
+
+**Known gap, not yet met (the coupling issue's interface criterion):** the interface check above
+compares the gas's P dV with the load pressure times the same measured volume change, so it measures
+the splitting's time error only. The work the solid actually receives from the gas loads (its
+external work) differs from the gas's P dV: {solid_work["detonation"] / 1e6:.2f} MJ against
+{gas_work["detonation"] / 1e6:.2f} MJ by the end of detonation ({t_end * 1e6:.1f} us), and
+{solid_work["proposed"] / 1e6:.1f} MJ against {gas_work["proposed"] / 1e6:.1f} MJ by {t[-1] * 1e3:.1f} ms.
+The likely cause, not yet confirmed: the faces that are loaded and the volume that is measured are
+not the same set (the column's wall ahead of the detonation front moves the measured volume but is
+not loaded; crack faces are loaded by their chamber's pressure beyond the volume counted from their
+normal gaps; docs/design.md).
 """)
 
 case.finish()
