@@ -56,7 +56,8 @@ ChamberSpec reservoirSpec(double pressure) {
 
 ConduitSpec conduitSpec(int from, int to, const ConduitGeometry &g) {
   ConduitSpec spec;
-  spec.name = "k" + std::to_string(from) + "-" + std::to_string(to);
+  // Appended piece by piece: GCC 12 warns falsely (-Wrestrict) on "k" + std::to_string(...).
+  spec.name = std::string("k").append(std::to_string(from)).append("-").append(std::to_string(to));
   spec.from = from;
   spec.to = to;
   spec.geometry = g;
