@@ -5,6 +5,7 @@
 #include "blast/core/Error.h"
 #include "blast/gas/GasRun.h"
 #include "blast/io/InputNode.h"
+#include "blast/io/OutputLock.h"
 
 #ifdef BLAST_HAVE_SOLID
 #include "blast/solid/SolidRun.h"
@@ -13,6 +14,7 @@
 #include "blast/coupling/CoupledRun.h"
 #endif
 
+#include <cstdio>
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -39,6 +41,13 @@ int runModelFile(const std::string &model, const std::string &outputDirectory,
     throw InputError("-o: '" + outputDirectory + "' is an existing file, not a directory");
   }
   const io::InputNode root = io::InputNode::loadFile(model, overrides);
+  // One run per folder; the files an earlier run left there go before this one writes its own.
+  const io::OutputLock lock(outputDirectory);
+  if (lock.tookOverStale() && !quiet) {
+    std::fprintf(stderr, "blastfdem: took over the lock of a run that no longer exists (%s)\n",
+                 lock.path().string().c_str());
+  }
+  io::clearRunOutputs(outputDirectory);
   if (root.has("coupling")) {
 #ifdef BLAST_HAVE_COUPLING
     coupling::CoupledRunOptions options;
