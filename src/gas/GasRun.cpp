@@ -30,6 +30,8 @@ GasRunSummary runGasModel(const io::InputNode &root, const GasRunOptions &option
     writer.flush();
   };
   Progress progress("gas", model.integrator.startTime, model.endTime, options.quiet ? nullptr : stderr);
+  // Also between records: a run whose steps are small reports where it is.
+  integrator.setProgressObserver([&progress](double t, long steps) { progress.update(t, steps); });
   record();
   const double start = integrator.time();
   const auto records = static_cast<long>(std::ceil((model.endTime - start) / model.outputInterval - 1e-9));

@@ -11,12 +11,19 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <cstdlib>
 #include <exception>
+#include <functional>
+#include <limits>
+#include <string>
 #include <utility>
 #include <vector>
 
 namespace blast::gas {
+namespace {
+constexpr long kChunkSteps = 2000;
+} // namespace
 
 struct NetworkIntegrator::Impl {
   ChamberNetwork &network;
@@ -37,6 +44,9 @@ struct NetworkIntegrator::Impl {
   long restarts = 0;
   // Counted here: ARKODE's Jacobian counter restarts with each new linear solver (each resize).
   long jacobianCalls = 0;
+  long chunks = 0;          // chunks of steps in a row that ended short of their stop
+  long collapsedChunks = 0; // of them, in a row, those whose step predicts far beyond the budget
+  std::function<void(double, long)> observer;
   // The first exception thrown inside a callback; rethrown once ARKODE returns.
   std::exception_ptr failure;
   std::string lastRecoverable;
@@ -146,9 +156,10 @@ struct NetworkIntegrator::Impl {
       throw SolverError("ARKStepCreate failed");
     }
     check(ARKStepSetUserData(arkode, this), "ARKStepSetUserData");
+    check(ARKStepSetErrHandlerFn(arkode, reportArkode, nullptr), "ARKStepSetErrHandlerFn");
     setTolerances();
     attachLinearSolver();
-    check(ARKStepSetMaxNumSteps(arkode, options.maxSteps), "ARKStepSetMaxNumSteps");
+    check(ARKStepSetMaxNumSteps(arkode, std::min(options.maxSteps, kChunkSteps)), "ARKStepSetMaxNumSteps");
     if (options.maxStep > 0.0) {
       check(ARKStepSetMaxStep(arkode, options.maxStep), "ARKStepSetMaxStep");
     }
@@ -276,8 +287,59 @@ struct NetworkIntegrator::Impl {
     }
   }
 
+  // ARKODE's own messages as its default handler prints them, except the end of a chunk of steps
+  // (ARK_TOO_MUCH_WORK), which advanceTo continues from.
+  static void reportArkode(int code, const char *module, const char *function, char *message,
+                           void * /*data*/) noexcept {
+    if (code != ARK_TOO_MUCH_WORK) {
+      std::fprintf(stderr, "\n[%s %s] %s\n  %s\n\n", module, code == ARK_WARNING ? "WARNING" : "ERROR",
+                   function, message);
+    }
+  }
+
+  // Steps taken in one chunk, after which the progress observer runs and the step budget and a
+  // collapsed step are checked (the trajectory is the same as in one call).
+  static std::string seconds(double value) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.6g s", value);
+    return text;
+  }
+
+  void continueAfterChunk(double chunkStart, double stop) {
+    const long chunk = std::min(options.maxSteps, kChunkSteps);
+    ++chunks;
+    long steps = 0;
+    ARKStepGetNumSteps(arkode, &steps);
+    sunrealtype step = 0.0;
+    ARKStepGetCurrentStep(arkode, &step);
+    if (chunks * chunk >= options.maxSteps) {
+      throw SolverError("gas network integration took " + std::to_string(chunks * chunk) +
+                        " steps without reaching t = " + seconds(stop) + " (at t = " + seconds(t) +
+                        ", step " + seconds(step) + ")");
+    }
+    // At this chunk's mean step, how many more steps the stop is away; far beyond the budget in
+    // three chunks running, the step has collapsed.
+    const double mean = (t - chunkStart) / static_cast<double>(chunk);
+    const double remaining = mean > 0.0 ? (stop - t) / mean : std::numeric_limits<double>::infinity();
+    collapsedChunks = remaining > 100.0 * static_cast<double>(options.maxSteps) ? collapsedChunks + 1 : 0;
+    if (collapsedChunks >= 3) {
+      char count[32];
+      std::snprintf(count, sizeof count, "%.3g", remaining);
+      throw SolverError(
+          "gas network integration: the time step collapsed to " + seconds(step) + " at t = " + seconds(t) +
+          "; reaching t = " + seconds(stop) + " would take about " + count + " more steps (budget " +
+          std::to_string(options.maxSteps) +
+          "): a chamber far smaller than what its conduits carry, or a state the EOS hardly resolves?");
+    }
+    if (observer) {
+      observer(t, steps);
+    }
+  }
+
   void advanceTo(double target) {
     events.clear();
+    chunks = 0;
+    collapsedChunks = 0;
     if (network.structureVersion() != structureVersion) {
       resize();
     }
@@ -292,8 +354,16 @@ struct NetworkIntegrator::Impl {
       }
       check(ARKStepSetStopTime(arkode, stop), "ARKStepSetStopTime");
       sunrealtype reached = t;
+      const double chunkStart = t;
       const int flag = ARKStepEvolve(arkode, stop, y, &reached, ARK_NORMAL);
       t = reached;
+      if (flag == ARK_TOO_MUCH_WORK && !failure) {
+        // A chunk of steps ended short of the stop: ARKODE goes on from where it is.
+        continueAfterChunk(chunkStart, stop);
+        continue;
+      }
+      chunks = 0;
+      collapsedChunks = 0;
       check(flag, "ARKStepEvolve");
       if (flag == ARK_ROOT_RETURN) {
         std::vector<int> found(static_cast<std::size_t>(network.rootCount()), 0);
@@ -333,6 +403,9 @@ const std::vector<IntegratorEvent> &NetworkIntegrator::events() const {
 }
 void NetworkIntegrator::restart() {
   impl_->restart();
+}
+void NetworkIntegrator::setProgressObserver(std::function<void(double, long)> observer) {
+  impl_->observer = std::move(observer);
 }
 
 IntegratorStatistics NetworkIntegrator::statistics() const {

@@ -159,3 +159,26 @@ TEST_CASE("Named EOS sets are found beside the model and in models/eos", "[gas][
                               "eos: {set: unobtainium}")),
              Catch::Contains("no EOS set 'unobtainium'"));
 }
+
+TEST_CASE("A run whose time step collapses ends at once with the reason", "[gas][model]") {
+  // models/vessel-blowdown.yaml with a vessel of 1e-12 m^3: it empties into the near vacuum
+  // within 1e-10 s, after which the steps stay near 2e-13 s and the 2 ms record interval would take
+  // ~2e9 steps. The run used to go silent for minutes; it must end within a few chunks of steps,
+  // naming step and time.
+  const auto path = writeModel("collapse.yaml", R"(title: collapse
+eos: {model: ideal-gas, gamma: 1.4, gas_constant: 287.0}
+chambers:
+  - {name: v, volume: 1.0e-12, pressure: 1.0e6}
+  - {name: out, reservoir: true, pressure: 100.0}
+conduits:
+  - {name: n, from: v, to: out, inlet_area: 1.0e-4, length: 0.01}
+solver: {end_time: 0.2, relative_tolerance: 1.0e-9, absolute_tolerance: 1.0e-12}
+output: {interval: 0.002}
+)");
+  gas::GasRunOptions options;
+  options.outputDirectory = (path.parent_path() / "collapse").string();
+  options.quiet = true;
+  const auto root = io::InputNode::loadFile(path.string());
+  CHECK_THROWS_WITH(gas::runGasModel(root, options),
+                    Catch::Contains("the time step collapsed to") && Catch::Contains("more steps"));
+}

@@ -21,6 +21,7 @@
 // advanceTo carries a structural change over by itself; state() has the old layout until then.
 #include "blast/gas/ChamberNetwork.h"
 
+#include <functional>
 #include <memory>
 #include <span>
 #include <string>
@@ -71,6 +72,9 @@ public:
   // Restart after the network was changed from outside: values (a volume, a conduit geometry or
   // opening) or structure (chambers, conduits, bodies added), see above.
   void restart();
+  // Called every few thousand steps inside advanceTo (time, steps so far): a run's progress report
+  // between its records, when its steps are small.
+  void setProgressObserver(std::function<void(double time, long steps)> observer);
 
 private:
   struct Impl;
