@@ -22,7 +22,7 @@
 
 namespace blast::gas {
 namespace {
-constexpr long kChunkSteps = 2000;
+constexpr long kChunkSteps = 2000; // ARKODE steps per ARKStepEvolve call
 } // namespace
 
 struct NetworkIntegrator::Impl {
@@ -297,14 +297,14 @@ struct NetworkIntegrator::Impl {
     }
   }
 
-  // Steps taken in one chunk, after which the progress observer runs and the step budget and a
-  // collapsed step are checked (the trajectory is the same as in one call).
   static std::string seconds(double value) {
     char text[32];
     std::snprintf(text, sizeof text, "%.6g s", value);
     return text;
   }
 
+  // After a chunk of kChunkSteps steps that ended short of its stop: the progress observer runs and
+  // the step budget and a collapsed step are checked (the trajectory is the same as in one call).
   void continueAfterChunk(double chunkStart, double stop) {
     const long chunk = std::min(options.maxSteps, kChunkSteps);
     ++chunks;

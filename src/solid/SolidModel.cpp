@@ -557,12 +557,7 @@ void SolidModel::computeForces(bool accumulateWork) {
     collectDebris(); // throws for a triangle inside out that is not free debris
   } else if (!(worst.jacobian > 0.0)) {
     // A triangle turned inside out (J <= 0): its forces are meaningless and the run cannot go on.
-    const auto &tri = triangles_[worst.triangle];
-    const double cx = (x_[2 * tri[0]] + x_[2 * tri[1]] + x_[2 * tri[2]]) / 3.0;
-    const double cy = (x_[2 * tri[0] + 1] + x_[2 * tri[1] + 1] + x_[2 * tri[2] + 1]) / 3.0;
-    throw SolverError("solid: triangle " + std::to_string(worst.triangle) + " at (" + std::to_string(cx) +
-                      ", " + std::to_string(cy) + ") m is inverted (J = " + std::to_string(worst.jacobian) +
-                      ") at t = " + std::to_string(time_) + " s: the time step or the loads are too large");
+    throw SolverError(invertedMessage(worst.triangle, worst.jacobian, ""));
   }
   if (!interfaces_.empty()) {
     cohesiveForces(accumulateWork);
@@ -1109,6 +1104,15 @@ void SolidModel::updateContactSurface() {
 // ----------------------------------------------------------------------------------------------
 // erosion of crushed debris
 
+std::string SolidModel::invertedMessage(std::size_t t, double jacobian, const std::string &why) const {
+  const auto &tri = triangles_[t];
+  const double cx = (x_[2 * tri[0]] + x_[2 * tri[1]] + x_[2 * tri[2]]) / 3.0;
+  const double cy = (x_[2 * tri[0] + 1] + x_[2 * tri[1] + 1] + x_[2 * tri[2] + 1]) / 3.0;
+  return "solid: triangle " + std::to_string(t) + " at (" + std::to_string(cx) + ", " + std::to_string(cy) +
+         ") m is inverted (J = " + std::to_string(jacobian) + ") at t = " + std::to_string(time_) + " s" +
+         why + ": the time step or the loads are too large";
+}
+
 double SolidModel::planeJacobian(std::size_t t) const {
   const CorotationalStrain c = corotationalStrain(t);
   return c.F11 * c.F22 - c.F12 * c.F21;
@@ -1142,14 +1146,8 @@ void SolidModel::collectDebris() {
         debris_.push_back(t);
       }
     } else if (!(J > 0.0)) {
-      const auto &tri = triangles_[t];
-      const double cx = (x_[2 * tri[0]] + x_[2 * tri[1]] + x_[2 * tri[2]]) / 3.0;
-      const double cy = (x_[2 * tri[0] + 1] + x_[2 * tri[1] + 1] + x_[2 * tri[2] + 1]) / 3.0;
       throw SolverError(
-          "solid: triangle " + std::to_string(t) + " at (" + std::to_string(cx) + ", " + std::to_string(cy) +
-          ") m is inverted (J = " + std::to_string(J) + ") at t = " + std::to_string(time_) +
-          " s and is not free debris (erosion removes only a fragment of one triangle): the time "
-          "step or the loads are too large");
+          invertedMessage(t, J, " and is not free debris (erosion removes only a fragment of one triangle)"));
     }
   }
 }

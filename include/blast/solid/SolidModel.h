@@ -181,6 +181,7 @@ private:
   void updateContactSurface();
   void updateTimeStep(bool contactChanged);
   [[nodiscard]] double planeJacobian(std::size_t t) const;
+  [[nodiscard]] std::string invertedMessage(std::size_t t, double jacobian, const std::string &why) const;
   [[nodiscard]] bool isFreeDebris(std::size_t t) const;
   void collectDebris();
   void erodeDebris();
