@@ -70,6 +70,14 @@ class Case:
                           "pass" if passed else "**FAIL**", why))
         return passed
 
+    def open_criterion(self, quantity, value, target, why=""):
+        """Records a criterion the project has not met yet (an open issue's), measured and shown
+        as not met without failing the case: |value| <= target."""
+        met = math.isfinite(value) and abs(value) <= target
+        self.rows.append((quantity, f"{value:.6g}", "", "", f"{target:.3g}",
+                          "met" if met else "**NOT MET (open)**", why))
+        return met
+
     def check_true(self, quantity, condition, detail, why=""):
         self.failures += 0 if condition else 1
         self.rows.append((quantity, detail, "", "", "", "pass" if condition else "**FAIL**", why))

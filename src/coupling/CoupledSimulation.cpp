@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <unordered_map>
 
 namespace blast::coupling {
 namespace {
@@ -45,7 +46,9 @@ CoupledSimulation::CoupledSimulation(std::unique_ptr<solid::SolidModel> solid,
   const std::size_t n = couplings_.size();
   states_.resize(n);
   crackChambers_.resize(n);
-  crackRates_.assign(n, 0.0);
+  lumpedFaces_.resize(n);
+  lumpedJoined_.assign(n, 0.0);
+  ownedFaces_.resize(n);
   loads_->chamber.assign(n, 0.0);
   for (std::size_t c = 0; c < n; ++c) {
     auto &coupling = couplings_[c];
@@ -58,6 +61,12 @@ CoupledSimulation::CoupledSimulation(std::unique_ptr<solid::SolidModel> solid,
       }
     }
     enclosures_.emplace_back(*solid_, coupling.boundary, coupling.part);
+    const std::size_t faces = solid_->boundaryFaces(coupling.boundary).size();
+    for (std::size_t k = 0; k < faces; ++k) {
+      if (enclosures_.back().ownsFace(k)) {
+        ownedFaces_[c].push_back(static_cast<int>(k));
+      }
+    }
     if (coupling.atmosphere >= 0 && (coupling.atmosphere >= network_->chamberCount() ||
                                      !network_->chamber(coupling.atmosphere).reservoir)) {
       throw Error("coupling: the cracks of chamber '" + network_->chamber(coupling.chamber).name +
@@ -124,7 +133,14 @@ CoupledSimulation::CoupledSimulation(std::unique_ptr<solid::SolidModel> solid,
     return i < loads->face.size() ? loads->face[i] : 0.0;
   });
 
-  volumes_ = measureVolumes();
+  measureEnclosures();
+  for (std::size_t c = 0; c < n; ++c) {
+    volumes_.push_back(states_[c].holeVolume);
+    if (!(volumes_[c] > 0.0)) {
+      throw Error("coupling: the boundary '" + couplings_[c].boundary + "' of chamber '" +
+                  network_->chamber(couplings_[c].chamber).name + "' encloses no volume");
+    }
+  }
   for (std::size_t c = 0; c < n; ++c) {
     // Throws unless the chamber takes its volume from outside.
     network_->setInitialVolume(couplings_[c].chamber, volumes_[c]);
@@ -189,22 +205,25 @@ void CoupledSimulation::loadSolid() {
       loads_->face[i] = pressures_[static_cast<std::size_t>(chamber)];
     }
   }
+  // The solid carries these pressures over the whole of its next advance.
+  solid_->reloadPressures();
 }
 
-void CoupledSimulation::updateCracks(double t, double sinceLast) {
+void CoupledSimulation::updateCracks(double t) {
   const bool anyCracks = std::any_of(couplings_.begin(), couplings_.end(),
                                      [](const auto &c) { return c.cracks != CrackFlow::none; });
   if (!anyCracks || solid_->failedEdgeCount() == 0) {
     return;
   }
   const auto cracks = solid_->crackNetwork();
+  const std::vector<int> claimed = std::move(loads_->faceChamber);
   loads_->faceChamber.assign(cracks.faces.size(), -1);
   for (std::size_t c = 0; c < couplings_.size(); ++c) {
     const auto &coupling = couplings_[c];
     auto &state = states_[c];
     if (coupling.cracks == CrackFlow::conduits) {
       auto &chambers = *crackChambers_[c];
-      chambers.update(*solid_, cracks, *network_, t, sinceLast, loads_->faceChamber);
+      chambers.update(*solid_, cracks, *network_, t, claimed, loads_->faceChamber);
       state.crackVolume = chambers.totalVolume();
       state.crackLength = chambers.reachedLength();
       state.cracks = chambers.openCracks();
@@ -216,13 +235,28 @@ void CoupledSimulation::updateCracks(double t, double sinceLast) {
       continue;
     }
     const auto gas = crackGas(*solid_, cracks, enclosures_[c].group(), coupling.part, coupling.zone);
+    // A face the gas reaches now joins with the space between its sides (a free expansion); a face
+    // it reached before keeps the volume its walls' work gave it.
+    std::unordered_map<int, double> reached;
+    double joined = 0.0;
     for (std::size_t i = 0; i < gas.reached.size(); ++i) {
-      if (gas.reached[i] != 0 && loads_->faceChamber[i] < 0) {
-        loads_->faceChamber[i] = coupling.chamber;
+      if (gas.reached[i] == 0 || loads_->faceChamber[i] >= 0) {
+        continue;
       }
+      loads_->faceChamber[i] = coupling.chamber;
+      const auto last = lumpedFaces_[c].find(static_cast<int>(i));
+      const bool kept = last != lumpedFaces_[c].end() && last->second > 0.0; // closed faces join anew
+      const double volume = kept ? last->second : gas.faceVolume[i];
+      joined += kept ? 0.0 : volume;
+      reached.emplace(static_cast<int>(i), volume);
     }
-    crackRates_[c] = sinceLast > 0.0 ? (gas.volume - state.crackVolume) / sinceLast : 0.0;
-    state.crackVolume = gas.volume;
+    // A face it lost leaves its volume with the chamber (and the gas in it).
+    lumpedFaces_[c] = std::move(reached);
+    lumpedJoined_[c] += joined;
+    state.crackVolume = 0.0;
+    for (const auto &[face, volume] : lumpedFaces_[c]) {
+      state.crackVolume += volume;
+    }
     state.crackLength = gas.length;
     state.cracks = gas.cracks;
     if (state.ventConduit < 0) {
@@ -268,60 +302,91 @@ void CoupledSimulation::updateCracks(double t, double sinceLast) {
   }
 }
 
-std::vector<double> CoupledSimulation::measureVolumes() {
-  std::vector<double> v(driven_.size());
+void CoupledSimulation::joinCracks(double t) {
+  std::fill(lumpedJoined_.begin(), lumpedJoined_.end(), 0.0);
+  updateCracks(t);
+  for (std::size_t c = 0; c < couplings_.size(); ++c) {
+    volumes_[c] += lumpedJoined_[c];
+  }
+  std::size_t i = couplings_.size();
+  for (const auto &chambers : crackChambers_) {
+    if (chambers) {
+      for (const auto &crack : chambers->chambers()) {
+        volumes_[i++] = crack.volume; // with what it joined; chambers added now start at theirs
+      }
+    }
+  }
+  for (std::size_t d = 0; d < driven_.size(); ++d) {
+    network_->setExternalVolume(driven_[d], t, volumes_[d], 0.0);
+  }
+  integrator_->restart(); // new crack chambers join the state
+  loadSolid();            // the pressures after the expansion, on the faces the gas now reaches
+}
+
+void CoupledSimulation::measureEnclosures() {
   for (std::size_t c = 0; c < couplings_.size(); ++c) {
     const Enclosure e = enclosures_[c].measure(*solid_);
     states_[c].holeVolume = e.volume;
     states_[c].holeRate = e.rate;
-    v[c] = e.volume + (couplings_[c].cracks == CrackFlow::lumped ? states_[c].crackVolume : 0.0);
-    // While the pressure is held the gas keeps its undeformed volume and the measurement only books
-    // the held pressure's work: an outline that the held 10 GPa has shattered and folded over itself
-    // matters from the release on.
-    if (!(v[c] > 0.0) && !holding(solid_->time())) {
-      throw SolverError("coupling: the gas volume of chamber '" +
-                        network_->chamber(couplings_[c].chamber).name + "' is " + std::to_string(v[c]) +
-                        " m^3 at t = " + std::to_string(solid_->time()) + " s (the solid has closed it)");
-    }
   }
-  // Crack chambers: the volume of their last update.
-  std::size_t k = couplings_.size();
+}
+
+CoupledSimulation::WallWork CoupledSimulation::wallWork() const {
+  WallWork work;
+  work.chamber.assign(couplings_.size(), {});
   for (std::size_t c = 0; c < couplings_.size(); ++c) {
-    if (crackChambers_[c]) {
-      for (const auto &crack : crackChambers_[c]->chambers()) {
-        v[k++] = crack.volume;
-      }
+    const auto faces = solid_->pressureWork(couplings_[c].boundary);
+    for (int k : ownedFaces_[c]) {
+      work.chamber[c].work += faces[static_cast<std::size_t>(k)].work;
+      work.chamber[c].sweptVolume += faces[static_cast<std::size_t>(k)].sweptVolume;
+      work.chamber[c].sweptRate += faces[static_cast<std::size_t>(k)].sweptRate;
     }
   }
-  return v;
+  work.crackFace = solid_->crackPressureWork();
+  return work;
 }
 
-std::vector<double> CoupledSimulation::crackJoinedVolumes() const {
-  std::vector<double> joined;
-  for (const auto &chambers : crackChambers_) {
-    if (chambers) {
-      for (const auto &crack : chambers->chambers()) {
-        joined.push_back(crack.joinedFrom);
-      }
-    }
-  }
-  return joined;
-}
-
-std::vector<double> CoupledSimulation::drivenRates() const {
+std::vector<double> CoupledSimulation::sweptRates() const {
+  const WallWork now = wallWork();
   std::vector<double> rate(driven_.size(), 0.0);
   for (std::size_t c = 0; c < couplings_.size(); ++c) {
-    rate[c] = states_[c].holeRate + (couplings_[c].cracks == CrackFlow::lumped ? crackRates_[c] : 0.0);
+    rate[c] = now.chamber[c].sweptRate;
   }
-  std::size_t k = couplings_.size();
-  for (std::size_t c = 0; c < couplings_.size(); ++c) {
-    if (crackChambers_[c]) {
-      for (const auto &crack : crackChambers_[c]->chambers()) {
-        rate[k++] = crack.rate;
-      }
+  std::unordered_map<int, std::size_t> drivenOf;
+  for (std::size_t i = 0; i < driven_.size(); ++i) {
+    drivenOf.emplace(driven_[i], i);
+  }
+  for (std::size_t i = 0; i < now.crackFace.size() && i < loads_->faceChamber.size(); ++i) {
+    const auto found = drivenOf.find(loads_->faceChamber[i]);
+    if (found != drivenOf.end()) {
+      rate[found->second] += now.crackFace[i].sweptRate;
     }
   }
   return rate;
+}
+
+CoupledSimulation::Sweep CoupledSimulation::sweep(const WallWork &before, const WallWork &after) const {
+  Sweep out;
+  out.driven.assign(driven_.size(), 0.0);
+  std::unordered_map<int, std::size_t> drivenOf;
+  for (std::size_t i = 0; i < driven_.size(); ++i) {
+    drivenOf.emplace(driven_[i], i);
+  }
+  for (std::size_t c = 0; c < couplings_.size(); ++c) {
+    out.work += after.chamber[c].work - before.chamber[c].work;
+    out.driven[c] += after.chamber[c].sweptVolume - before.chamber[c].sweptVolume;
+  }
+  out.crackFace.assign(after.crackFace.size(), 0.0);
+  for (std::size_t i = 0; i < after.crackFace.size(); ++i) {
+    const auto last = i < before.crackFace.size() ? before.crackFace[i] : solid::PressureWork{};
+    out.work += after.crackFace[i].work - last.work;
+    out.crackFace[i] = after.crackFace[i].sweptVolume - last.sweptVolume;
+    const auto found = drivenOf.find(i < loads_->faceChamber.size() ? loads_->faceChamber[i] : -1);
+    if (found != drivenOf.end()) {
+      out.driven[found->second] += out.crackFace[i];
+    }
+  }
+  return out;
 }
 
 void CoupledSimulation::advanceGas(double from, double to, std::span<const double> volumeFrom,
@@ -359,11 +424,16 @@ double CoupledSimulation::macroStep(double limit) {
   if (settings_.loading == Loading::held && !heldBefore && !heldVolumes_.empty()) {
     // The held pressure ends: the gas expands at once into the volume the wall has reached.
     heldVolumes_.clear();
-    volumes_ = measureVolumes();
+  }
+  // The cracks the gas reaches, when due, from the solid as it is: faces joined change the volumes
+  // at once (a free expansion into space already open, no work), before anything loads the solid,
+  // so that its load is the pressure of the gas that fills them. While the pressure is held, the
+  // gas stays out of the cracks (ref. [15]'s algorithm).
+  if (macroSteps_ > 0 && macroSteps_ % settings_.crackUpdateInterval == 0 && !heldBefore) {
+    joinCracks(t0);
   }
   const double workBefore = gasWork();
   std::vector<double> start = heldBefore ? heldVolumes_ : volumes_;
-  std::vector<double> measuredBefore = volumes_;
 
   const auto advanceSolid = [&] {
     const auto solidStart = Clock::now();
@@ -380,83 +450,72 @@ double CoupledSimulation::macroStep(double limit) {
     }
     solidSeconds_ += seconds(solidStart);
   };
-  std::vector<double> half; // Strang: the volumes at the middle of the step
-  // The wall at t1: the cracks the gas reaches (when due; new crack chambers start at their
-  // volume) and the volumes, so that the gas does its P dV work along every change of its volume.
-  const auto measureWall = [&] {
-    // While the pressure is held, the gas stays out of the cracks (ref. [15]'s algorithm).
-    if ((macroSteps_ + 1) % settings_.crackUpdateInterval == 0 && !holding(t1)) {
-      const std::size_t before = start.size();
-      updateCracks(t1, t1 - lastCrackUpdate_);
-      lastCrackUpdate_ = t1;
-      // Crack volume the gas reached (or lost) at once: set before the gas moves on, without work.
-      const auto joined = crackJoinedVolumes();
-      for (std::size_t i = couplings_.size(); i < before; ++i) {
-        // Lie: the step's gas starts at the joined volume; Strang: its second half starts there
-        // plus the walls' motion over the first half (kept positive).
-        double &from = settings_.splitting == Splitting::lie ? start[i] : half[i];
-        const double joinedFrom = joined[i - couplings_.size()];
-        const double target = std::max(joinedFrom + (from - volumes_[i]), 0.5 * joinedFrom);
-        measuredBefore[i] += target - from;
-        from = target;
+  // The solid advances under fixed pressures; each driven chamber's volume then moves by what its
+  // walls swept under them, so that the gas gives exactly the work its walls took.
+  Sweep swept;
+  const auto advanceWall = [&] {
+    const WallWork workBeforeSolid = wallWork();
+    advanceSolid();
+    swept = sweep(workBeforeSolid, wallWork());
+    std::vector<double> end = volumes_;
+    for (std::size_t c = 0; c < couplings_.size(); ++c) {
+      end[c] += swept.driven[c];
+      if (crackChambers_[c]) {
+        crackChambers_[c]->moveWalls(swept.crackFace);
       }
-      for (std::size_t i = before; i < driven_.size(); ++i) {
-        start.push_back(volumes_[i]);
-        measuredBefore.push_back(volumes_[i]);
+      for (auto &[face, volume] : lumpedFaces_[c]) {
+        const double moved = volume + (static_cast<std::size_t>(face) < swept.crackFace.size()
+                                           ? swept.crackFace[static_cast<std::size_t>(face)]
+                                           : 0.0);
+        volume = closedFaceVolume(moved);
+        end[c] += volume - moved;
+      }
+      if (!(end[c] > 0.0) && !holding(t1)) {
+        throw SolverError("coupling: the gas volume of chamber '" +
+                          network_->chamber(couplings_[c].chamber).name + "' is " + std::to_string(end[c]) +
+                          " m^3 at t = " + std::to_string(t1) + " s (the solid has closed it)");
       }
     }
-    return measureVolumes();
-  };
-  // The pressures each driven chamber's wall carries over the solid's advance.
-  std::vector<double> loadsUsed;
-  const auto pressuresNow = [&] {
-    loadsUsed.assign(driven_.size(), 0.0);
-    for (std::size_t i = 0; i < driven_.size(); ++i) {
-      loadsUsed[i] =
-          i < couplings_.size() ? loads_->chamber[i] : pressures_[static_cast<std::size_t>(driven_[i])];
+    std::size_t i = couplings_.size();
+    for (const auto &chambers : crackChambers_) {
+      if (chambers) {
+        for (const auto &crack : chambers->chambers()) {
+          end[i++] = crack.volume;
+        }
+      }
     }
+    measureEnclosures();
+    return end;
   };
   std::vector<double> end;
   if (settings_.splitting == Splitting::lie) {
     loadSolid();
-    pressuresNow();
-    advanceSolid();
-    end = measureWall();
+    end = advanceWall();
     advanceGas(t0, t1, start, heldBefore ? start : end);
   } else {
-    const auto rate = drivenRates();
-    half.assign(driven_.size(), 0.0);
-    for (std::size_t i = 0; i < driven_.size(); ++i) {
-      half[i] = heldBefore ? start[i] : std::max(start[i] + 0.5 * span * rate[i], 0.5 * start[i]);
+    const auto rate = sweptRates();
+    std::vector<double> half(driven_.size(), 0.0);
+    for (std::size_t d = 0; d < driven_.size(); ++d) {
+      half[d] = heldBefore ? start[d] : std::max(start[d] + 0.5 * span * rate[d], 0.5 * start[d]);
     }
     advanceGas(t0, t0 + 0.5 * span, start, half);
     time_ = t0 + 0.5 * span;
     loadSolid();
-    pressuresNow();
-    advanceSolid();
-    end = measureWall();
-    half.resize(driven_.size());
-    for (std::size_t i = loadsUsed.size(); i < driven_.size(); ++i) {
-      half[i] = end[i]; // crack chambers added during this step: constant over it
-    }
+    end = advanceWall();
     advanceGas(t0 + 0.5 * span, t1, half,
                heldBefore ? std::span<const double>(half) : std::span<const double>(end));
   }
   time_ = t1;
   ++macroSteps_;
 
-  // Work across the interface over this step (chambers added in it did no work yet).
+  // Work across the interface over this step: what the gas gave (its P dV) against what the solid
+  // took from its pressure loads.
   const double gasWorkStep = gasWork() - workBefore;
-  double loadWorkStep = 0.0;
-  for (std::size_t i = 0; i < loadsUsed.size(); ++i) {
-    loadWorkStep += loadsUsed[i] * (end[i] - measuredBefore[i]);
-  }
   if (heldBefore) {
-    balance_.heldWork += loadWorkStep;
+    balance_.heldWork += swept.work;
   } else {
-    balance_.loadWork += loadWorkStep;
-    balance_.largestStepMismatch =
-        std::max(balance_.largestStepMismatch, std::abs(gasWorkStep - loadWorkStep));
+    balance_.loadWork += swept.work;
+    balance_.largestStepMismatch = std::max(balance_.largestStepMismatch, std::abs(gasWorkStep - swept.work));
   }
   balance_.gasWork += gasWorkStep;
   volumes_ = std::move(end);

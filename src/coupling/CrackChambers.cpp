@@ -6,6 +6,9 @@
 #include <utility>
 
 namespace blast::coupling {
+namespace {
+constexpr double kSmallestFloorShare = 0.1;
+} // namespace
 
 CrackChambers::CrackChambers(int chamber, int chamberGroup, BoundaryPart part, int atmosphere,
                              EffectiveZone zone, double friction, double floorVolume, double updateTolerance)
@@ -88,8 +91,40 @@ void CrackChambers::setGeometry(gas::ChamberNetwork &network, int conduit,
   }
 }
 
+// The floor volume is added to the faces' (not a lower bound on it): every volume the walls sweep
+// then changes the gas's, so the gas does the work its walls take also while its crack is closed
+// (a bound would hold the gas still while the faces take or give work). Only faces pressed past
+// the floor (penalty overlap of the order of a micron) meet the bound that keeps the gas's volume
+// positive.
+// A face's volume does not fall below zero: its sides are then together, and whatever more they
+// sweep towards each other is the solid's work against the gas that no gas receives (its energy
+// leaves the balance, it never enters it). The sides of separated debris are not a closed pocket:
+// the volume their motion sweeps is not the space between them, and unbounded it would let one
+// face's volume run far below zero and squeeze its chamber's gas into the floor volume while the
+// gas pushed the faces apart without expanding, a source of energy.
+double closedFaceVolume(double volume) {
+  return std::max(volume, 0.0);
+}
+
+double CrackChambers::gasVolume(double faceVolume) const {
+  return std::max(floorVolume_ + faceVolume, kSmallestFloorShare * floorVolume_);
+}
+
+void CrackChambers::moveWalls(std::span<const double> sweptVolume) {
+  for (auto &[edge, face] : counted_) {
+    if (edge >= 0 && static_cast<std::size_t>(edge) < sweptVolume.size()) {
+      const double volume = closedFaceVolume(face.volume + sweptVolume[static_cast<std::size_t>(edge)]);
+      chambers_[static_cast<std::size_t>(face.owner)].faceVolume += volume - face.volume;
+      face.volume = volume;
+    }
+  }
+  for (auto &c : chambers_) {
+    c.volume = gasVolume(c.faceVolume);
+  }
+}
+
 void CrackChambers::update(const solid::SolidModel &solid, const solid::CrackNetwork &cracks,
-                           gas::ChamberNetwork &network, double t, double sinceLast,
+                           gas::ChamberNetwork &network, double t, std::span<const int> claimed,
                            std::vector<int> &faceChamber) {
   const auto x = solid.positions();
   const bool axisymmetric = solid.settings().analysis == solid::Analysis::Axisymmetric;
@@ -97,7 +132,7 @@ void CrackChambers::update(const solid::SolidModel &solid, const solid::CrackNet
   const auto width = [&](double r) { return axisymmetric ? 2.0 * std::numbers::pi * r : thickness; };
   struct Reach {
     double volume = 0.0, length = 0.0, mouth = 0.0, apertureLength = 0.0, ventAperture = 0.0,
-           mouthWidth = 0.0, ventWidth = 0.0, joined = 0.0;
+           mouthWidth = 0.0, ventWidth = 0.0;
   };
   std::vector<Reach> reach(chambers_.size());
   const auto aperture = [](const solid::CrackFace &f) {
@@ -155,6 +190,7 @@ void CrackChambers::update(const solid::SolidModel &solid, const solid::CrackNet
       c.chamber = network.addChamber(spec, gas::VolumeLaw::external);
       network.setExternalVolume(c.chamber, t, floorVolume_, 0.0);
       c.volume = floorVolume_;
+      c.faceVolume = 0.0;
       c.mouthEdge = mouthFace.edge;
       // Closed until its geometry is set below.
       c.conduit = network.addConduit(
@@ -170,8 +206,11 @@ void CrackChambers::update(const solid::SolidModel &solid, const solid::CrackNet
       const auto &f = cracks.faces[i];
       int owner = ownerOf(f);
       if (owner < 0) {
-        if (!ours) {
-          continue; // the part whose mouth this is claims the new faces
+        const auto k = static_cast<std::size_t>(i);
+        if (!ours || faceChamber[k] >= 0 || (k < claimed.size() && claimed[k] >= 0)) {
+          // The part whose mouth this is claims the new faces; a face another part's gas has
+          // reached (now or before, through a merge) stays its.
+          continue;
         }
         owner = current;
         owner_.emplace(f.edge, owner);
@@ -204,23 +243,24 @@ void CrackChambers::update(const solid::SolidModel &solid, const solid::CrackNet
         continue;
       }
       faceChamber[static_cast<std::size_t>(i)] = chambers_[static_cast<std::size_t>(owner)].chamber;
-      const double faceVolume = w * f.length * width(m[0]);
       r.length += f.length;
       r.apertureLength += w * f.length;
+      // A face the gas did not reach at the last update joins at once with the space between its
+      // sides; a face it reached then keeps the volume its walls' work gave it.
+      // A face closed to zero volume joins again as a new one when its sides part.
+      const auto last = counted_.find(f.edge);
+      const bool kept = last != counted_.end() && last->second.volume > 0.0;
+      const double faceVolume = kept ? last->second.volume : w * f.length * width(m[0]);
       r.volume += faceVolume;
-      // A face the gas did not reach at the last update joins at once; a face it reached then
-      // changes its volume by wall motion.
-      if (counted_.find(f.edge) == counted_.end()) {
-        r.joined += faceVolume;
-      }
       counted[f.edge] = {owner, faceVolume};
     }
   }
-  // Faces counted at the last update and no longer (out of the zone, closed off): their volume
-  // leaves the chamber with them.
+  // Faces counted at the last update and no longer (out of the zone, closed off): the chamber
+  // keeps their volume, and the gas in it (dropping it would squeeze that gas into the rest, a
+  // compression no wall does; a face of flying debris can hold far more than the crack).
   for (const auto &[edge, last] : counted_) {
     if (counted.find(edge) == counted.end()) {
-      reach[static_cast<std::size_t>(last.owner)].joined -= last.volume;
+      chambers_[static_cast<std::size_t>(last.owner)].retained += last.volume;
     }
   }
   counted_ = std::move(counted);
@@ -236,11 +276,9 @@ void CrackChambers::update(const solid::SolidModel &solid, const solid::CrackNet
   for (std::size_t k = 0; k < chambers_.size(); ++k) {
     auto &c = chambers_[k];
     const auto &r = reach[k];
-    const double volume = std::max(r.volume, floorVolume_);
-    // The volume the gas reaches at once (faces joined or lost, no wall work: a free expansion)
-    // and the rest, the walls' motion since the last update.
-    c.joinedFrom = std::max(c.volume + r.joined, floorVolume_);
-    c.rate = sinceLast > 0.0 ? (volume - c.joinedFrom) / sinceLast : 0.0;
+    const double volume = gasVolume(r.volume + c.retained);
+    c.joined = volume - c.volume;
+    c.faceVolume = r.volume + c.retained;
     c.volume = volume;
     c.length = r.length;
     c.mouth = r.mouth;

@@ -10,6 +10,7 @@ CrackGasState crackGas(const solid::SolidModel &solid, const solid::CrackNetwork
                        const BoundaryPart &part, const EffectiveZone &zone) {
   CrackGasState state;
   state.reached.assign(network.faces.size(), 0);
+  state.faceVolume.assign(network.faces.size(), 0.0);
   const auto x = solid.positions();
   const bool axisymmetric = solid.settings().analysis == solid::Analysis::Axisymmetric;
   const double thickness = solid.settings().thickness;
@@ -52,7 +53,8 @@ CrackGasState crackGas(const solid::SolidModel &solid, const solid::CrackNetwork
       }
       state.reached[i] = 1;
       inside += face.length;
-      state.volume += aperture * face.length * width(mx);
+      state.faceVolume[i] = aperture * face.length * width(mx);
+      state.volume += state.faceVolume[i];
     }
     state.length += inside;
     if (vents && ventAperture > 0.0) {

@@ -321,7 +321,7 @@ void SolidModel::addPressure(const PressureCondition &condition) {
   loads_.push_back(std::move(load));
   int index = 0;
   for (const auto &[t, local] : groupFaces_[group]) {
-    loadFaces_.push_back({t, local, static_cast<int>(loads_.size()) - 1, index++, {0.0, 0.0}});
+    loadFaces_.push_back({t, local, static_cast<int>(loads_.size()) - 1, index++, {}});
   }
   started_ = false;
 }
@@ -338,7 +338,7 @@ void SolidModel::addTraction(const TractionCondition &condition) {
   loads_.push_back(std::move(load));
   int index = 0;
   for (const auto &[t, local] : groupFaces_[group]) {
-    loadFaces_.push_back({t, local, static_cast<int>(loads_.size()) - 1, index++, {0.0, 0.0}});
+    loadFaces_.push_back({t, local, static_cast<int>(loads_.size()) - 1, index++, {}});
   }
   started_ = false;
 }
@@ -563,7 +563,7 @@ void SolidModel::computeForces(bool accumulateWork) {
     cohesiveForces(accumulateWork);
   }
   if (!loadFaces_.empty() || (crackPressure_ && !interfaces_.empty())) {
-    loadForces(accumulateWork);
+    loadForces(accumulateWork, false);
   }
   if (contact_) {
     contact_->addForces(x_, v_, lastTimeStep_, force_);
@@ -653,35 +653,59 @@ void SolidModel::cohesiveForces(bool /*accumulateWork*/) {
   }
 }
 
-void SolidModel::loadForces(bool accumulateWork) {
+void SolidModel::reloadPressures() {
+  if (!started_) {
+    return; // the first step evaluates every force
+  }
+  loadForces(false, true);
+}
+
+void SolidModel::loadForces(bool accumulateWork, bool replace) {
   const double dt = lastTimeStep_;
   for (auto &load : loads_) {
     load.resultant = {0.0, 0.0};
   }
-  const auto push = [&](int a, int b, double fx, double fy, std::array<double, 2> &previous) {
+  // Force (fx, fy) on each node of face a-b; (ax, ay) the area vector per node it acts on when a
+  // pressure loads it (else zero).
+  const auto push = [&](int a, int b, double fx, double fy, double ax, double ay, LoadAccount &account) {
+    if (replace) {
+      for (int node : {a, b}) {
+        force_[2 * node] -= account.previousForce[0];
+        force_[2 * node + 1] -= account.previousForce[1];
+      }
+    }
     force_[2 * a] += fx;
     force_[2 * a + 1] += fy;
     force_[2 * b] += fx;
     force_[2 * b + 1] += fy;
     if (accumulateWork) {
       // Trapezoidal work over the drift x_{n+1} - x_n = dt v_{n+1/2}.
-      externalWork_ += 0.5 * dt *
-                       ((previous[0] + fx) * (v_[2 * a] + v_[2 * b]) +
-                        (previous[1] + fy) * (v_[2 * a + 1] + v_[2 * b + 1]));
+      const double ux = v_[2 * a] + v_[2 * b], uy = v_[2 * a + 1] + v_[2 * b + 1];
+      const double work =
+          0.5 * dt * ((account.previousForce[0] + fx) * ux + (account.previousForce[1] + fy) * uy);
+      externalWork_ += work;
+      account.total.work += work;
+      account.total.sweptVolume +=
+          0.5 * dt * ((account.previousArea[0] + ax) * ux + (account.previousArea[1] + ay) * uy);
     }
-    previous = {fx, fy};
+    account.previousForce = {fx, fy};
+    account.previousArea = {ax, ay};
   };
   for (auto &lf : loadFaces_) {
     auto &load = loads_[lf.loadIndex];
     const auto [a, b] = edgeNodes(lf.triangle, lf.local);
     const double dx = x_[2 * b] - x_[2 * a], dy = x_[2 * b + 1] - x_[2 * a + 1];
     const double half = 0.5 * faceWeight(a, b);
-    double fx = 0.0, fy = 0.0;
+    double fx = 0.0, fy = 0.0, ax = 0.0, ay = 0.0;
     if (load.pressure) {
       // Pressure acts against the outward normal (dy, -dx)/L over the length L.
       const double p = load.pressure(time_, lf.faceIndex);
       fx = -p * dy * half;
       fy = p * dx * half;
+      if (p != 0.0) {
+        ax = -dy * half;
+        ay = dx * half;
+      }
     } else {
       const double length = std::hypot(dx, dy);
       fx = load.tractionX(time_) * length * half;
@@ -689,7 +713,7 @@ void SolidModel::loadForces(bool accumulateWork) {
     }
     load.resultant[0] += 2.0 * fx;
     load.resultant[1] += 2.0 * fy;
-    push(a, b, fx, fy, lf.previousForce);
+    push(a, b, fx, fy, ax, ay, lf.account);
   }
   if (crackPressure_) {
     for (std::size_t i = 0; i < interfaces_.size(); ++i) {
@@ -705,8 +729,9 @@ void SolidModel::loadForces(bool accumulateWork) {
         const auto &s = side == 0 ? sideA : sideB;
         const double dx = x_[2 * s[1]] - x_[2 * s[0]], dy = x_[2 * s[1] + 1] - x_[2 * s[0] + 1];
         const double half = 0.5 * faceWeight(s[0], s[1]);
-        push(s[0], s[1], -p * dy * half, p * dx * half,
-             side == 0 ? face.crackForcePrevious : face.crackForcePreviousB);
+        const double loaded = p != 0.0 ? 1.0 : 0.0;
+        push(s[0], s[1], -p * dy * half, p * dx * half, -loaded * dy * half, loaded * dx * half,
+             face.crackSides[static_cast<std::size_t>(side)]);
       }
     }
   }
@@ -1358,6 +1383,46 @@ std::array<double, 2> SolidModel::appliedLoad(const std::string &name) const {
     }
   }
   return total;
+}
+
+std::vector<PressureWork> SolidModel::pressureWork(const std::string &boundary) const {
+  const int group = mesh_.groupId(boundary);
+  if (group < 0) {
+    throw Error("solid: no boundary named '" + boundary + "'");
+  }
+  std::vector<PressureWork> work(groupFaces_[group].size());
+  for (const auto &lf : loadFaces_) {
+    if (loads_[lf.loadIndex].group == group && loads_[lf.loadIndex].pressure) {
+      const auto [a, b] = edgeNodes(lf.triangle, lf.local);
+      auto &face = work[lf.faceIndex];
+      face.work += lf.account.total.work;
+      face.sweptVolume += lf.account.total.sweptVolume;
+      face.sweptRate += sweptRate(lf.account, a, b);
+    }
+  }
+  return work;
+}
+
+std::vector<PressureWork> SolidModel::crackPressureWork() const {
+  std::vector<PressureWork> work(interfaces_.size());
+  for (std::size_t i = 0; i < interfaces_.size(); ++i) {
+    const auto &face = interfaces_[i];
+    const auto &tri = edgeTriangle_[face.edge];
+    const std::array<std::array<int, 2>, 2> sides{edgeNodes(tri[0], edgeLocal_[face.edge][0]),
+                                                  edgeNodes(tri[1], edgeLocal_[face.edge][1])};
+    for (std::size_t side = 0; side < 2; ++side) {
+      const auto &account = face.crackSides[side];
+      work[i].work += account.total.work;
+      work[i].sweptVolume += account.total.sweptVolume;
+      work[i].sweptRate += sweptRate(account, sides[side][0], sides[side][1]);
+    }
+  }
+  return work;
+}
+
+double SolidModel::sweptRate(const LoadAccount &account, int a, int b) const {
+  return account.previousArea[0] * (v_[2 * a] + v_[2 * b]) +
+         account.previousArea[1] * (v_[2 * a + 1] + v_[2 * b + 1]);
 }
 
 CrackNetwork SolidModel::crackNetwork() const {

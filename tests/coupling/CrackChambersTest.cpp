@@ -86,6 +86,7 @@ TEST_CASE("crack chambers: volumes, merges and vents", "[coupling][cracks]") {
   const int outside = nodeNear(model, 0.38, 0.2);
   const double w = 1e-4;
   const double l = 0.01;
+  const double floor = 1e-9; // added to every crack chamber's faces
 
   // Two cracks of two faces each: two chambers of 2 w l (thickness 1 m), two mouth conduits.
   solid::CrackNetwork two;
@@ -93,10 +94,10 @@ TEST_CASE("crack chambers: volumes, merges and vents", "[coupling][cracks]") {
                face(21, inside3, w, l)};
   two.cracks = {crack({0, 1}, group), crack({2, 3}, group)};
   std::vector<int> loaded(two.faces.size(), -1);
-  cracks.update(model, two, network, 0.0, 0.0, loaded);
+  cracks.update(model, two, network, 0.0, {}, loaded);
   REQUIRE(cracks.chambers().size() == 2);
-  CHECK(cracks.chambers()[0].volume == Approx(2 * w * l).epsilon(1e-12));
-  CHECK(cracks.chambers()[1].volume == Approx(2 * w * l).epsilon(1e-12));
+  CHECK(cracks.chambers()[0].volume == Approx(2 * w * l + floor).epsilon(1e-12));
+  CHECK(cracks.chambers()[1].volume == Approx(2 * w * l + floor).epsilon(1e-12));
   CHECK(network.conduitCount() == 2);
   CHECK(loaded == std::vector<int>{cracks.chambers()[0].chamber, cracks.chambers()[0].chamber,
                                    cracks.chambers()[1].chamber, cracks.chambers()[1].chamber});
@@ -114,15 +115,13 @@ TEST_CASE("crack chambers: volumes, merges and vents", "[coupling][cracks]") {
                   face(20, inside3, w, l)};
   merged.cracks = {crack({0, 1, 2, 3, 4}, group)};
   loaded.assign(merged.faces.size(), -1);
-  cracks.update(model, merged, network, 1e-6, 1e-6, loaded);
+  cracks.update(model, merged, network, 1e-6, {}, loaded);
   REQUIRE(cracks.chambers().size() == 2);
-  CHECK(cracks.chambers()[0].volume == Approx(3 * w * l).epsilon(1e-12));
-  CHECK(cracks.chambers()[1].volume == Approx(2 * w * l).epsilon(1e-12));
+  CHECK(cracks.chambers()[0].volume == Approx(3 * w * l + floor).epsilon(1e-12));
+  CHECK(cracks.chambers()[1].volume == Approx(2 * w * l + floor).epsilon(1e-12));
   // The new face was already open: its volume joins at once (a free expansion), not with the walls.
-  CHECK(cracks.chambers()[0].joinedFrom == Approx(3 * w * l).epsilon(1e-12));
-  CHECK(cracks.chambers()[0].rate == Approx(0.0).margin(1e-12));
-  CHECK(cracks.chambers()[1].joinedFrom == Approx(2 * w * l).epsilon(1e-12));
-  CHECK(cracks.chambers()[1].rate == Approx(0.0).margin(1e-12));
+  CHECK(cracks.chambers()[0].joined == Approx(w * l).epsilon(1e-12));
+  CHECK(cracks.chambers()[1].joined == Approx(0.0).margin(1e-18));
   REQUIRE(network.conduitCount() == 3);
   CHECK(network.conduitOpen(2));
   CHECK(network.conduit(2).from == cracks.chambers()[0].chamber);
@@ -138,11 +137,13 @@ TEST_CASE("crack chambers: volumes, merges and vents", "[coupling][cracks]") {
                   face(20, inside3, w, l), face(21, inside3, w, l)};
   vented.cracks = {crack({0, 1, 2}, group), crack({3, 4}, group)};
   loaded.assign(vented.faces.size(), -1);
-  cracks.update(model, vented, network, 2e-6, 1e-6, loaded);
+  cracks.update(model, vented, network, 2e-6, {}, loaded);
   CHECK_FALSE(network.conduitOpen(2));
-  CHECK(cracks.chambers()[0].volume == Approx(2 * w * l).epsilon(1e-12));
-  // The bridge face is lost and its volume with it; the face out of the zone never counted.
-  CHECK(cracks.chambers()[0].joinedFrom == Approx(2 * w * l).epsilon(1e-12));
+  // The bridge face is lost, but the chamber keeps its volume and the gas in it (it is not
+  // squeezed into the rest); the face out of the zone never counted.
+  CHECK(cracks.chambers()[0].volume == Approx(3 * w * l + floor).epsilon(1e-12));
+  CHECK(cracks.chambers()[0].joined == Approx(0.0).margin(1e-18));
+  CHECK(cracks.chambers()[0].retained == Approx(w * l).epsilon(1e-12));
   CHECK(loaded[2] == -1);
   REQUIRE(cracks.chambers()[0].vent >= 0);
   CHECK(network.conduitOpen(cracks.chambers()[0].vent));
@@ -150,13 +151,32 @@ TEST_CASE("crack chambers: volumes, merges and vents", "[coupling][cracks]") {
   CHECK(cracks.ventArea() == Approx(2 * w).epsilon(1e-12));
   CHECK(cracks.chambers()[1].vent < 0);
 
-  // The second crack opens to twice its aperture: wall motion, at the rate the walls moved.
+  // The second crack opens to twice its aperture. Its volume is not read again from the faces'
+  // gap: it follows what its walls swept under the gas pressure (the coupling gives it from the
+  // solid's load work), so that the gas does the work its walls take.
   solid::CrackNetwork opened = vented;
   opened.faces[3].opening = {2 * w, 2 * w};
   opened.faces[4].opening = {2 * w, 2 * w};
   loaded.assign(opened.faces.size(), -1);
-  cracks.update(model, opened, network, 3e-6, 1e-6, loaded);
-  CHECK(cracks.chambers()[1].joinedFrom == Approx(2 * w * l).epsilon(1e-12));
-  CHECK(cracks.chambers()[1].rate == Approx(2 * w * l / 1e-6).epsilon(1e-12));
-  CHECK(cracks.chambers()[1].volume == Approx(4 * w * l).epsilon(1e-12));
+  cracks.update(model, opened, network, 3e-6, {}, loaded);
+  CHECK(cracks.chambers()[1].joined == Approx(0.0).margin(1e-18));
+  CHECK(cracks.chambers()[1].volume == Approx(2 * w * l + floor).epsilon(1e-12));
+  std::vector<double> swept(32, 0.0); // by failed-edge id
+  swept[20] = w * l;
+  swept[21] = w * l;
+  swept[12] = 1.0; // out of the zone: not the gas's
+  cracks.moveWalls(swept);
+  CHECK(cracks.chambers()[1].volume == Approx(4 * w * l + floor).epsilon(1e-12));
+  CHECK(cracks.chambers()[0].volume == Approx(3 * w * l + floor).epsilon(1e-12));
+  // Walls that close take the gas down to the floor volume; faces pressed further keep zero volume
+  // each (their sides are together), so the gas keeps the floor volume.
+  std::fill(swept.begin(), swept.end(), 0.0);
+  swept[20] = -w * l;
+  swept[21] = -w * l;
+  cracks.moveWalls(swept);
+  CHECK(cracks.chambers()[1].volume == Approx(2 * w * l + floor).epsilon(1e-12));
+  swept[20] = -2 * w * l;
+  swept[21] = -2 * w * l;
+  cracks.moveWalls(swept);
+  CHECK(cracks.chambers()[1].volume == Approx(floor).epsilon(1e-12));
 }

@@ -37,14 +37,16 @@ solid::SolidSettings rubber() {
 }
 
 struct Outcome {
-  double pressure = 0.0; // Pa, in the hole at the end
-  double volume = 0.0;   // m^3
+  double pressure = 0.0;  // Pa, in the hole at the end
+  double volume = 0.0;    // m^3, enclosed by the hole's boundary
+  double gasVolume = 0.0; // m^3, the gas's
+  double volume0 = 0.0;   // m^3, the hole's at the start
   InterfaceBalance balance;
   double solidWork = 0.0; // J, the solid's own account of the external work
   double gasEnergy = 0.0; // J, initial gas energy
 };
 
-Outcome run(Splitting splitting, int k, double solidStep) {
+Outcome run(Splitting splitting, int k, double solidStep, DetonationFront front = {}) {
   auto network = std::make_unique<gas::ChamberNetwork>(std::make_shared<gas::IdealGas>(1.4, 287.0),
                                                        gas::FlowMode::consistent);
   gas::ChamberSpec holeSpec;
@@ -72,12 +74,16 @@ Outcome run(Splitting splitting, int k, double solidStep) {
   ChamberCoupling coupling;
   coupling.chamber = hole;
   coupling.boundary = "hole";
+  coupling.front = front;
   CoupledSimulation sim(std::move(solid), std::move(network), options, {coupling}, settings);
   const double energy0 = sim.network().balance(0.0, sim.gasState()).initialEnergy;
+  const double volume0 = sim.chambers()[0].holeVolume;
   sim.advanceTo(kEndTime);
   Outcome out;
   out.pressure = sim.chambers()[0].pressure;
   out.volume = sim.chambers()[0].holeVolume;
+  out.volume0 = volume0;
+  out.gasVolume = sim.network().chamberStates(sim.time(), sim.gasState())[0].volume;
   out.balance = sim.interfaceBalance();
   out.solidWork = sim.solid().energies().externalWork;
   out.gasEnergy = energy0;
@@ -93,30 +99,48 @@ double solidStep() {
 
 TEST_CASE("splitting: Lie is first order and Strang second order in the macro step",
           "[coupling][splitting]") {
-  const double dt = solidStep();
-  // The measure is the gas's P dV work over the run (an integral, insensitive to the phase of the
-  // mesh's fastest modes that a piecewise-constant load excites). Each scheme's own k = 1 run is
-  // its reference: with e(k) = C (k dt)^p, d(k) = e(k) - e(1) = C dt^p (k^p - 1), so
-  // d(4) / d(2) = 2^p + 1. Macro steps beyond ~4 solid steps leave the asymptotic range here (the
-  // hole's small elements ring at periods of a few solid steps).
-  const auto observedOrder = [&](Splitting s) {
-    const double w1 = run(s, 1, dt).balance.gasWork;
-    const double d2 = run(s, 2, dt).balance.gasWork - w1;
-    const double d4 = run(s, 4, dt).balance.gasWork - w1;
-    INFO("d(2) = " << d2 << " J, d(4) = " << d4 << " J");
-    REQUIRE(std::abs(d2) > 0.0);
-    return std::log2(d4 / d2 - 1.0);
+  // A solid step of a quarter of the usual keeps macro steps of 2-8 solid steps in the asymptotic
+  // range (longer ones ring the hole's small elements at periods of a few usual steps).
+  const double dt = 0.25 * solidStep();
+  // The measure is the hole's pressure at the end. Each scheme's own k = 1 run is its reference:
+  // with e(k) = C (k dt)^p, d(k) = e(k) - e(1) = C dt^p (k^p - 1), so d(4) / d(2) = 2^p + 1 and
+  // d(8) / d(4) = (8^p - 1) / (4^p - 1).
+  struct Orders {
+    double coarse = 0.0, fine = 0.0;
   };
-  const double lie = observedOrder(Splitting::lie);
-  const double strang = observedOrder(Splitting::strang);
-  INFO("observed orders: Lie " << lie << ", Strang " << strang);
-  // Measured 1.0 and 2.07; the margins allow the pre-asymptotic terms at k = 2..4.
-  CHECK(lie == Approx(1.0).margin(0.25));
-  CHECK(strang == Approx(2.0).margin(0.35));
+  const auto observedOrders = [&](Splitting s) {
+    const double p1 = run(s, 1, dt).pressure;
+    const double d2 = run(s, 2, dt).pressure - p1;
+    const double d4 = run(s, 4, dt).pressure - p1;
+    const double d8 = run(s, 8, dt).pressure - p1;
+    INFO("d(2) = " << d2 << " Pa, d(4) = " << d4 << " Pa, d(8) = " << d8 << " Pa");
+    REQUIRE(std::abs(d2) > 0.0);
+    Orders o;
+    o.fine = std::log2(d4 / d2 - 1.0);
+    // (8^p - 1) / (4^p - 1) = 2^p + 1 / (2^p + 1): solve for 2^p by bisection on p in [0, 4].
+    const double ratio = d8 / d4;
+    double lo = 0.0, hi = 4.0;
+    for (int i = 0; i < 60; ++i) {
+      const double mid = 0.5 * (lo + hi);
+      const double q = std::pow(2.0, mid);
+      ((q * q * q - 1.0) / (q * q - 1.0) < ratio ? lo : hi) = mid;
+    }
+    o.coarse = 0.5 * (lo + hi);
+    return o;
+  };
+  const Orders lie = observedOrders(Splitting::lie);
+  const Orders strang = observedOrders(Splitting::strang);
+  INFO("observed orders (k = 2-4, 4-8): Lie " << lie.fine << ", " << lie.coarse << "; Strang " << strang.fine
+                                              << ", " << strang.coarse);
+  // Measured 0.94, 0.91 and 1.99, 1.86; the margins allow the pre-asymptotic terms.
+  CHECK(lie.fine == Approx(1.0).margin(0.2));
+  CHECK(lie.coarse == Approx(1.0).margin(0.2));
+  CHECK(strang.fine == Approx(2.0).margin(0.2));
+  CHECK(strang.coarse == Approx(2.0).margin(0.2));
   // And Strang's error at k = 4 is smaller than Lie's at k = 1 (against the finest Strang run).
-  const double reference = run(Splitting::strang, 1, dt).balance.gasWork;
-  CHECK(std::abs(run(Splitting::strang, 4, dt).balance.gasWork - reference) <
-        std::abs(run(Splitting::lie, 1, dt).balance.gasWork - reference));
+  const double reference = run(Splitting::strang, 1, dt).pressure;
+  CHECK(std::abs(run(Splitting::strang, 4, dt).pressure - reference) <
+        std::abs(run(Splitting::lie, 1, dt).pressure - reference));
 }
 
 TEST_CASE("splitting: the gas's P dV work is the work of its pressure on the solid", "[coupling][energy]") {
@@ -130,7 +154,29 @@ TEST_CASE("splitting: the gas's P dV work is the work of its pressure on the sol
     // Each macro step within 1e-3 of the gas energy (the coupling's promise), the run's total too.
     CHECK(o.balance.largestStepMismatch < 1e-3 * o.gasEnergy);
     CHECK(std::abs(o.balance.mismatch()) < 1e-3 * o.gasEnergy);
-    // The solid's trapezoidal load work and p dV of the enclosure agree to the time step's order.
-    CHECK(o.solidWork == Approx(o.balance.loadWork).epsilon(1e-2));
+    // The load work is the solid's own account of it (the gas is its only load here).
+    CHECK(o.solidWork == Approx(o.balance.loadWork).epsilon(1e-12));
   }
+}
+
+TEST_CASE("splitting: only the walls the gas loads change its volume (a detonation front)",
+          "[coupling][energy]") {
+  const double dt = solidStep();
+  // A front that sweeps up the hole in 0.3 ms: until then the wall ahead of it is not loaded, and
+  // its motion must not expand the gas (it would do P dV work the solid never receives).
+  DetonationFront front;
+  front.axis = 1;
+  front.from = 0.12;
+  front.to = 0.18;
+  front.velocity = 200.0;
+  const Outcome o = run(Splitting::strang, 1, dt, front);
+  INFO("gas work " << o.balance.gasWork << " J, solid's work " << o.solidWork << " J; gas volume "
+                   << o.gasVolume << " m^3, hole " << o.volume << " m^3");
+  REQUIRE(o.balance.gasWork > 1e-3 * o.gasEnergy);
+  CHECK(o.solidWork == Approx(o.balance.loadWork).epsilon(1e-12));
+  CHECK(std::abs(o.balance.mismatch()) < 1e-3 * o.gasEnergy);
+  CHECK(o.balance.largestStepMismatch < 1e-3 * o.gasEnergy);
+  // The unloaded wall moved too: the gas's volume change is not the hole's (they differ by 4.6 %
+  // of it here, built up while the front runs).
+  CHECK(std::abs(o.gasVolume - o.volume) > 0.02 * std::abs(o.volume - o.volume0));
 }

@@ -210,14 +210,23 @@ TEST_CASE("P wave arrives at the plane-strain wave speed (about 2.92 km/s for Ta
   REQUIRE(e.relativeError() < 0.01);
 }
 
-TEST_CASE("energy balance < 1 % under a pressure pulse on a Gmsh block with a hole", "[solid][energy]") {
+namespace {
+
+// A 1 m block with a 5 cm hole, meshed at `size` (m) away from it.
+Mesh holedBlock(double size) {
   BlockGeometry g;
   g.width = 1.0;
   g.height = 1.0;
-  g.size = 0.05;
+  g.size = size;
   g.refinementDistance = 0.2;
   g.holes.push_back({"hole", 0.5, 0.5, 0.05, 0.015});
-  SolidModel model(MeshGenerator::block(g), concrete());
+  return MeshGenerator::block(g);
+}
+
+} // namespace
+
+TEST_CASE("energy balance < 1 % under a pressure pulse on a Gmsh block with a hole", "[solid][energy]") {
+  SolidModel model(holedBlock(0.05), concrete());
   model.addVelocityCondition(VelocityCondition::roller("bottom", 1));
   model.addPressure(
       {"hole", [](double t, int) { return 5e6 * std::exp(-t / 1e-4) * (t / 1e-5 < 1 ? t / 1e-5 : 1.0); }});
@@ -229,6 +238,90 @@ TEST_CASE("energy balance < 1 % under a pressure pulse on a Gmsh block with a ho
   REQUIRE(e.relativeError() < 0.01);
   // The hole's enclosed area grows under the pressure (the coupling's chamber volume).
   REQUIRE(model.enclosedArea("hole") > 3.14159 * 0.05 * 0.05 * 0.95);
+}
+
+TEST_CASE("Each face's pressure work and the volume it swept while loaded add up to the solid's",
+          "[solid][energy][coupling]") {
+  SolidModel model(holedBlock(0.1), concrete());
+  const double volume0 = model.enclosedVolume("hole");
+  // A rising pressure on the whole hole, and a second one on its faces of odd index only (as a
+  // detonation front or an effective zone leaves some faces unloaded). Both start from zero, so
+  // that each face is loaded over the same steps.
+  const auto rising = [](double t) { return std::min(t / 1e-5, 1.0); };
+  model.addPressure({"hole", [&](double t, int) { return 5e6 * rising(t); }});
+  model.addPressure({"hole", [&](double t, int face) { return face % 2 == 1 ? 1e6 * rising(t) : 0.0; }});
+  model.advanceTo(1e-4);
+  const auto faces = model.pressureWork("hole");
+  REQUIRE(faces.size() == model.boundaryFaces("hole").size());
+  double work = 0.0, evenSwept = 0.0, oddSwept = 0.0, rate = 0.0;
+  for (std::size_t k = 0; k < faces.size(); ++k) {
+    work += faces[k].work;
+    (k % 2 == 0 ? evenSwept : oddSwept) += faces[k].sweptVolume;
+    // A face's account sums the loads on it: odd faces count twice.
+    rate += (k % 2 == 0 ? 1.0 : 0.5) * faces[k].sweptRate;
+  }
+  // The faces' shares are the solid's external work (its only loads), to round-off.
+  CHECK(work == Approx(model.energies().externalWork).epsilon(1e-12));
+  // The faces under the first load sweep the change of the hole's volume exactly: the enclosed area
+  // is quadratic in the node positions, and the trapezoid of its gradient over each drift is exact.
+  const double grown = model.enclosedVolume("hole") - volume0;
+  REQUIRE(grown > 0.0);
+  CHECK(evenSwept + 0.5 * oddSwept == Approx(grown).epsilon(1e-9));
+  // The rate they sweep at now: that of the hole's volume from its nodes' velocities.
+  const auto x = model.positions();
+  const auto v = model.velocities();
+  double exactRate = 0.0;
+  for (const auto &[a, b] : model.boundaryFaces("hole")) {
+    // The solid is on the left of b - a: the hole grows as the face moves to the left.
+    const double dx = x[2 * b] - x[2 * a], dy = x[2 * b + 1] - x[2 * a + 1];
+    exactRate += 0.5 * (-dy * (v[2 * a] + v[2 * b]) + dx * (v[2 * a + 1] + v[2 * b + 1]));
+  }
+  CHECK(rate == Approx(exactRate * concrete().thickness).epsilon(1e-9));
+}
+
+TEST_CASE("Reloaded pressures act over the whole next step: its work is that pressure times the "
+          "volume swept",
+          "[solid][energy][coupling]") {
+  SolidModel model(holedBlock(0.1), concrete());
+  double pressure = 5e6; // what a coupling's gas would give, changed between steps
+  model.addPressure({"hole", [&](double, int) { return pressure; }});
+  for (int i = 0; i < 20; ++i) {
+    (void)model.step();
+  }
+  for (const double next : {2e6, 8e6, 0.0, 3e6}) {
+    pressure = next;
+    model.reloadPressures();
+    const auto before = model.pressureWork("hole");
+    (void)model.step();
+    const auto after = model.pressureWork("hole");
+    double work = 0.0, swept = 0.0;
+    for (std::size_t k = 0; k < after.size(); ++k) {
+      work += after[k].work - before[k].work;
+      swept += after[k].sweptVolume - before[k].sweptVolume;
+    }
+    // Without the reload the step's first half would carry the old pressure.
+    CHECK(work == Approx(next * swept).epsilon(1e-12).margin(1e-12));
+  }
+  // The solid's balance with a pressure that changes at every step. A reload changes the force at
+  // a full step between the two half-kicks around it, so the central-difference energy error
+  // (dt^2 / 8m)(|F_n+1|^2 - |F_n|^2), which otherwise telescopes, keeps a term per change: the
+  // balance stays within the 1 % that the solid's runs are held to, as the same pressure read by
+  // the solid itself (7e-3 and 4e-3 measured, at 20 % swings every 30 steps).
+  SolidModel reference(holedBlock(0.1), concrete());
+  reference.addPressure({"hole", [](double t, int) { return 5e6 * (1.0 + 0.2 * std::sin(2e5 * t)); }});
+  SolidModel reloaded(holedBlock(0.1), concrete());
+  double given = 5e6;
+  reloaded.addPressure({"hole", [&](double, int) { return given; }});
+  for (int i = 0; i < 400; ++i) {
+    given = 5e6 * (1.0 + 0.2 * std::sin(2e5 * (reloaded.time() + 0.5 * reloaded.timeStep())));
+    reloaded.reloadPressures();
+    (void)reloaded.step();
+    (void)reference.step();
+  }
+  INFO("balance: reloaded " << reloaded.energies().relativeError() << ", read each step "
+                            << reference.energies().relativeError());
+  CHECK(reloaded.energies().relativeError() < 1e-2);
+  CHECK(reference.energies().relativeError() < 1e-2);
 }
 
 namespace {

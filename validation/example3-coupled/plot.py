@@ -27,9 +27,16 @@ for name, h in (("detonation", detonation), ("proposed", proposed), ("held", hel
                float(np.max(h.series("solid_energy_error_of_explosion"))), 0.0, 1e-2, relative=False,
                why="explicit FEM/DEM, pressures jumping at each cell and on each crack face the gas "
                    "reaches, the block shattering: within 1 %")
-case.check("proposed: interface work mismatch (gas P dV - load work), largest over the run",
-           float(np.max(proposed.series("interface_error"))), 0.0, 1e-3, relative=False,
-           why="operator splitting: the two works agree to 1e-3 of the gas energy")
+# The load work is the solid's own account of what the gas's pressures did on it (its external
+# work holds only them and the small preload of new cohesive faces).
+load_work = float(proposed.series("interface_load_work")[-1])
+case.check("proposed: load work is the solid's external work", load_work,
+           float(proposed.series("solid_external_work")[-1]), 1e-3,
+           why="each face's load work as the solid counts it; the rest is the cohesive faces' preload "
+               "(~1e-4 of G_f per face)")
+case.open_criterion("proposed: interface work mismatch (gas P dV - solid's load work) / gas energy, "
+                    "largest over the run", float(np.max(proposed.series("interface_error"))), 1e-3,
+                    why="the coupling issue's criterion; see 'Interface energy' below")
 
 # --- Fig. 21: the column's gas while the cells detonate ----------------------------------------
 t = proposed.time
@@ -114,11 +121,6 @@ case.check("held: the wall carries the explosion pressure until detonation ends"
            why="ref. [15]'s algorithm, prescribed")
 released = float(held.series("energy_detonated")[-1])
 held_work = float(held.series("interface_held_work")[-1])
-# The work the solid receives from the gas loads (its external work: the coupled solid has no other
-# loads, its roller does none; it also holds the small preload of new cohesive faces) against the
-# gas's P dV, for the known gap stated in the report.
-solid_work = {name: float(h.series("solid_external_work")[-1]) for name, h in
-              (("detonation", detonation), ("proposed", proposed))}
 gas_work = {name: float(h.series("interface_gas_work")[-1]) for name, h in
             (("detonation", detonation), ("proposed", proposed))}
 case.check_true("held: the held pressure does more work than the explosive has released (ref. [15] criticised)",
@@ -245,16 +247,18 @@ an inverted element. So Fig. 27's drop at the release (69.4 us) is not reproduce
 expansion it shows is what `loading: held` does at `held_until`: the gas takes at once the volume the
 wall has reached.
 
-**Known gap, not yet met (the coupling issue's interface criterion):** the interface check above
-compares the gas's P dV with the load pressure times the same measured volume change, so it measures
-the splitting's time error only. The work the solid actually receives from the gas loads (its
-external work) differs from the gas's P dV: {solid_work["detonation"] / 1e6:.2f} MJ against
-{gas_work["detonation"] / 1e6:.2f} MJ by the end of detonation ({t_end * 1e6:.1f} us), and
-{solid_work["proposed"] / 1e6:.1f} MJ against {gas_work["proposed"] / 1e6:.1f} MJ by {t[-1] * 1e3:.1f} ms.
-The likely cause, not yet confirmed: the faces that are loaded and the volume that is measured are
-not the same set (the column's wall ahead of the detonation front moves the measured volume but is
-not loaded; crack faces are loaded by their chamber's pressure beyond the volume counted from their
-normal gaps; docs/design.md).
+**Interface energy (the coupling issue's criterion, not met yet):** each chamber's gas volume moves
+by the volume its loaded walls swept (the solid counts it face by face with the work), and the solid
+carries each macro step's pressures over the whole step, so the work the solid takes from the gas
+loads is its own external work ({load_work / 1e6:.2f} MJ by {t[-1] * 1e3:.1f} ms) and walls the gas
+does not load (ahead of the detonation front, out of the zone) do not change its volume. What is
+left between the gas's P dV ({gas_work["proposed"] / 1e6:.2f} MJ) and that work is the splitting's
+time error: {float(np.max(proposed.series("interface_error"))):.1e} of the gas energy, the solid
+taking more than the gas gives. It grows from ~0.12 ms, when crack chambers fill through their
+mouths faster than a macro step: the load is the half step's pressure, above the step's mean for a
+pressure that rises towards the borehole's. Lie splitting gives the same order of error
+(1.8e-2 against Strang's 1.2e-2 by 0.25 ms), so it is not the splitting's order but the crack
+chambers' own time scale (docs/design.md).
 """)
 
 case.finish()

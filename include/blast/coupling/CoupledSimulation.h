@@ -3,12 +3,19 @@
 // Example 3): the gas network (blast::gas) and the FEM/DEM solid (blast::solid) advanced by
 // operator splitting over macro steps of k solid steps.
 //
-//   Lie:    solid over [t, t+D] under the pressures at t; the chambers' volumes are measured on the
-//           deformed solid; the gas over [t, t+D] with each volume moving linearly between the two
-//           measurements (so the gas does its P dV work along the wall's path).      First order.
-//   Strang: gas over [t, t+D/2] along the volume extrapolated from the wall's velocity; solid over
-//           [t, t+D] under the half-step pressures; gas over [t+D/2, t+D] to the measured
+//   Lie:    solid over [t, t+D] under the pressures at t; each chamber's volume moves by what its
+//           walls swept; the gas over [t, t+D] with each volume moving linearly to the
+//           new one (so the gas does its P dV work along the wall's path).           First order.
+//   Strang: gas over [t, t+D/2] along the volume extrapolated from the walls' velocity; solid
+//           over [t, t+D] under the half-step pressures; gas over [t+D/2, t+D] to the swept
 //           volume.                                                                  Second order.
+//
+// The volume a wall sweeps is the work its gas pressure did on it over the solid's advance (the
+// solid reports it per face) divided by that pressure, which is constant over the advance. So the
+// gas gives the solid exactly the work P dV its walls took, face by face: walls it does not load
+// (ahead of a detonation front, out of the effective zone) do not change its volume, and crack
+// faces whose sides drift apart as debris expand it. The geometric enclosure of each boundary is
+// measured beside it (CoupledChamberState::holeVolume).
 //
 // Each coupled chamber is a chamber of the network with VolumeLaw::external bounded by a closed
 // boundary of the solid (ChamberEnclosure). The cracks that open on it take its gas up to the
@@ -17,9 +24,10 @@
 // goes on; `lumped` adds the cracks' volume to the chamber's and loads them with its pressure
 // (CrackGas). Cracks that leave the zone vent to an atmosphere reservoir.
 //
-// Energy across the interface: the gas's work (the network's integral of P dV) and the work of
-// the pressure loads on the solid (the pressure the solid saw times the volume change of each
-// macro step) are accumulated side by side (InterfaceBalance); they differ by the splitting error.
+// Energy across the interface: the gas's work (the network's integral of P dV) and the work the
+// solid took from the gas's pressure loads (its own trapezoidal load work) are accumulated side by
+// side (InterfaceBalance); they differ by the splitting error (the gas's pressure varies over a
+// macro step, the load does not).
 //
 // Loading: `coupled` is the paper's proposed algorithm (Fig. 28). `held` is the algorithm of the
 // paper's ref. [15] (Fig. 27): the chambers' walls carry a prescribed pressure until detonation
@@ -36,6 +44,7 @@
 #include <memory>
 #include <span>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 namespace blast::coupling {
@@ -68,7 +77,7 @@ struct CouplingSettings {
 // Work across the gas-solid interface (J, per the thickness in plane strain).
 struct InterfaceBalance {
   double gasWork = 0.0;             // integral of P dV done by the coupled chambers' gas
-  double loadWork = 0.0;            // work of the gas pressure on the solid: sum of p_solid x dV
+  double loadWork = 0.0;            // work the solid took from the gas pressure loads
   double heldWork = 0.0;            // work of the held pressure (Loading::held), which no gas supplies
   double largestStepMismatch = 0.0; // largest |d gasWork - d loadWork| of one macro step
   [[nodiscard]] double mismatch() const { return gasWork - loadWork; }
@@ -78,7 +87,7 @@ struct InterfaceBalance {
 struct CoupledChamberState {
   double pressure = 0.0;     // Pa, the gas pressure (the load, unless held)
   double load = 0.0;         // Pa, the pressure the solid carried over the last macro step
-  double holeVolume = 0.0;   // m^3, enclosed by the boundary up to the crack mouths
+  double holeVolume = 0.0;   // m^3, enclosed by the boundary up to the crack mouths (geometric)
   double holeRate = 0.0;     // m^3/s
   double crackVolume = 0.0;  // m^3, of the reached cracks inside the zone
   double crackLength = 0.0;  // m
@@ -125,18 +134,33 @@ public:
 private:
   struct Loads; // the pressures the solid's load callbacks read
 
+  // What each coupled chamber's pressure did on the solid so far, and the pressure on each crack
+  // face (by failed-edge id).
+  struct WallWork {
+    std::vector<solid::PressureWork> chamber;
+    std::vector<solid::PressureWork> crackFace;
+  };
+  // What the walls swept under their pressures over one advance of the solid.
+  struct Sweep {
+    std::vector<double> driven;    // m^3, per driven chamber
+    std::vector<double> crackFace; // m^3, per crack face (by failed-edge id)
+    double work = 0.0;             // J, the work of all the gas loads
+  };
+
   [[nodiscard]] bool holding(double t) const;
-  void updateCracks(double t, double sinceLast);
+  void updateCracks(double t);
+  // Updates the cracks at time t and sets the volumes the faces joined give, at once.
+  void joinCracks(double t);
+  [[nodiscard]] WallWork wallWork() const;
+  [[nodiscard]] Sweep sweep(const WallWork &before, const WallWork &after) const;
+  // m^3/s each driven chamber's loaded walls sweep now (Strang's prediction of the half step).
+  [[nodiscard]] std::vector<double> sweptRates() const;
+  // The geometric volume the coupled chambers' boundaries enclose now (CoupledChamberState).
+  void measureEnclosures();
   // Reads the pressure of every network chamber now and sets the loads the solid carries.
   void loadSolid();
   void advanceGas(double from, double to, std::span<const double> volumeFrom,
                   std::span<const double> volumeTo);
-  // Volumes of the driven chambers (the coupled ones, then the crack chambers) on the solid now.
-  [[nodiscard]] std::vector<double> measureVolumes();
-  [[nodiscard]] std::vector<double> drivenRates() const;
-  // Per crack chamber (in driven order), its volume once the faces its last update joined or lost
-  // are counted (CrackChamber::joinedFrom).
-  [[nodiscard]] std::vector<double> crackJoinedVolumes() const;
   [[nodiscard]] double gasWork() const;
 
   std::unique_ptr<solid::SolidModel> solid_;
@@ -153,11 +177,14 @@ private:
   long macroSteps_ = 0;
   std::vector<std::unique_ptr<CrackChambers>> crackChambers_; // per coupling (CrackFlow::conduits)
   std::vector<int> driven_;                                   // network chambers whose volume the solid gives
-  std::vector<double> volumes_;                               // their volume at time_
+  std::vector<double> volumes_;                               // their gas volume at time_
   std::vector<double> pressures_;                             // Pa, of every network chamber at time_
-  std::vector<double> crackRates_;  // lumped: d(crack volume)/dt over the last update, per coupling
+  std::vector<std::vector<int>> ownedFaces_; // per coupling: the faces of its boundary it loads
+  // Lumped cracks, per coupling: the volume of each reached face (by failed-edge id), and what
+  // the last update joined (+) or lost (-) at once.
+  std::vector<std::unordered_map<int, double>> lumpedFaces_;
+  std::vector<double> lumpedJoined_;
   std::vector<double> heldVolumes_; // Loading::held: the volume the gas keeps until coupling
-  double lastCrackUpdate_ = 0.0;    // s
   double solidSeconds_ = 0.0, gasSeconds_ = 0.0, couplingSeconds_ = 0.0;
 };
 

@@ -18,6 +18,7 @@
 #include "blast/solid/SolidModel.h"
 
 #include <map>
+#include <span>
 #include <string>
 #include <unordered_map>
 #include <utility>
@@ -35,17 +36,23 @@ namespace blast::coupling {
 [[nodiscard]] gas::ConduitSpec crackConduit(std::string name, int from, int to,
                                             const gas::ConduitGeometry &geometry);
 
+// The volume of one crack face once its walls have swept: never below zero (its sides together).
+[[nodiscard]] double closedFaceVolume(double volume);
+
 struct CrackChamber {
-  int chamber = -1;    // in the gas network
-  int conduit = -1;    // from the coupled chamber into the crack
-  int vent = -1;       // from the crack to the atmosphere, or -1
-  int mouthEdge = -1;  // failed edge of the face the crack entered by
-  double volume = 0.0; // m^3 at the last update (at least the floor)
-  double rate = 0.0;   // m^3/s over the last update, of the walls' motion
-  // The volume at the start of the last update's interval once the faces the gas reached or lost
-  // in it are counted (m^3): the gas expands into a newly connected, already open crack without
-  // work on the walls, so a coupling sets this volume at once and moves the rest with the walls.
-  double joinedFrom = 0.0;
+  int chamber = -1;   // in the gas network
+  int conduit = -1;   // from the coupled chamber into the crack
+  int vent = -1;      // from the crack to the atmosphere, or -1
+  int mouthEdge = -1; // failed edge of the face the crack entered by
+  // m^3, the gas's volume: the floor volume plus the sum of its faces' volumes. A face joins with
+  // the space between its sides; from then on it changes by the volume its walls sweep under the
+  // gas pressure (moveWalls), so that the gas gives its walls exactly the work P dV.
+  double volume = 0.0;
+  double faceVolume = 0.0; // m^3, the faces' sum (with the retained volume)
+  double retained = 0.0;   // m^3 of faces it reached and lost since: it keeps their volume
+  // m^3 the last update added at once (faces the gas reached, already open: a free expansion
+  // without work on the walls); included in `volume`.
+  double joined = 0.0;
   double length = 0.0;               // m, reached
   double longest = 0.0;              // m, the longest reach so far
   double mouth = 0.0;                // m, aperture at the mouth
@@ -59,18 +66,23 @@ struct CrackChamber {
 
 class CrackChambers {
 public:
-  // `floorVolume`: the smallest volume a crack chamber takes (a closed crack still holds a little
-  // gas, which the conduit then returns to the chamber), m^3.
+  // `floorVolume`: the volume a crack chamber has beyond its faces' (a closed crack still holds a
+  // little gas, which the conduit then returns to the chamber), m^3.
   // `part`: the part of the boundary whose cracks this chamber feeds (by the crack's mouth).
   CrackChambers(int chamber, int chamberGroup, BoundaryPart part, int atmosphere, EffectiveZone zone,
                 double friction, double floorVolume, double updateTolerance);
 
-  // Reads the cracks, adds chambers and conduits for new ones (at time t), updates the conduits'
-  // geometry and the volumes the crack chambers should reach by now. `faceChamber` (per crack face
-  // of `cracks`, the network chamber whose pressure loads it, -1 none) is filled for this chamber's
-  // cracks.
+  // Reads the cracks, adds chambers and conduits for new ones (at time t), joins the faces the
+  // gas now reaches and drops those it lost, and updates the conduits' geometry. `faceChamber`
+  // (per crack face of `cracks`, the network chamber whose pressure loads it, -1 none) is filled
+  // for this chamber's cracks; a face set there already, or in `claimed` (the same at the last
+  // update, may be empty), belongs to another part's gas and is not taken.
   void update(const solid::SolidModel &solid, const solid::CrackNetwork &cracks, gas::ChamberNetwork &network,
-              double t, double sinceLast, std::vector<int> &faceChamber);
+              double t, std::span<const int> claimed, std::vector<int> &faceChamber);
+  // The walls of the reached faces moved: `sweptVolume` (m^3, by failed-edge id CrackFace::edge)
+  // is the volume each face's sides swept under the gas pressure (the work the solid took from
+  // it divided by that pressure).
+  void moveWalls(std::span<const double> sweptVolume);
 
   [[nodiscard]] const std::vector<CrackChamber> &chambers() const { return chambers_; }
   [[nodiscard]] double totalVolume() const;
@@ -79,6 +91,7 @@ public:
   [[nodiscard]] double ventArea() const;
 
 private:
+  [[nodiscard]] double gasVolume(double faceVolume) const;
   void setGeometry(gas::ChamberNetwork &network, int conduit, const gas::ConduitGeometry &geometry,
                    gas::ConduitGeometry &last, bool &open, bool wantOpen) const;
 

@@ -25,10 +25,11 @@ struct CrackVent {
 };
 
 struct CrackGasState {
-  std::vector<char> reached; // per CrackNetwork face: the chamber's gas loads it
-  double volume = 0.0;       // m^3 of the reached crack space inside the zone
-  double length = 0.0;       // m, reached crack length
-  int cracks = 0;            // cracks reached from the chamber
+  std::vector<char> reached;      // per CrackNetwork face: the chamber's gas loads it
+  std::vector<double> faceVolume; // per CrackNetwork face: m^3 between its sides (reached faces)
+  double volume = 0.0;            // m^3 of the reached crack space inside the zone
+  double length = 0.0;            // m, reached crack length
+  int cracks = 0;                 // cracks reached from the chamber
   CrackVent vent;
 };
 

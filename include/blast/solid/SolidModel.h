@@ -40,6 +40,15 @@ struct FragmentSummary {
   std::size_t triangles = 0;
 };
 
+// What a pressure has done on one face so far: its work on the solid (J), and the volume the face
+// swept while loaded (m^3, positive into the solid; both trapezoidal over the steps, as the
+// solid's energy balance counts them); and the rate it sweeps at now, if still loaded (m^3/s).
+struct PressureWork {
+  double work = 0.0;
+  double sweptVolume = 0.0;
+  double sweptRate = 0.0;
+};
+
 class SolidModel {
 public:
   SolidModel(Mesh mesh, SolidSettings settings);
@@ -67,6 +76,11 @@ public:
   void setDisplacement(const std::function<std::array<double, 2>(double x, double y)> &displacement);
   // Re-evaluates the nodal forces of the current state (forces()) without stepping.
   void updateForces();
+  // Re-reads the pressure functions (boundary and crack) at the current state and replaces their
+  // forces, the others kept: after a coupling changes what they return, the next step then carries
+  // the new pressures over all of it (its first half-kick too), so each face's work over the step
+  // is that pressure times the volume it sweeps.
+  void reloadPressures();
 
   // --- time stepping ---
   // One step of the current time step; returns it (s).
@@ -110,6 +124,11 @@ public:
   [[nodiscard]] double enclosedVolume(const std::string &name) const;
   // Reaction force of the constraints on a boundary's nodes, N (sum over its constrained nodes).
   [[nodiscard]] std::array<double, 2> reactionForce(const std::string &name) const;
+  // What the pressure loads did so far on each face of a boundary (by the face index that the
+  // pressure functions receive) and the crack pressure on each crack face (by failed-edge id, both
+  // sides): the shares of externalWork each face's gas gave, and the volume it swept while loaded.
+  [[nodiscard]] std::vector<PressureWork> pressureWork(const std::string &boundary) const;
+  [[nodiscard]] std::vector<PressureWork> crackPressureWork() const;
   // Resultant of the applied pressure/traction loads on a boundary at the last step, N.
   [[nodiscard]] std::array<double, 2> appliedLoad(const std::string &name) const;
 
@@ -125,6 +144,13 @@ public:
   [[nodiscard]] std::size_t erodedTriangleCount() const { return erodedNodes_.size() / 3; }
 
 private:
+  // The trapezoidal work of a face's load, and for a pressure the volume the face swept while
+  // loaded (the same trapezoid of its area vector, so that work = p x swept for a constant p).
+  struct LoadAccount {
+    std::array<double, 2> previousForce{}; // per node, N
+    std::array<double, 2> previousArea{};  // per node, m^2 (zero while unloaded)
+    PressureWork total;
+  };
   struct Interface {
     int edge = -1;
     std::array<double, 2> maxOpening{};
@@ -134,8 +160,7 @@ private:
     double penalty = 0.0;           // compression penalty f_t / initialOpening, Pa/m
     std::array<double, 2> stored{};
     std::array<double, 2> dissipated{};
-    std::array<double, 2> crackForcePrevious{}; // for the trapezoidal work of crack pressure
-    std::array<double, 2> crackForcePreviousB{};
+    std::array<LoadAccount, 2> crackSides{}; // the crack pressure on side A and side B
     bool separated = false;
     bool handedOver = false; // separated and apart enough to be contact faces
   };
@@ -143,8 +168,8 @@ private:
     int triangle = -1;
     int local = 0;
     int loadIndex = -1;
-    int faceIndex = 0;                     // index within its boundary
-    std::array<double, 2> previousForce{}; // per node
+    int faceIndex = 0; // index within its boundary
+    LoadAccount account;
   };
   struct Load {
     int group = -1;
@@ -172,7 +197,8 @@ private:
   template <bool Axisymmetric, bool StoreStress>
   Inversion elementForces(std::size_t begin, std::size_t end, double *force);
   void cohesiveForces(bool accumulateWork);
-  void loadForces(bool accumulateWork);
+  // `replace`: the state has not moved since the last evaluation; swap the loads' old forces for new.
+  void loadForces(bool accumulateWork, bool replace);
   void applyConstraints(double time);
   void kick(double halfStep);
   bool insertCracks();
@@ -197,6 +223,7 @@ private:
   [[nodiscard]] double elementStrainEnergy(std::size_t t) const;
   [[nodiscard]] std::array<int, 2> edgeNodes(int triangle, int local) const;
   [[nodiscard]] double faceWeight(int a, int b) const;
+  [[nodiscard]] double sweptRate(const LoadAccount &account, int a, int b) const;
 
   Mesh mesh_;
   SolidSettings settings_;
