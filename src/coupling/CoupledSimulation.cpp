@@ -158,6 +158,7 @@ CoupledSimulation::CoupledSimulation(std::unique_ptr<solid::SolidModel> solid,
                                             : (detonations.empty() ? 0.0 : detonations.back().time);
     heldVolumes_ = volumes_;
   }
+  wallWork_ = wallWork();
   integrator_ = std::make_unique<gas::NetworkIntegrator>(*network_, integrator);
   time_ = integrator_->time();
   loadSolid();
@@ -334,16 +335,29 @@ void CoupledSimulation::measureEnclosures() {
 CoupledSimulation::WallWork CoupledSimulation::wallWork() const {
   WallWork work;
   work.chamber.assign(couplings_.size(), {});
+  std::unordered_map<std::string, std::vector<solid::PressureWork>> boundaries; // read once each
   for (std::size_t c = 0; c < couplings_.size(); ++c) {
-    const auto faces = solid_->pressureWork(couplings_[c].boundary);
+    auto found = boundaries.find(couplings_[c].boundary);
+    if (found == boundaries.end()) {
+      found = boundaries.emplace(couplings_[c].boundary, solid_->pressureWork(couplings_[c].boundary)).first;
+    }
     for (int k : ownedFaces_[c]) {
-      work.chamber[c].work += faces[static_cast<std::size_t>(k)].work;
-      work.chamber[c].sweptVolume += faces[static_cast<std::size_t>(k)].sweptVolume;
-      work.chamber[c].sweptRate += faces[static_cast<std::size_t>(k)].sweptRate;
+      const auto &face = found->second[static_cast<std::size_t>(k)];
+      work.chamber[c].work += face.work;
+      work.chamber[c].sweptVolume += face.sweptVolume;
+      work.chamber[c].sweptRate += face.sweptRate;
     }
   }
   work.crackFace = solid_->crackPressureWork();
   return work;
+}
+
+std::unordered_map<int, std::size_t> CoupledSimulation::drivenIndex() const {
+  std::unordered_map<int, std::size_t> index;
+  for (std::size_t i = 0; i < driven_.size(); ++i) {
+    index.emplace(driven_[i], i);
+  }
+  return index;
 }
 
 std::vector<double> CoupledSimulation::sweptRates() const {
@@ -352,10 +366,7 @@ std::vector<double> CoupledSimulation::sweptRates() const {
   for (std::size_t c = 0; c < couplings_.size(); ++c) {
     rate[c] = now.chamber[c].sweptRate;
   }
-  std::unordered_map<int, std::size_t> drivenOf;
-  for (std::size_t i = 0; i < driven_.size(); ++i) {
-    drivenOf.emplace(driven_[i], i);
-  }
+  const auto drivenOf = drivenIndex();
   for (std::size_t i = 0; i < now.crackFace.size() && i < loads_->faceChamber.size(); ++i) {
     const auto found = drivenOf.find(loads_->faceChamber[i]);
     if (found != drivenOf.end()) {
@@ -368,10 +379,7 @@ std::vector<double> CoupledSimulation::sweptRates() const {
 CoupledSimulation::Sweep CoupledSimulation::sweep(const WallWork &before, const WallWork &after) const {
   Sweep out;
   out.driven.assign(driven_.size(), 0.0);
-  std::unordered_map<int, std::size_t> drivenOf;
-  for (std::size_t i = 0; i < driven_.size(); ++i) {
-    drivenOf.emplace(driven_[i], i);
-  }
+  const auto drivenOf = drivenIndex();
   for (std::size_t c = 0; c < couplings_.size(); ++c) {
     out.work += after.chamber[c].work - before.chamber[c].work;
     out.driven[c] += after.chamber[c].sweptVolume - before.chamber[c].sweptVolume;
@@ -454,9 +462,11 @@ double CoupledSimulation::macroStep(double limit) {
   // walls swept under them, so that the gas gives exactly the work its walls took.
   Sweep swept;
   const auto advanceWall = [&] {
-    const WallWork workBeforeSolid = wallWork();
+    // Nothing adds to the faces' accounts between two advances: the last one's end is this start.
     advanceSolid();
-    swept = sweep(workBeforeSolid, wallWork());
+    WallWork workAfterSolid = wallWork();
+    swept = sweep(wallWork_, workAfterSolid);
+    wallWork_ = std::move(workAfterSolid);
     std::vector<double> end = volumes_;
     for (std::size_t c = 0; c < couplings_.size(); ++c) {
       end[c] += swept.driven[c];

@@ -152,6 +152,8 @@ private:
   // Updates the cracks at time t and sets the volumes the faces joined give, at once.
   void joinCracks(double t);
   [[nodiscard]] WallWork wallWork() const;
+  // Network chamber -> its index among the driven chambers.
+  [[nodiscard]] std::unordered_map<int, std::size_t> drivenIndex() const;
   [[nodiscard]] Sweep sweep(const WallWork &before, const WallWork &after) const;
   // m^3/s each driven chamber's loaded walls sweep now (Strang's prediction of the half step).
   [[nodiscard]] std::vector<double> sweptRates() const;
@@ -180,6 +182,7 @@ private:
   std::vector<double> volumes_;                               // their gas volume at time_
   std::vector<double> pressures_;                             // Pa, of every network chamber at time_
   std::vector<std::vector<int>> ownedFaces_; // per coupling: the faces of its boundary it loads
+  WallWork wallWork_;                        // the faces' accounts at the end of the last advance
   // Lumped cracks, per coupling: the volume of each reached face (by failed-edge id), and what
   // the last update joined (+) or lost (-) at once.
   std::vector<std::unordered_map<int, double>> lumpedFaces_;
