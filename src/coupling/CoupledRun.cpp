@@ -91,10 +91,10 @@ CoupledRunSummary runCoupledModel(const io::InputNode &root, const CoupledRunOpt
     const auto integration = sim.integrator().statistics();
     std::printf(
         // (ARKODE's Newton and linear-setup counters restart at each resize of a growing network.)
-        "  gas network: %d chambers, %d conduits at the end; %ld failed steps, %ld Jacobians, %ld restarts, "
-        "%ld resizes\n",
-        sim.network().chamberCount(), sim.network().conduitCount(), integration.failedSteps,
-        integration.jacobianEvaluations, integration.restarts, integration.resizes);
+        "  gas network: %d chambers, %d conduits at the end (%zu real-gas flow tables); %ld failed steps, "
+        "%ld Jacobians, %ld restarts, %ld resizes\n",
+        sim.network().chamberCount(), sim.network().conduitCount(), sim.network().realGasTableCount(),
+        integration.failedSteps, integration.jacobianEvaluations, integration.restarts, integration.resizes);
     std::printf("  solid: %zu failed edges, %zu eroded debris triangles (%.6e J)\n",
                 sim.solid().failedEdgeCount(), sim.solid().erodedTriangleCount(),
                 sim.solid().energies().eroded);

@@ -202,12 +202,25 @@ void CoupledSimulation::loadSolid() {
   for (std::size_t i = 0; i < loads_->faceChamber.size(); ++i) {
     const int chamber = loads_->faceChamber[i];
     // While the pressure is held, the gas is not in the cracks (ref. [15]'s algorithm).
-    if (chamber >= 0 && !held) {
+    if (chamber >= 0 && !held && faceHoldsGas(static_cast<int>(i))) {
       loads_->face[i] = pressures_[static_cast<std::size_t>(chamber)];
     }
   }
   // The solid carries these pressures over the whole of its next advance.
   solid_->reloadPressures();
+}
+
+bool CoupledSimulation::faceHoldsGas(int face) const {
+  for (std::size_t c = 0; c < couplings_.size(); ++c) {
+    if (crackChambers_[c] && crackChambers_[c]->holdsGas(face)) {
+      return true;
+    }
+    const auto lumped = lumpedFaces_[c].find(face);
+    if (lumped != lumpedFaces_[c].end() && lumped->second > 0.0) {
+      return true;
+    }
+  }
+  return false;
 }
 
 void CoupledSimulation::updateCracks(double t) {
@@ -246,12 +259,19 @@ void CoupledSimulation::updateCracks(double t) {
       }
       loads_->faceChamber[i] = coupling.chamber;
       const auto last = lumpedFaces_[c].find(static_cast<int>(i));
-      const bool kept = last != lumpedFaces_[c].end() && last->second > 0.0; // closed faces join anew
+      const bool known = last != lumpedFaces_[c].end();
+      const bool kept = known && last->second > 0.0; // a face pressed shut joins anew
       const double volume = kept ? last->second : gas.faceVolume[i];
-      joined += kept ? 0.0 : volume;
+      joined += kept ? 0.0 : volume - (known ? last->second : 0.0);
       reached.emplace(static_cast<int>(i), volume);
     }
-    // A face it lost leaves its volume with the chamber (and the gas in it).
+    // A face it lost leaves its volume with the chamber (and the gas in it); one pressed shut has
+    // none left.
+    for (const auto &[face, volume] : lumpedFaces_[c]) {
+      if (volume < 0.0 && reached.find(face) == reached.end()) {
+        joined -= volume;
+      }
+    }
     lumpedFaces_[c] = std::move(reached);
     lumpedJoined_[c] += joined;
     state.crackVolume = 0.0;
@@ -285,22 +305,33 @@ void CoupledSimulation::updateCracks(double t) {
       state.vent = vent;
     }
   }
-  // The crack chambers added by this update join the driven chambers at their current volume.
-  for (std::size_t c = 0; c < couplings_.size(); ++c) {
-    if (!crackChambers_[c]) {
+  // The driven chambers: the coupled ones, then each coupling's crack chambers in their order
+  // (the order every loop over crackChambers_ meets them in); those added by this update join at
+  // their current volume.
+  const auto before = drivenIndex();
+  const std::size_t n = couplings_.size();
+  std::vector<int> driven(driven_.begin(), driven_.begin() + static_cast<std::ptrdiff_t>(n));
+  std::vector<double> volumes(volumes_.begin(), volumes_.begin() + static_cast<std::ptrdiff_t>(n));
+  std::vector<double> held;
+  if (!heldVolumes_.empty()) {
+    held.assign(heldVolumes_.begin(), heldVolumes_.begin() + static_cast<std::ptrdiff_t>(n));
+  }
+  for (const auto &chambers : crackChambers_) {
+    if (!chambers) {
       continue;
     }
-    for (const auto &crack : crackChambers_[c]->chambers()) {
-      if (std::find(driven_.begin() + static_cast<std::ptrdiff_t>(couplings_.size()), driven_.end(),
-                    crack.chamber) == driven_.end()) {
-        driven_.push_back(crack.chamber);
-        volumes_.push_back(crack.volume);
-        if (!heldVolumes_.empty()) {
-          heldVolumes_.push_back(crack.volume);
-        }
+    for (const auto &crack : chambers->chambers()) {
+      const auto found = before.find(crack.chamber);
+      driven.push_back(crack.chamber);
+      volumes.push_back(found != before.end() ? volumes_[found->second] : crack.volume);
+      if (!heldVolumes_.empty()) {
+        held.push_back(found != before.end() ? heldVolumes_[found->second] : crack.volume);
       }
     }
   }
+  driven_ = std::move(driven);
+  volumes_ = std::move(volumes);
+  heldVolumes_ = std::move(held);
 }
 
 void CoupledSimulation::joinCracks(double t) {
@@ -309,19 +340,29 @@ void CoupledSimulation::joinCracks(double t) {
   for (std::size_t c = 0; c < couplings_.size(); ++c) {
     volumes_[c] += lumpedJoined_[c];
   }
-  std::size_t i = couplings_.size();
-  for (const auto &chambers : crackChambers_) {
-    if (chambers) {
-      for (const auto &crack : chambers->chambers()) {
-        volumes_[i++] = crack.volume; // with what it joined; chambers added now start at theirs
-      }
-    }
-  }
+  takeCrackVolumes(volumes_); // with what they joined; chambers added now start at theirs
   for (std::size_t d = 0; d < driven_.size(); ++d) {
     network_->setExternalVolume(driven_[d], t, volumes_[d], 0.0);
   }
   integrator_->restart(); // new crack chambers join the state
   loadSolid();            // the pressures after the expansion, on the faces the gas now reaches
+}
+
+void CoupledSimulation::takeCrackVolumes(std::vector<double> &volumes) const {
+  std::size_t i = couplings_.size();
+  for (const auto &chambers : crackChambers_) {
+    if (!chambers) {
+      continue;
+    }
+    for (const auto &crack : chambers->chambers()) {
+      if (i >= driven_.size() || driven_[i] != crack.chamber) {
+        // A volume given to the wrong chamber moves gas without work (the borehole's parts once
+        // swapped their cracks' volumes this way): stop rather than go on.
+        throw Error("coupling: the crack chambers are out of step with the driven chambers");
+      }
+      volumes[i++] = crack.volume;
+    }
+  }
 }
 
 void CoupledSimulation::measureEnclosures() {
@@ -419,7 +460,17 @@ double CoupledSimulation::macroStep(double limit) {
   const double gasBefore = gasSeconds_;
   const double solidBefore = solidSeconds_;
   const double t0 = time_;
-  // k whole solid steps, unless the limit is within reach: then land on it.
+  // k whole solid steps, unless the limit or the next detonation cell is within reach: then land on
+  // it. A cell's gas then enters at a step's start, and the load (the half step's pressure) is that
+  // of the gas doing the step's work, not of the gas before the cell (a cell within a step made
+  // the interface work differ by ~1e-3 of the energy released while the column detonates).
+  const auto &cells = network_->detonations();
+  const auto nextCell =
+      std::upper_bound(cells.begin(), cells.end(), t0 * (1.0 + 1e-12),
+                       [](double t, const gas::DetonationEvent &cell) { return t < cell.time; });
+  if (nextCell != cells.end()) {
+    limit = std::min(limit, nextCell->time);
+  }
   const double dt = solid_->timeStep();
   const int k = settings_.solidStepsPerMacroStep;
   const bool landing = t0 + (k + 0.5) * dt >= limit;
@@ -474,11 +525,10 @@ double CoupledSimulation::macroStep(double limit) {
         crackChambers_[c]->moveWalls(swept.crackFace);
       }
       for (auto &[face, volume] : lumpedFaces_[c]) {
-        const double moved = volume + (static_cast<std::size_t>(face) < swept.crackFace.size()
-                                           ? swept.crackFace[static_cast<std::size_t>(face)]
-                                           : 0.0);
-        volume = closedFaceVolume(moved);
-        end[c] += volume - moved;
+        // Past zero the face holds no gas (faceHoldsGas), as a crack chamber's does.
+        if (static_cast<std::size_t>(face) < swept.crackFace.size()) {
+          volume += swept.crackFace[static_cast<std::size_t>(face)];
+        }
       }
       if (!(end[c] > 0.0) && !holding(t1)) {
         throw SolverError("coupling: the gas volume of chamber '" +
@@ -486,14 +536,7 @@ double CoupledSimulation::macroStep(double limit) {
                           " m^3 at t = " + std::to_string(t1) + " s (the solid has closed it)");
       }
     }
-    std::size_t i = couplings_.size();
-    for (const auto &chambers : crackChambers_) {
-      if (chambers) {
-        for (const auto &crack : chambers->chambers()) {
-          end[i++] = crack.volume;
-        }
-      }
-    }
+    takeCrackVolumes(end);
     measureEnclosures();
     return end;
   };

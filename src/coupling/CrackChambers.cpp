@@ -96,14 +96,16 @@ void CrackChambers::setGeometry(gas::ChamberNetwork &network, int conduit,
 // (a bound would hold the gas still while the faces take or give work). Only faces pressed past
 // the floor (penalty overlap of the order of a micron) meet the bound that keeps the gas's volume
 // positive.
-// A face's volume does not fall below zero: its sides are then together, and whatever more they
-// sweep towards each other is the solid's work against the gas that no gas receives (its energy
-// leaves the balance, it never enters it). The sides of separated debris are not a closed pocket:
-// the volume their motion sweeps is not the space between them, and unbounded it would let one
-// face's volume run far below zero and squeeze its chamber's gas into the floor volume while the
-// gas pushed the faces apart without expanding, a source of energy.
-double closedFaceVolume(double volume) {
-  return std::max(volume, 0.0);
+// A face whose sides sweep past each other (its volume at or below zero) holds no gas: the
+// coupling stops loading it (holdsGas) until a later update finds its sides apart and joins it
+// anew. Over the step in which they meet, the gas takes the whole volume they swept, so that it
+// receives the work the solid did on it (a bound at zero would drop that work from the balance:
+// 1.7e5 J of Example 3's first 0.34 ms). The sides of separated debris are not a closed pocket:
+// loaded on, a face pressed shut would run far below zero and squeeze its chamber's gas into the
+// floor volume while the gas pushed the faces apart without expanding.
+bool CrackChambers::holdsGas(int edge) const {
+  const auto found = counted_.find(edge);
+  return found != counted_.end() && found->second.volume > 0.0;
 }
 
 double CrackChambers::gasVolume(double faceVolume) const {
@@ -113,7 +115,7 @@ double CrackChambers::gasVolume(double faceVolume) const {
 void CrackChambers::moveWalls(std::span<const double> sweptVolume) {
   for (auto &[edge, face] : counted_) {
     if (edge >= 0 && static_cast<std::size_t>(edge) < sweptVolume.size()) {
-      const double volume = closedFaceVolume(face.volume + sweptVolume[static_cast<std::size_t>(edge)]);
+      const double volume = face.volume + sweptVolume[static_cast<std::size_t>(edge)];
       chambers_[static_cast<std::size_t>(face.owner)].faceVolume += volume - face.volume;
       face.volume = volume;
     }
@@ -260,7 +262,8 @@ void CrackChambers::update(const solid::SolidModel &solid, const solid::CrackNet
   // compression no wall does; a face of flying debris can hold far more than the crack).
   for (const auto &[edge, last] : counted_) {
     if (counted.find(edge) == counted.end()) {
-      chambers_[static_cast<std::size_t>(last.owner)].retained += last.volume;
+      // (a face pressed shut has none left: its volume returns, a free expansion)
+      chambers_[static_cast<std::size_t>(last.owner)].retained += std::max(last.volume, 0.0);
     }
   }
   counted_ = std::move(counted);

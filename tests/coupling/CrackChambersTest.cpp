@@ -168,15 +168,27 @@ TEST_CASE("crack chambers: volumes, merges and vents", "[coupling][cracks]") {
   cracks.moveWalls(swept);
   CHECK(cracks.chambers()[1].volume == Approx(4 * w * l + floor).epsilon(1e-12));
   CHECK(cracks.chambers()[0].volume == Approx(3 * w * l + floor).epsilon(1e-12));
-  // Walls that close take the gas down to the floor volume; faces pressed further keep zero volume
-  // each (their sides are together), so the gas keeps the floor volume.
+  // Walls that close take the gas down to the floor volume. Faces pressed further take the gas
+  // with them for that step (it receives the work their walls did on it) and then hold no gas: they
+  // carry no pressure until an update finds their sides apart again.
   std::fill(swept.begin(), swept.end(), 0.0);
   swept[20] = -w * l;
   swept[21] = -w * l;
   cracks.moveWalls(swept);
   CHECK(cracks.chambers()[1].volume == Approx(2 * w * l + floor).epsilon(1e-12));
-  swept[20] = -2 * w * l;
-  swept[21] = -2 * w * l;
+  CHECK(cracks.holdsGas(20));
+  swept[20] = -(w * l + 0.25 * floor);
+  swept[21] = -(w * l + 0.25 * floor);
   cracks.moveWalls(swept);
-  CHECK(cracks.chambers()[1].volume == Approx(floor).epsilon(1e-12));
+  CHECK(cracks.chambers()[1].volume == Approx(0.5 * floor).epsilon(1e-9));
+  CHECK_FALSE(cracks.holdsGas(20));
+  CHECK_FALSE(cracks.holdsGas(21));
+  CHECK(cracks.holdsGas(10));
+  CHECK_FALSE(cracks.holdsGas(12)); // out of the zone
+  // The next update joins them anew with the gap between their sides (a free expansion).
+  loaded.assign(opened.faces.size(), -1);
+  cracks.update(model, opened, network, 4e-6, {}, loaded);
+  CHECK(cracks.chambers()[1].volume == Approx(4 * w * l + floor).epsilon(1e-12));
+  CHECK(cracks.chambers()[1].joined == Approx(4 * w * l + 0.5 * floor).epsilon(1e-12));
+  CHECK(cracks.holdsGas(20));
 }

@@ -148,6 +148,8 @@ private:
   };
 
   [[nodiscard]] bool holding(double t) const;
+  // Whether a crack face (by failed-edge id) the gas reached holds gas (a positive volume).
+  [[nodiscard]] bool faceHoldsGas(int face) const;
   void updateCracks(double t);
   // Updates the cracks at time t and sets the volumes the faces joined give, at once.
   void joinCracks(double t);
@@ -157,6 +159,8 @@ private:
   [[nodiscard]] Sweep sweep(const WallWork &before, const WallWork &after) const;
   // m^3/s each driven chamber's loaded walls sweep now (Strang's prediction of the half step).
   [[nodiscard]] std::vector<double> sweptRates() const;
+  // Each crack chamber's volume into its place among the driven chambers' `volumes`.
+  void takeCrackVolumes(std::vector<double> &volumes) const;
   // The geometric volume the coupled chambers' boundaries enclose now (CoupledChamberState).
   void measureEnclosures();
   // Reads the pressure of every network chamber now and sets the loads the solid carries.

@@ -36,9 +36,6 @@ namespace blast::coupling {
 [[nodiscard]] gas::ConduitSpec crackConduit(std::string name, int from, int to,
                                             const gas::ConduitGeometry &geometry);
 
-// The volume of one crack face once its walls have swept: never below zero (its sides together).
-[[nodiscard]] double closedFaceVolume(double volume);
-
 struct CrackChamber {
   int chamber = -1;   // in the gas network
   int conduit = -1;   // from the coupled chamber into the crack
@@ -82,7 +79,12 @@ public:
   // The walls of the reached faces moved: `sweptVolume` (m^3, by failed-edge id CrackFace::edge)
   // is the volume each face's sides swept under the gas pressure (the work the solid took from
   // it divided by that pressure).
+  // A face's volume may fall below zero over the step in which its sides meet (the gas takes the
+  // whole volume they swept); it then holds no gas until an update joins it anew.
   void moveWalls(std::span<const double> sweptVolume);
+  // Whether the gas fills the face of this failed-edge id (reached, with a positive volume): only
+  // such faces carry its pressure.
+  [[nodiscard]] bool holdsGas(int edge) const;
 
   [[nodiscard]] const std::vector<CrackChamber> &chambers() const { return chambers_; }
   [[nodiscard]] double totalVolume() const;

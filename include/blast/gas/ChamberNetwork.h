@@ -83,6 +83,8 @@ public:
   // Applies to conduits added or updated afterwards.
   void shareCrackCharacteristics(double logStep = 0.025);
 
+  // Real-gas flow tables built so far (each costs milliseconds; conduits of equal shape share one).
+  [[nodiscard]] std::size_t realGasTableCount() const { return realGasTables_.size(); }
   [[nodiscard]] std::size_t stateSize() const;
   [[nodiscard]] std::vector<double> initialState() const;
   [[nodiscard]] int chamberCount() const { return static_cast<int>(chambers_.size()); }
