@@ -4,6 +4,7 @@
 #include "blast/core/Progress.h"
 #include "blast/coupling/CoupledHistory.h"
 #include "blast/coupling/CoupledModel.h"
+#include "blast/solid/ContactModel.h"
 #include "blast/solid/VtuWriter.h"
 
 #include <algorithm>
@@ -95,9 +96,10 @@ CoupledRunSummary runCoupledModel(const io::InputNode &root, const CoupledRunOpt
         "%ld Jacobians, %ld restarts, %ld resizes\n",
         sim.network().chamberCount(), sim.network().conduitCount(), sim.network().realGasTableCount(),
         integration.failedSteps, integration.jacobianEvaluations, integration.restarts, integration.resizes);
-    std::printf("  solid: %zu failed edges, %zu eroded debris triangles (%.6e J)\n",
+    const auto *contact = sim.solid().contact();
+    std::printf("  solid: %zu failed edges, %zu eroded debris triangles (%.6e J), %zu contact searches\n",
                 sim.solid().failedEdgeCount(), sim.solid().erodedTriangleCount(),
-                sim.solid().energies().eroded);
+                sim.solid().energies().eroded, contact != nullptr ? contact->searches() : std::size_t{0});
     std::printf(
         "  gas mass balance:   initial %.6e + detonated %.6e - vented %.6e = %.6e kg; in gas %.6e kg; "
         "relative error %.2e\n",

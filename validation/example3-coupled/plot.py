@@ -255,7 +255,7 @@ the whole step, so the work the solid takes from the gas loads is its own extern
 detonation front, out of the zone) do not change its volume. The gas's P dV
 ({gas_work["proposed"] / 1e6:.2f} MJ) differs from it by the splitting's time error:
 {float(np.max(interface_error)):.1e} of the energy released at most (at
-{t[int(np.argmax(interface_error))] * 1e6:.0f} us, while the cells detonate within macro steps),
+{t[int(np.argmax(interface_error))] * 1e6:.0f} us, among the first cells, when little energy is released yet),
 {float(interface_error[-1]):.1e} at {t[-1] * 1e3:.1f} ms. A crack face whose sides sweep past each other
 takes the gas with it for that step and then holds none until its sides part (docs/design.md).
 """)
