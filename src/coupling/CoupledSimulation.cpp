@@ -178,25 +178,31 @@ bool CoupledSimulation::holding(double t) const {
   return settings_.loading == Loading::held && t < heldUntil_ * (1.0 - 1e-12);
 }
 
-void CoupledSimulation::loadSolid() {
+void CoupledSimulation::readGas() {
   const auto chambers = network_->chamberStates(time_, integrator_->state());
   pressures_.resize(chambers.size());
   for (std::size_t i = 0; i < chambers.size(); ++i) {
     pressures_[i] = chambers[i].pressure;
   }
-  const bool held = holding(time_);
-  loads_->held = held;
   for (std::size_t c = 0; c < couplings_.size(); ++c) {
     auto &state = states_[c];
     state.pressure = pressures_[static_cast<std::size_t>(couplings_[c].chamber)];
-    loads_->chamber[c] = held ? settings_.heldPressure : state.pressure;
-    state.load = loads_->chamber[c];
     if (crackChambers_[c]) {
       state.crackGasMass = 0.0;
       for (const auto &crack : crackChambers_[c]->chambers()) {
         state.crackGasMass += chambers[static_cast<std::size_t>(crack.chamber)].mass;
       }
     }
+  }
+}
+
+void CoupledSimulation::loadSolid() {
+  readGas();
+  const bool held = holding(time_);
+  loads_->held = held;
+  for (std::size_t c = 0; c < couplings_.size(); ++c) {
+    loads_->chamber[c] = held ? settings_.heldPressure : states_[c].pressure;
+    states_[c].load = loads_->chamber[c];
   }
   loads_->face.assign(loads_->faceChamber.size(), 0.0);
   for (std::size_t i = 0; i < loads_->faceChamber.size(); ++i) {
@@ -321,11 +327,13 @@ void CoupledSimulation::updateCracks(double t) {
       continue;
     }
     for (const auto &crack : chambers->chambers()) {
-      const auto found = before.find(crack.chamber);
+      const int known = static_cast<std::size_t>(crack.chamber) < before.size()
+                            ? before[static_cast<std::size_t>(crack.chamber)]
+                            : -1;
       driven.push_back(crack.chamber);
-      volumes.push_back(found != before.end() ? volumes_[found->second] : crack.volume);
+      volumes.push_back(known >= 0 ? volumes_[static_cast<std::size_t>(known)] : crack.volume);
       if (!heldVolumes_.empty()) {
-        held.push_back(found != before.end() ? heldVolumes_[found->second] : crack.volume);
+        held.push_back(known >= 0 ? heldVolumes_[static_cast<std::size_t>(known)] : crack.volume);
       }
     }
   }
@@ -344,8 +352,7 @@ void CoupledSimulation::joinCracks(double t) {
   for (std::size_t d = 0; d < driven_.size(); ++d) {
     network_->setExternalVolume(driven_[d], t, volumes_[d], 0.0);
   }
-  integrator_->restart(); // new crack chambers join the state
-  loadSolid();            // the pressures after the expansion, on the faces the gas now reaches
+  integrator_->restart(); // new crack chambers join the state; the step loads the solid after
 }
 
 void CoupledSimulation::takeCrackVolumes(std::vector<double> &volumes) const {
@@ -393,10 +400,10 @@ CoupledSimulation::WallWork CoupledSimulation::wallWork() const {
   return work;
 }
 
-std::unordered_map<int, std::size_t> CoupledSimulation::drivenIndex() const {
-  std::unordered_map<int, std::size_t> index;
+std::vector<int> CoupledSimulation::drivenIndex() const {
+  std::vector<int> index(static_cast<std::size_t>(network_->chamberCount()), -1);
   for (std::size_t i = 0; i < driven_.size(); ++i) {
-    index.emplace(driven_[i], i);
+    index[static_cast<std::size_t>(driven_[i])] = static_cast<int>(i);
   }
   return index;
 }
@@ -409,9 +416,10 @@ std::vector<double> CoupledSimulation::sweptRates() const {
   }
   const auto drivenOf = drivenIndex();
   for (std::size_t i = 0; i < now.crackFace.size() && i < loads_->faceChamber.size(); ++i) {
-    const auto found = drivenOf.find(loads_->faceChamber[i]);
-    if (found != drivenOf.end()) {
-      rate[found->second] += now.crackFace[i].sweptRate;
+    const int chamber = loads_->faceChamber[i];
+    if (chamber >= 0 && drivenOf[static_cast<std::size_t>(chamber)] >= 0) {
+      rate[static_cast<std::size_t>(drivenOf[static_cast<std::size_t>(chamber)])] +=
+          now.crackFace[i].sweptRate;
     }
   }
   return rate;
@@ -430,9 +438,9 @@ CoupledSimulation::Sweep CoupledSimulation::sweep(const WallWork &before, const 
     const auto last = i < before.crackFace.size() ? before.crackFace[i] : solid::PressureWork{};
     out.work += after.crackFace[i].work - last.work;
     out.crackFace[i] = after.crackFace[i].sweptVolume - last.sweptVolume;
-    const auto found = drivenOf.find(i < loads_->faceChamber.size() ? loads_->faceChamber[i] : -1);
-    if (found != drivenOf.end()) {
-      out.driven[found->second] += out.crackFace[i];
+    const int chamber = i < loads_->faceChamber.size() ? loads_->faceChamber[i] : -1;
+    if (chamber >= 0 && drivenOf[static_cast<std::size_t>(chamber)] >= 0) {
+      out.driven[static_cast<std::size_t>(drivenOf[static_cast<std::size_t>(chamber)])] += out.crackFace[i];
     }
   }
   return out;
@@ -577,7 +585,9 @@ double CoupledSimulation::macroStep(double limit) {
       network_->setExternalVolume(driven_[i], t1, volumes_[i], 0.0);
     }
   }
-  loadSolid();
+  // The pressures now, for records; the next step loads the solid (Lie with these, Strang with its
+  // half step's), so that the loads stay what the solid carried over this one.
+  readGas();
   couplingSeconds_ += seconds(stepStart) - (gasSeconds_ - gasBefore) - (solidSeconds_ - solidBefore);
   return span;
 }

@@ -104,8 +104,8 @@ void CrackChambers::setGeometry(gas::ChamberNetwork &network, int conduit,
 // loaded on, a face pressed shut would run far below zero and squeeze its chamber's gas into the
 // floor volume while the gas pushed the faces apart without expanding.
 bool CrackChambers::holdsGas(int edge) const {
-  const auto found = counted_.find(edge);
-  return found != counted_.end() && found->second.volume > 0.0;
+  const auto k = static_cast<std::size_t>(edge);
+  return edge >= 0 && k < counted_.size() && counted_[k].owner >= 0 && counted_[k].volume > 0.0;
 }
 
 double CrackChambers::gasVolume(double faceVolume) const {
@@ -113,8 +113,9 @@ double CrackChambers::gasVolume(double faceVolume) const {
 }
 
 void CrackChambers::moveWalls(std::span<const double> sweptVolume) {
-  for (auto &[edge, face] : counted_) {
-    if (edge >= 0 && static_cast<std::size_t>(edge) < sweptVolume.size()) {
+  for (int edge : countedEdges_) {
+    if (static_cast<std::size_t>(edge) < sweptVolume.size()) {
+      auto &face = counted_[static_cast<std::size_t>(edge)];
       const double volume = face.volume + sweptVolume[static_cast<std::size_t>(edge)];
       chambers_[static_cast<std::size_t>(face.owner)].faceVolume += volume - face.volume;
       face.volume = volume;
@@ -146,17 +147,25 @@ void CrackChambers::update(const solid::SolidModel &solid, const solid::CrackNet
         0.25 *
             (x[2 * f.sideA[0] + 1] + x[2 * f.sideA[1] + 1] + x[2 * f.sideB[0] + 1] + x[2 * f.sideB[1] + 1])};
   };
-  std::unordered_map<int, int> faceOfEdge;
+  // Per failed-edge id (dense: the ids run from 0 up as edges fail).
+  std::size_t edges = counted_.size();
+  for (const auto &f : cracks.faces) {
+    edges = std::max(edges, static_cast<std::size_t>(f.edge) + 1);
+  }
+  owner_.resize(std::max(owner_.size(), edges), -1);
+  counted_.resize(edges);
+  std::vector<int> faceOfEdge(edges, -1);
   for (std::size_t i = 0; i < cracks.faces.size(); ++i) {
-    faceOfEdge.emplace(cracks.faces[i].edge, static_cast<int>(i));
+    faceOfEdge[static_cast<std::size_t>(cracks.faces[i].edge)] = static_cast<int>(i);
   }
   std::map<std::pair<int, int>, int> junction; // chambers joined by a merge -> the face where they meet
-  std::unordered_map<int, Counted> counted;    // faces the gas reaches now
+  std::vector<Counted> counted(edges);         // faces the gas reaches now
+  std::vector<int> countedEdges;
   const auto meshNode = solid.meshNodes();
-  const auto ownerOf = [&](const solid::CrackFace &f) {
-    const auto found = owner_.find(f.edge);
-    return found == owner_.end() ? -1 : found->second;
-  };
+  // Per mesh node, within one crack: the first owner whose face touches it, and that face.
+  std::vector<std::pair<int, int>> meeting(meshNode.size(), {-1, -1});
+  std::vector<std::size_t> met;
+  const auto ownerOf = [&](const solid::CrackFace &f) { return owner_[static_cast<std::size_t>(f.edge)]; };
   for (const auto &crack : cracks.cracks) {
     if (!crack.touches(group_) || crack.orderedFaces.empty()) {
       continue;
@@ -201,8 +210,10 @@ void CrackChambers::update(const solid::SolidModel &solid, const solid::CrackNet
       chambers_.push_back(c);
       reach.emplace_back();
     }
-    std::unordered_map<int, std::pair<int, int>> meeting; // mesh node -> (first owner there, its face)
-    meeting.reserve(2 * crack.orderedFaces.size());
+    for (const std::size_t node : met) {
+      meeting[node] = {-1, -1};
+    }
+    met.clear();
     bool left = false;
     for (int i : crack.orderedFaces) {
       const auto &f = cracks.faces[i];
@@ -215,17 +226,18 @@ void CrackChambers::update(const solid::SolidModel &solid, const solid::CrackNet
           continue;
         }
         owner = current;
-        owner_.emplace(f.edge, owner);
+        owner_[static_cast<std::size_t>(f.edge)] = owner;
       }
       current = owner;
       // Chambers meet where faces of both share a node of the mesh (the faces' order is by hop
       // distance, not along one path, so neighbours in it need not touch).
       for (int node : {f.sideA[0], f.sideA[1]}) {
-        auto &[first, firstFace] =
-            meeting.try_emplace(meshNode[static_cast<std::size_t>(node)], -1, -1).first->second;
+        const auto at = static_cast<std::size_t>(meshNode[static_cast<std::size_t>(node)]);
+        auto &[first, firstFace] = meeting[at];
         if (first < 0) {
           first = owner;
           firstFace = i;
+          met.push_back(at);
         } else if (first != owner) {
           const auto pair = std::minmax(first, owner);
           const int narrower =
@@ -250,28 +262,34 @@ void CrackChambers::update(const solid::SolidModel &solid, const solid::CrackNet
       // A face the gas did not reach at the last update joins at once with the space between its
       // sides; a face it reached then keeps the volume its walls' work gave it.
       // A face closed to zero volume joins again as a new one when its sides part.
-      const auto last = counted_.find(f.edge);
-      const bool kept = last != counted_.end() && last->second.volume > 0.0;
-      const double faceVolume = kept ? last->second.volume : w * f.length * width(m[0]);
+      const auto &last = counted_[static_cast<std::size_t>(f.edge)];
+      const bool kept = last.owner >= 0 && last.volume > 0.0;
+      const double faceVolume = kept ? last.volume : w * f.length * width(m[0]);
       r.volume += faceVolume;
-      counted[f.edge] = {owner, faceVolume};
+      counted[static_cast<std::size_t>(f.edge)] = {owner, faceVolume};
+      countedEdges.push_back(f.edge);
     }
   }
   // Faces counted at the last update and no longer (out of the zone, closed off): the chamber
   // keeps their volume, and the gas in it (dropping it would squeeze that gas into the rest, a
   // compression no wall does; a face of flying debris can hold far more than the crack).
-  for (const auto &[edge, last] : counted_) {
-    if (counted.find(edge) == counted.end()) {
+  for (int edge : countedEdges_) {
+    const auto k = static_cast<std::size_t>(edge);
+    if (counted[k].owner < 0) {
       // (a face pressed shut has none left: its volume returns, a free expansion)
-      chambers_[static_cast<std::size_t>(last.owner)].retained += std::max(last.volume, 0.0);
+      chambers_[static_cast<std::size_t>(counted_[k].owner)].retained += std::max(counted_[k].volume, 0.0);
     }
   }
   counted_ = std::move(counted);
+  countedEdges_ = std::move(countedEdges);
   // Each chamber's own mouth: the face it started from.
   for (std::size_t k = 0; k < chambers_.size(); ++k) {
-    const auto found = faceOfEdge.find(chambers_[k].mouthEdge);
-    if (found != faceOfEdge.end()) {
-      const auto &f = cracks.faces[static_cast<std::size_t>(found->second)];
+    const int mouth = chambers_[k].mouthEdge;
+    const int found = mouth >= 0 && static_cast<std::size_t>(mouth) < edges
+                          ? faceOfEdge[static_cast<std::size_t>(mouth)]
+                          : -1;
+    if (found >= 0) {
+      const auto &f = cracks.faces[static_cast<std::size_t>(found)];
       reach[k].mouth = aperture(f);
       reach[k].mouthWidth = width(middle(f)[0]);
     }

@@ -154,8 +154,8 @@ private:
   // Updates the cracks at time t and sets the volumes the faces joined give, at once.
   void joinCracks(double t);
   [[nodiscard]] WallWork wallWork() const;
-  // Network chamber -> its index among the driven chambers.
-  [[nodiscard]] std::unordered_map<int, std::size_t> drivenIndex() const;
+  // Per network chamber: its index among the driven chambers, or -1.
+  [[nodiscard]] std::vector<int> drivenIndex() const;
   [[nodiscard]] Sweep sweep(const WallWork &before, const WallWork &after) const;
   // m^3/s each driven chamber's loaded walls sweep now (Strang's prediction of the half step).
   [[nodiscard]] std::vector<double> sweptRates() const;
@@ -163,7 +163,9 @@ private:
   void takeCrackVolumes(std::vector<double> &volumes) const;
   // The geometric volume the coupled chambers' boundaries enclose now (CoupledChamberState).
   void measureEnclosures();
-  // Reads the pressure of every network chamber now and sets the loads the solid carries.
+  // Reads the pressure of every network chamber now (pressures_, CoupledChamberState).
+  void readGas();
+  // Reads them and sets the loads the solid carries over its next advance.
   void loadSolid();
   void advanceGas(double from, double to, std::span<const double> volumeFrom,
                   std::span<const double> volumeTo);

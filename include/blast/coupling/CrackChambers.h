@@ -20,7 +20,6 @@
 #include <map>
 #include <span>
 #include <string>
-#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -106,12 +105,13 @@ private:
   double floorVolume_;
   double tolerance_;
   std::vector<CrackChamber> chambers_;
-  std::unordered_map<int, int> owner_; // failed-edge id -> index into chambers_
+  std::vector<int> owner_; // by failed-edge id: index into chambers_, or -1
   struct Counted {
-    int owner = -1;      // index into chambers_
+    int owner = -1;      // index into chambers_; -1: not reached
     double volume = 0.0; // m^3 at the last update
   };
-  std::unordered_map<int, Counted> counted_; // faces the gas reached at the last update
+  std::vector<Counted> counted_;  // by failed-edge id: the faces the gas reached at the last update
+  std::vector<int> countedEdges_; // their ids
   struct Link {
     int conduit = -1;
     bool open = false;
