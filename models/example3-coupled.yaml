@@ -86,6 +86,8 @@ solid:
 coupling:
   splitting: strang            # lie | strang
   solid_steps_per_macro_step: 1
+  max_solid_steps_per_macro_step: 1 # > 1: the macro step adapts to the gas's pressure changes
+  macro_step_pressure_change: 0.01
   loading: coupled             # coupled (the paper's proposed algorithm) | held (ref. [15])
   held_pressure: 1.0e10        # Pa, with `held`: Table 4's P_exp on the borehole wall until
   held_until: -1.0             # s, the end of detonation (-1: the last cell's time)

@@ -90,6 +90,15 @@ CoupledModel loadCoupledModel(const io::InputNode &root) {
       coupling.choice("splitting", "strang", {"lie", "strang"}) == "lie" ? Splitting::lie : Splitting::strang;
   settings.solidStepsPerMacroStep =
       static_cast<int>(coupling.integer("solid_steps_per_macro_step", 1, Range::closed(1, 1000)));
+  settings.maxSolidStepsPerMacroStep = static_cast<int>(coupling.integer(
+      "max_solid_steps_per_macro_step", settings.solidStepsPerMacroStep, Range::closed(1, 1000)));
+  if (settings.maxSolidStepsPerMacroStep < settings.solidStepsPerMacroStep) {
+    coupling.fail("max_solid_steps_per_macro_step", "must be at least solid_steps_per_macro_step (" +
+                                                        std::to_string(settings.solidStepsPerMacroStep) +
+                                                        ")");
+  }
+  settings.macroStepPressureChange =
+      coupling.number("macro_step_pressure_change", 0.01, Range::open(0.0, 1.0), "1");
   settings.crackUpdateInterval =
       static_cast<int>(coupling.integer("crack_update_interval", 1, Range::closed(1, 1000)));
   settings.ventUpdateTolerance = coupling.number("vent_update_tolerance", 0.02, Range::open(0.0, 1.0), "1");

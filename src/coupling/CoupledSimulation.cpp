@@ -42,6 +42,12 @@ CoupledSimulation::CoupledSimulation(std::unique_ptr<solid::SolidModel> solid,
     throw Error("coupling: no chamber is coupled to the solid");
   }
   settings_.solidStepsPerMacroStep = std::max(1, settings_.solidStepsPerMacroStep);
+  settings_.maxSolidStepsPerMacroStep =
+      std::max(settings_.solidStepsPerMacroStep, settings_.maxSolidStepsPerMacroStep);
+  if (!(settings_.macroStepPressureChange > 0.0)) {
+    throw Error("coupling: the pressure change that sets the macro step must be positive");
+  }
+  stepsPerMacroStep_ = settings_.solidStepsPerMacroStep;
   settings_.crackUpdateInterval = std::max(1, settings_.crackUpdateInterval);
   const std::size_t n = couplings_.size();
   states_.resize(n);
@@ -480,7 +486,8 @@ double CoupledSimulation::macroStep(double limit) {
     limit = std::min(limit, nextCell->time);
   }
   const double dt = solid_->timeStep();
-  const int k = settings_.solidStepsPerMacroStep;
+  const int k = stepsPerMacroStep_;
+  const std::vector<double> pressuresBefore = pressures_;
   const bool landing = t0 + (k + 0.5) * dt >= limit;
   double t1 = landing ? limit : t0 + k * dt;
   double span = t1 - t0;
@@ -588,8 +595,34 @@ double CoupledSimulation::macroStep(double limit) {
   // The pressures now, for records; the next step loads the solid (Lie with these, Strang with its
   // half step's), so that the loads stay what the solid carried over this one.
   readGas();
+  adaptMacroStep(pressuresBefore);
   couplingSeconds_ += seconds(stepStart) - (gasSeconds_ - gasBefore) - (solidSeconds_ - solidBefore);
   return span;
+}
+
+void CoupledSimulation::adaptMacroStep(std::span<const double> pressuresBefore) {
+  if (settings_.maxSolidStepsPerMacroStep <= settings_.solidStepsPerMacroStep) {
+    return;
+  }
+  // The change that matters is the load's: measured against the largest pressure, so that a crack
+  // chamber filling from the atmosphere counts by what it adds, not by its own ratio.
+  double largest = 0.0;
+  double change = 0.0;
+  for (const int chamber : driven_) {
+    const auto i = static_cast<std::size_t>(chamber);
+    const double before = i < pressuresBefore.size() ? pressuresBefore[i] : 0.0;
+    largest = std::max({largest, before, pressures_[i]});
+    change = std::max(change, std::abs(pressures_[i] - before));
+  }
+  const double target = settings_.macroStepPressureChange;
+  const double ratio = largest > 0.0 ? change / largest : 0.0;
+  // Halved at once when the pressures move too fast (a cell, a new crack, a gas spring ringing),
+  // grown by one step at a time while they move at less than half the target.
+  if (ratio > target) {
+    stepsPerMacroStep_ = std::max(settings_.solidStepsPerMacroStep, stepsPerMacroStep_ / 2);
+  } else if (ratio < 0.5 * target) {
+    stepsPerMacroStep_ = std::min(settings_.maxSolidStepsPerMacroStep, stepsPerMacroStep_ + 1);
+  }
 }
 
 void CoupledSimulation::advanceTo(double time) {

@@ -85,11 +85,32 @@ void ContactModel::setSurface(std::vector<Face> faces, std::vector<int> faceFrag
     newFaceByNodes[f] = {faces[f][0], faces[f][1], static_cast<int>(f)};
   }
   std::sort(newFaceByNodes.begin(), newFaceByNodes.end());
+  std::vector<Face> oldFaces = faces_;
+  std::sort(oldFaces.begin(), oldFaces.end());
+  const auto isOld = [&](const Face &face) {
+    return std::binary_search(oldFaces.begin(), oldFaces.end(), face);
+  };
+  std::vector<int> addedFaces;
+  for (std::size_t f = 0; f < faces.size(); ++f) {
+    if (!isOld(faces[f])) {
+      addedFaces.push_back(static_cast<int>(f));
+    }
+  }
+  // The last search still holds for the nodes and faces that stay (they have not moved beyond the
+  // buffer since): the next call then only searches around what changed, unless most did.
+  const bool incremental =
+      !searchNeeded_ && !incrementalPending_ && searches_ > 0 && 4 * addedFaces.size() < faces.size();
   std::vector<Candidate> kept;
   kept.reserve(candidates_.size());
   for (Candidate c : candidates_) {
     if (!c.wasActive && !(c.initialDepth > 0.0)) {
-      continue; // an allowance must survive, or the pair would reappear at its full depth
+      if (!incremental) {
+        continue; // an allowance must survive, or the pair would reappear at its full depth
+      }
+      Candidate found; // found again, as a full search would find it: unevaluated
+      found.node = c.node;
+      found.face = c.face;
+      c = found;
     }
     const Face &old = faces_[static_cast<std::size_t>(c.face)];
     const auto it = std::lower_bound(newFaceByNodes.begin(), newFaceByNodes.end(),
@@ -113,13 +134,35 @@ void ContactModel::setSurface(std::vector<Face> faces, std::vector<int> faceFrag
   originalNode_.assign(originalNode.begin(), originalNode.end());
   nodeCount_ = nodeCount;
 
-  // Positions at the previous call, carried over by node id (the friction increments use them).
+  // Positions at the previous call and at the last search, carried over by node id (the friction
+  // increments use the first, the search's validity the second).
   std::vector<std::array<double, 2>> previousByNode;
   std::vector<int> previousNodes;
+  std::vector<std::array<double, 2>> searchedAt;
+  std::vector<int> searchedNodes;
   for (std::size_t slot = 0; slot < surfaceNodes_.size(); ++slot) {
     if (hasPrevious_[slot] != 0) {
       previousNodes.push_back(surfaceNodes_[slot]);
       previousByNode.push_back({previousPositions_[2 * slot], previousPositions_[2 * slot + 1]});
+    }
+    if (incremental && searched_[slot] != 0) {
+      searchedNodes.push_back(surfaceNodes_[slot]);
+      searchedAt.push_back({searchPositions_[2 * slot], searchPositions_[2 * slot + 1]});
+    }
+  }
+  // Nodes whose own faces changed (their pairings may have): the ends of faces added or removed.
+  std::vector<int> changedNodes;
+  if (incremental) {
+    for (const int f : addedFaces) {
+      changedNodes.insert(changedNodes.end(),
+                          {faces_[static_cast<std::size_t>(f)][0], faces_[static_cast<std::size_t>(f)][1]});
+    }
+    for (const Face &face : oldFaces) {
+      const auto it = std::lower_bound(newFaceByNodes.begin(), newFaceByNodes.end(),
+                                       std::tuple<int, int, int>{face[0], face[1], -1});
+      if (it == newFaceByNodes.end() || std::get<0>(*it) != face[0] || std::get<1>(*it) != face[1]) {
+        changedNodes.insert(changedNodes.end(), {face[0], face[1]});
+      }
     }
   }
   nodeSlot_.assign(nodeCount_, -1);
@@ -164,6 +207,33 @@ void ContactModel::setSurface(std::vector<Face> faces, std::vector<int> faceFrag
   });
 
   searchPositions_.assign(2 * surfaceNodes_.size(), 0.0);
+  searched_.assign(surfaceNodes_.size(), 0);
+  for (std::size_t k = 0; k < searchedNodes.size(); ++k) {
+    const auto node = static_cast<std::size_t>(searchedNodes[k]);
+    if (node < nodeCount_ && nodeSlot_[node] >= 0) {
+      const auto slot = static_cast<std::size_t>(nodeSlot_[node]);
+      searchPositions_[2 * slot] = searchedAt[k][0];
+      searchPositions_[2 * slot + 1] = searchedAt[k][1];
+      searched_[slot] = 1;
+    }
+  }
+  pendingFaces_.clear();
+  pendingSlots_.clear();
+  if (incremental) {
+    pendingFaces_ = std::move(addedFaces);
+    for (const int node : changedNodes) {
+      if (static_cast<std::size_t>(node) < nodeCount_ && nodeSlot_[static_cast<std::size_t>(node)] >= 0) {
+        pendingSlots_.push_back(nodeSlot_[static_cast<std::size_t>(node)]);
+      }
+    }
+    for (std::size_t slot = 0; slot < surfaceNodes_.size(); ++slot) {
+      if (searched_[slot] == 0) {
+        pendingSlots_.push_back(static_cast<int>(slot)); // new on the surface
+      }
+    }
+    std::sort(pendingSlots_.begin(), pendingSlots_.end());
+    pendingSlots_.erase(std::unique(pendingSlots_.begin(), pendingSlots_.end()), pendingSlots_.end());
+  }
   previousPositions_.assign(2 * surfaceNodes_.size(), 0.0);
   hasPrevious_.assign(surfaceNodes_.size(), 0);
   for (std::size_t k = 0; k < previousNodes.size(); ++k) {
@@ -177,7 +247,8 @@ void ContactModel::setSurface(std::vector<Face> faces, std::vector<int> faceFrag
   }
   tributary_.assign(surfaceNodes_.size(), 0.0);
   shortestFace_.assign(surfaceNodes_.size(), 0.0);
-  searchNeeded_ = true;
+  searchNeeded_ = !incremental;
+  incrementalPending_ = incremental;
 }
 
 bool ContactModel::facesShareNode(int f, int g) const {
@@ -368,6 +439,8 @@ void ContactModel::search(std::span<const double> positions) {
     searchPositions_[2 * slot] = p.x;
     searchPositions_[2 * slot + 1] = p.y;
   }
+  searched_.assign(surfaceNodes_.size(), 1);
+  incrementalPending_ = false;
 
   // Merge the friction state of pairs found again (both lists are sorted by node, then face). A
   // pair in contact is always found again: its distance is below the search radius.
@@ -397,6 +470,107 @@ void ContactModel::search(std::span<const double> positions) {
   ++searches_;
 }
 
+void ContactModel::searchChanges(std::span<const double> positions) {
+  // Until the next full search a node moves at most 2 buffers from where it is now (its old search
+  // point may lie a buffer behind), and so may each end of a face: pairs found within 4 buffers
+  // (plus the penetration cap) stay complete until then.
+  const double reach = 4.0 * parameters_.searchBuffer;
+  const double ratio = parameters_.maxPenetrationRatio;
+  const auto radiusOf = [&](const Vec2 &a, const Vec2 &b) {
+    const double length = std::sqrt((b.x - a.x) * (b.x - a.x) + (b.y - a.y) * (b.y - a.y));
+    return reach + ratio * (length + reach);
+  };
+  const auto boxOf = [&](std::size_t f) {
+    const Vec2 a = at(positions, faces_[f][0]);
+    const Vec2 b = at(positions, faces_[f][1]);
+    const double radius = radiusOf(a, b);
+    return Box{std::min(a.x, b.x) - radius, std::min(a.y, b.y) - radius, std::max(a.x, b.x) + radius,
+               std::max(a.y, b.y) + radius};
+  };
+  newCandidates_.clear();
+  const auto consider = [&](std::size_t slot, std::size_t f) {
+    const int restriction = pairing(static_cast<int>(slot), static_cast<int>(f));
+    if (restriction == excluded) {
+      return;
+    }
+    const Vec2 p = at(positions, surfaceNodes_[slot]);
+    const Vec2 a = at(positions, faces_[f][0]);
+    const Vec2 b = at(positions, faces_[f][1]);
+    const double radius = radiusOf(a, b);
+    if (squaredDistanceToSegment(p, a, b) <= radius * radius) {
+      Candidate c;
+      c.node = surfaceNodes_[slot];
+      c.face = static_cast<int>(f);
+      c.slot = static_cast<int>(slot);
+      c.ownFace = restriction;
+      newCandidates_.push_back(c);
+    }
+  };
+  // The nodes whose own faces changed, or that are new on the surface, against every face.
+  if (!pendingSlots_.empty()) {
+    boxes_.resize(faces_.size());
+    for (std::size_t f = 0; f < faces_.size(); ++f) {
+      boxes_[f] = boxOf(f);
+    }
+    grid_.build(boxes_);
+    for (const int slot : pendingSlots_) {
+      const Vec2 p = at(positions, surfaceNodes_[static_cast<std::size_t>(slot)]);
+      grid_.forEachBoxContaining(p.x, p.y,
+                                 [&](std::size_t f) { consider(static_cast<std::size_t>(slot), f); });
+    }
+  }
+  // Every node against the new faces.
+  if (!pendingFaces_.empty()) {
+    boxes_.resize(pendingFaces_.size());
+    for (std::size_t k = 0; k < pendingFaces_.size(); ++k) {
+      boxes_[k] = boxOf(static_cast<std::size_t>(pendingFaces_[k]));
+    }
+    grid_.build(boxes_);
+    for (std::size_t slot = 0; slot < surfaceNodes_.size(); ++slot) {
+      const Vec2 p = at(positions, surfaceNodes_[slot]);
+      grid_.forEachBoxContaining(
+          p.x, p.y, [&](std::size_t k) { consider(slot, static_cast<std::size_t>(pendingFaces_[k])); });
+    }
+  }
+  // The pairs kept from the last search take their restriction afresh (the nodes' own faces may
+  // have changed), then the new ones join them, the kept state first where both found a pair.
+  for (Candidate &c : candidates_) {
+    c.ownFace = pairing(c.slot, c.face);
+  }
+  std::erase_if(candidates_, [](const Candidate &c) { return c.ownFace == excluded; });
+  const auto kept = static_cast<std::ptrdiff_t>(candidates_.size());
+  candidates_.insert(candidates_.end(), newCandidates_.begin(), newCandidates_.end());
+  const auto byPair = [](const Candidate &x, const Candidate &y) {
+    return std::tie(x.node, x.face) < std::tie(y.node, y.face);
+  };
+  std::sort(candidates_.begin() + kept, candidates_.end(), byPair);
+  std::inplace_merge(candidates_.begin(), candidates_.begin() + kept, candidates_.end(), byPair);
+  candidates_.erase(std::unique(candidates_.begin(), candidates_.end(),
+                                [](const Candidate &x, const Candidate &y) {
+                                  return x.node == y.node && x.face == y.face;
+                                }),
+                    candidates_.end());
+  groupStart_.clear();
+  for (std::size_t c = 0; c < candidates_.size(); ++c) {
+    if (c == 0 || candidates_[c].node != candidates_[c - 1].node) {
+      groupStart_.push_back(c);
+    }
+  }
+  groupStart_.push_back(candidates_.size());
+  for (std::size_t slot = 0; slot < surfaceNodes_.size(); ++slot) {
+    if (searched_[slot] == 0) {
+      const Vec2 p = at(positions, surfaceNodes_[slot]);
+      searchPositions_[2 * slot] = p.x;
+      searchPositions_[2 * slot + 1] = p.y;
+      searched_[slot] = 1;
+    }
+  }
+  pendingFaces_.clear();
+  pendingSlots_.clear();
+  incrementalPending_ = false;
+  ++partialSearches_;
+}
+
 void ContactModel::addForces(std::span<const double> positions, std::span<const double> velocities, double dt,
                              std::span<double> forces) {
   const std::size_t values = 2 * nodeCount_;
@@ -417,7 +591,7 @@ void ContactModel::addForces(std::span<const double> positions, std::span<const 
       throw SolverError("contact: node " + std::to_string(surfaceNodes_[slot]) +
                         " has a non-finite position (the solid state has diverged)");
     }
-    if (!searchNeeded_) {
+    if (!searchNeeded_ && searched_[slot] != 0) {
       const double dx = p.x - searchPositions_[2 * slot];
       const double dy = p.y - searchPositions_[2 * slot + 1];
       searchNeeded_ = dx * dx + dy * dy > buffer * buffer;
@@ -425,6 +599,8 @@ void ContactModel::addForces(std::span<const double> positions, std::span<const 
   }
   if (searchNeeded_) {
     search(positions);
+  } else if (incrementalPending_) {
+    searchChanges(positions);
   }
 
   computeTributary(positions, tributary_, shortestFace_, &faceGeometry_);
@@ -790,6 +966,9 @@ std::size_t ContactModel::activeContacts() const {
 }
 std::size_t ContactModel::searches() const {
   return searches_;
+}
+std::size_t ContactModel::partialSearches() const {
+  return partialSearches_;
 }
 std::size_t ContactModel::candidatePairs() const {
   return candidates_.size();

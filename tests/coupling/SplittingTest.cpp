@@ -44,9 +44,12 @@ struct Outcome {
   InterfaceBalance balance;
   double solidWork = 0.0; // J, the solid's own account of the external work
   double gasEnergy = 0.0; // J, initial gas energy
+  long macroSteps = 0;
 };
 
-Outcome run(Splitting splitting, int k, double solidStep, DetonationFront front = {}) {
+// maxK > k: the macro step adapts between k and maxK to keep the pressure change per step near `change`.
+Outcome run(Splitting splitting, int k, double solidStep, DetonationFront front = {}, int maxK = 0,
+            double change = 0.01) {
   auto network = std::make_unique<gas::ChamberNetwork>(std::make_shared<gas::IdealGas>(1.4, 287.0),
                                                        gas::FlowMode::consistent);
   gas::ChamberSpec holeSpec;
@@ -71,6 +74,8 @@ Outcome run(Splitting splitting, int k, double solidStep, DetonationFront front 
   CouplingSettings settings;
   settings.splitting = splitting;
   settings.solidStepsPerMacroStep = k;
+  settings.maxSolidStepsPerMacroStep = maxK;
+  settings.macroStepPressureChange = change;
   ChamberCoupling coupling;
   coupling.chamber = hole;
   coupling.boundary = "hole";
@@ -87,6 +92,7 @@ Outcome run(Splitting splitting, int k, double solidStep, DetonationFront front 
   out.balance = sim.interfaceBalance();
   out.solidWork = sim.solid().energies().externalWork;
   out.gasEnergy = energy0;
+  out.macroSteps = sim.macroSteps();
   return out;
 }
 
@@ -179,4 +185,21 @@ TEST_CASE("splitting: only the walls the gas loads change its volume (a detonati
   // The unloaded wall moved too: the gas's volume change is not the hole's (they differ by 4.6 %
   // of it here, built up while the front runs).
   CHECK(std::abs(o.gasVolume - o.volume) > 0.02 * std::abs(o.volume - o.volume0));
+}
+
+TEST_CASE("splitting: an adaptive macro step grows while the pressure changes slowly",
+          "[coupling][splitting]") {
+  const double dt = 0.25 * solidStep(); // as in the order test: k up to 8 stays asymptotic
+  const Outcome fine = run(Splitting::strang, 1, dt);
+  const Outcome fixed = run(Splitting::strang, 8, dt);
+  // 1e-2 of the pressure per macro step: the hole vents by a quarter over the run and breathes by a
+  // few per cent, so k grows towards 8 and falls back while the wall rings.
+  const Outcome adaptive = run(Splitting::strang, 1, dt, {}, 8, 1e-2);
+  INFO("macro steps: fine " << fine.macroSteps << ", adaptive " << adaptive.macroSteps << ", k = 8 "
+                            << fixed.macroSteps << "; end pressures " << fine.pressure << ", "
+                            << adaptive.pressure << ", " << fixed.pressure << " Pa");
+  CHECK(adaptive.macroSteps < fine.macroSteps / 2);
+  // Its splitting error is at most that of the largest k it may take.
+  CHECK(std::abs(adaptive.pressure - fine.pressure) <= std::abs(fixed.pressure - fine.pressure));
+  CHECK(std::abs(adaptive.balance.mismatch()) < 1e-3 * adaptive.gasEnergy);
 }

@@ -517,3 +517,45 @@ TEST_CASE("a node pressed deep into a face keeps its normal force when it slides
   }
   REQUIRE(scene.x(scene.tip) > 1.0);
 }
+
+TEST_CASE("a surface change is searched around what changed and finds what a full search finds",
+          "[solid][contact]") {
+  // A's surface of ten 1 m faces; the wedge's tip 1 mm into the face under x = 0.5, which appears
+  // with a surface change (a crack's side handed over to contact). The faces run from x = 5 down,
+  // so face 4 joins x = 1 to x = 0.
+  std::vector<double> surface;
+  for (int i = -5; i <= 5; ++i) {
+    surface.push_back(i);
+  }
+  Scene scene(surface, 0.5, 1.0e-3);
+  const std::size_t under = 4;
+  std::vector<Face> without = scene.faces;
+  std::vector<int> withoutFragment = scene.fragment;
+  without.erase(without.begin() + static_cast<std::ptrdiff_t>(under));
+  withoutFragment.erase(withoutFragment.begin() + static_cast<std::ptrdiff_t>(under));
+
+  ContactModel changed(parameters(1.0e9));
+  changed.setSurface(without, withoutFragment, scene.nodeCount());
+  (void)scene.forces(changed);
+  CHECK(changed.activeContacts() == 0);
+  changed.setSurface(scene.faces, scene.fragment, scene.nodeCount());
+  ContactModel fresh(parameters(1.0e9));
+  fresh.setSurface(scene.faces, scene.fragment, scene.nodeCount());
+  // The tip pressed deeper step by step: the pair is new to both (its depth at the change is
+  // allowed), and both resist what it gains from then on, with equal forces on every node.
+  for (int step = 0; step < 4; ++step) {
+    const auto f = scene.forces(changed);
+    const auto g = scene.forces(fresh);
+    CHECK(changed.activeContacts() == fresh.activeContacts());
+    const double scale = std::max(1.0, *std::max_element(g.begin(), g.end(), [](double a, double b) {
+                                    return std::abs(a) < std::abs(b);
+                                  }));
+    for (std::size_t i = 0; i < f.size(); ++i) {
+      CHECK(f[i] == Approx(g[i]).margin(roundOff * std::abs(scale)));
+    }
+    scene.positions[2 * static_cast<std::size_t>(scene.tip) + 1] -= 1.0e-4;
+  }
+  CHECK(fresh.activeContacts() == 1);
+  CHECK(changed.searches() == 1);        // the full search at the first call only
+  CHECK(changed.partialSearches() == 1); // and one around the face that appeared
+}

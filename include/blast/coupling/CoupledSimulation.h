@@ -66,7 +66,12 @@ struct ChamberCoupling {
 
 struct CouplingSettings {
   Splitting splitting = Splitting::strang;
-  int solidStepsPerMacroStep = 1; // k
+  int solidStepsPerMacroStep = 1; // k; with an adaptive macro step, the smallest k
+  // > solidStepsPerMacroStep: k adapts, up to this, so that the gas's pressures change over a macro
+  // step by about `macroStepPressureChange` of the largest one (late in a blast, when the gas has
+  // spread and its pressures change slowly, the gas advances over many solid steps at once).
+  int maxSolidStepsPerMacroStep = 0;
+  double macroStepPressureChange = 0.01;
   Loading loading = Loading::coupled;
   double heldPressure = 0.0;         // Pa, with Loading::held
   double heldUntil = -1.0;           // s, with Loading::held; < 0: the last detonation of the network
@@ -115,6 +120,8 @@ public:
 
   [[nodiscard]] double time() const { return time_; }
   [[nodiscard]] long macroSteps() const { return macroSteps_; }
+  // Solid steps the next macro step takes (k, adapted with an adaptive macro step).
+  [[nodiscard]] int solidStepsPerMacroStep() const { return stepsPerMacroStep_; }
   [[nodiscard]] const solid::SolidModel &solid() const { return *solid_; }
   [[nodiscard]] const gas::ChamberNetwork &network() const { return *network_; }
   [[nodiscard]] const gas::NetworkIntegrator &integrator() const { return *integrator_; }
@@ -170,6 +177,8 @@ private:
   void advanceGas(double from, double to, std::span<const double> volumeFrom,
                   std::span<const double> volumeTo);
   [[nodiscard]] double gasWork() const;
+  // The next macro step's k from how far the driven chambers' pressures moved over the last one.
+  void adaptMacroStep(std::span<const double> pressuresBefore);
 
   std::unique_ptr<solid::SolidModel> solid_;
   std::unique_ptr<gas::ChamberNetwork> network_;
@@ -183,6 +192,7 @@ private:
   double time_ = 0.0;
   double heldUntil_ = -1.0;
   long macroSteps_ = 0;
+  int stepsPerMacroStep_ = 1;
   std::vector<std::unique_ptr<CrackChambers>> crackChambers_; // per coupling (CrackFlow::conduits)
   std::vector<int> driven_;                                   // network chambers whose volume the solid gives
   std::vector<double> volumes_;                               // their gas volume at time_

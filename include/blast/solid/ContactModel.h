@@ -98,6 +98,9 @@ public:
   [[nodiscard]] double penaltyEnergy() const;
   [[nodiscard]] std::size_t activeContacts() const; // node-face pairs in contact at the last call
   [[nodiscard]] std::size_t searches() const;       // broad-phase searches done so far
+  // Searches only around what a surface change brought (new faces, nodes whose faces changed),
+  // done instead of a full one while the last full search still holds for the rest.
+  [[nodiscard]] std::size_t partialSearches() const;
   [[nodiscard]] std::size_t candidatePairs() const; // node-face pairs kept by the last search
   [[nodiscard]] const ContactParameters &parameters() const { return parameters_; }
 
@@ -148,6 +151,7 @@ private:
   };
 
   void search(std::span<const double> positions);
+  void searchChanges(std::span<const double> positions);
   void computeTributary(std::span<const double> positions, std::vector<double> &tributary,
                         std::vector<double> &shortestFace,
                         std::vector<FaceGeometry> *geometry = nullptr) const;
@@ -189,6 +193,10 @@ private:
   std::vector<char> hasPrevious_;         // per slot
   bool called_ = false;                   // addForces() has run
   bool searchNeeded_ = true;
+  std::vector<char> searched_;      // per slot: searchPositions_ holds its last search point
+  bool incrementalPending_ = false; // the surface changed since the last search (searchChanges)
+  std::vector<int> pendingFaces_;   // faces new since then
+  std::vector<int> pendingSlots_;   // slots whose own faces changed, or new on the surface
 
   SpatialGrid grid_;
   std::vector<Box> boxes_;
@@ -205,6 +213,7 @@ private:
   double maxNodalStiffness_ = 0.0;
   std::size_t activeContacts_ = 0;
   std::size_t searches_ = 0;
+  std::size_t partialSearches_ = 0;
 };
 
 } // namespace blast::solid
