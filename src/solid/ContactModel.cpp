@@ -206,17 +206,7 @@ void ContactModel::setSurface(std::vector<Face> faces, std::vector<int> faceFrag
     return true;
   });
 
-  searchPositions_.assign(2 * surfaceNodes_.size(), 0.0);
-  searched_.assign(surfaceNodes_.size(), 0);
-  for (std::size_t k = 0; k < searchedNodes.size(); ++k) {
-    const auto node = static_cast<std::size_t>(searchedNodes[k]);
-    if (node < nodeCount_ && nodeSlot_[node] >= 0) {
-      const auto slot = static_cast<std::size_t>(nodeSlot_[node]);
-      searchPositions_[2 * slot] = searchedAt[k][0];
-      searchPositions_[2 * slot + 1] = searchedAt[k][1];
-      searched_[slot] = 1;
-    }
-  }
+  placeBySlot(searchedNodes, searchedAt, searchPositions_, searched_);
   pendingFaces_.clear();
   pendingSlots_.clear();
   if (incremental) {
@@ -234,21 +224,36 @@ void ContactModel::setSurface(std::vector<Face> faces, std::vector<int> faceFrag
     std::sort(pendingSlots_.begin(), pendingSlots_.end());
     pendingSlots_.erase(std::unique(pendingSlots_.begin(), pendingSlots_.end()), pendingSlots_.end());
   }
-  previousPositions_.assign(2 * surfaceNodes_.size(), 0.0);
-  hasPrevious_.assign(surfaceNodes_.size(), 0);
-  for (std::size_t k = 0; k < previousNodes.size(); ++k) {
-    const auto node = static_cast<std::size_t>(previousNodes[k]);
-    if (node < nodeCount_ && nodeSlot_[node] >= 0) {
-      const auto slot = static_cast<std::size_t>(nodeSlot_[node]);
-      previousPositions_[2 * slot] = previousByNode[k][0];
-      previousPositions_[2 * slot + 1] = previousByNode[k][1];
-      hasPrevious_[slot] = 1;
-    }
-  }
+  placeBySlot(previousNodes, previousByNode, previousPositions_, hasPrevious_);
   tributary_.assign(surfaceNodes_.size(), 0.0);
   shortestFace_.assign(surfaceNodes_.size(), 0.0);
   searchNeeded_ = !incremental;
   incrementalPending_ = incremental;
+}
+
+void ContactModel::placeBySlot(std::span<const int> nodes, std::span<const std::array<double, 2>> values,
+                               std::vector<double> &bySlot, std::vector<char> &present) const {
+  bySlot.assign(2 * surfaceNodes_.size(), 0.0);
+  present.assign(surfaceNodes_.size(), 0);
+  for (std::size_t k = 0; k < nodes.size(); ++k) {
+    const auto node = static_cast<std::size_t>(nodes[k]);
+    if (node < nodeCount_ && nodeSlot_[node] >= 0) {
+      const auto slot = static_cast<std::size_t>(nodeSlot_[node]);
+      bySlot[2 * slot] = values[k][0];
+      bySlot[2 * slot + 1] = values[k][1];
+      present[slot] = 1;
+    }
+  }
+}
+
+void ContactModel::groupByNode() {
+  groupStart_.clear();
+  for (std::size_t c = 0; c < candidates_.size(); ++c) {
+    if (c == 0 || candidates_[c].node != candidates_[c - 1].node) {
+      groupStart_.push_back(c);
+    }
+  }
+  groupStart_.push_back(candidates_.size());
 }
 
 bool ContactModel::facesShareNode(int f, int g) const {
@@ -459,13 +464,7 @@ void ContactModel::search(std::span<const double> positions) {
     }
   }
   std::swap(candidates_, newCandidates_);
-  groupStart_.clear();
-  for (std::size_t c = 0; c < candidates_.size(); ++c) {
-    if (c == 0 || candidates_[c].node != candidates_[c - 1].node) {
-      groupStart_.push_back(c);
-    }
-  }
-  groupStart_.push_back(candidates_.size());
+  groupByNode();
   searchNeeded_ = false;
   ++searches_;
 }
@@ -550,13 +549,7 @@ void ContactModel::searchChanges(std::span<const double> positions) {
                                   return x.node == y.node && x.face == y.face;
                                 }),
                     candidates_.end());
-  groupStart_.clear();
-  for (std::size_t c = 0; c < candidates_.size(); ++c) {
-    if (c == 0 || candidates_[c].node != candidates_[c - 1].node) {
-      groupStart_.push_back(c);
-    }
-  }
-  groupStart_.push_back(candidates_.size());
+  groupByNode();
   for (std::size_t slot = 0; slot < surfaceNodes_.size(); ++slot) {
     if (searched_[slot] == 0) {
       const Vec2 p = at(positions, surfaceNodes_[slot]);

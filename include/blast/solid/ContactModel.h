@@ -152,6 +152,12 @@ private:
 
   void search(std::span<const double> positions);
   void searchChanges(std::span<const double> positions);
+  // groupStart_ from candidates_ (sorted by node).
+  void groupByNode();
+  // Per-node values (x, y) of the last surface into per-slot arrays of this one; `present` marks
+  // the slots that got one.
+  void placeBySlot(std::span<const int> nodes, std::span<const std::array<double, 2>> values,
+                   std::vector<double> &bySlot, std::vector<char> &present) const;
   void computeTributary(std::span<const double> positions, std::vector<double> &tributary,
                         std::vector<double> &shortestFace,
                         std::vector<FaceGeometry> *geometry = nullptr) const;
