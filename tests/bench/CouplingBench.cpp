@@ -1,5 +1,6 @@
 // The coupled Example 3 (models/example3-coupled.yaml): the first microseconds, while the cells
-// detonate and the first cracks take gas. Counters: wall seconds per macro step of the solid, of the
+// detonate and the first cracks take gas (2, 10 us), and the first 0.3 ms, while the block cracks
+// and shatters (thousands of failed edges, ~90 crack chambers). Counters: wall seconds per macro step of the solid, of the
 // gas (ARKODE advances, table builds) and of the coupling's own work (volumes, crack chambers and
 // conduits, loads), and the coupling's share of the solid's (target <= 0.2).
 #include "blast/coupling/CoupledModel.h"
@@ -30,7 +31,8 @@ void BM_CoupledExample3(benchmark::State &state) {
   state.counters["gas_us_per_step"] = 1e6 * perStep(gas);
   state.counters["coupling_us_per_step"] = 1e6 * perStep(coupling);
   state.counters["coupling_over_solid"] = coupling / solid;
+  state.counters["gas_over_solid"] = gas / solid;
 }
-BENCHMARK(BM_CoupledExample3)->Arg(2)->Arg(10)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_CoupledExample3)->Arg(2)->Arg(10)->Arg(300)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 } // namespace
