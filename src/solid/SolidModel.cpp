@@ -985,6 +985,7 @@ bool SolidModel::insertCracks() {
     face.maxOpening = {face.initialOpening, face.initialOpening};
     edgeInterface_[e] = static_cast<int>(interfaces_.size());
     interfaces_.push_back(face);
+    ++topologyVersion_;
     ends.push_back({t, local});
     ends.push_back({t, (local + 1) % 3});
   }
@@ -1033,6 +1034,7 @@ void SolidModel::duplicateNode(int node) {
   }
   nodeTriangles_[node] = groups[0];
   nodesDuplicated_ = true;
+  ++topologyVersion_;
   for (std::size_t g = 1; g < groups.size(); ++g) {
     const int copy = static_cast<int>(mass_.size());
     for (int c = 0; c < 2; ++c) {
@@ -1425,13 +1427,10 @@ double SolidModel::sweptRate(const LoadAccount &account, int a, int b) const {
          account.previousArea[1] * (v_[2 * a + 1] + v_[2 * b + 1]);
 }
 
-CrackNetwork SolidModel::crackNetwork() const {
-  CrackNetwork network;
-  if (interfaces_.empty()) {
-    return network;
-  }
-  const auto &fr = settings_.fracture;
-  const double critical = CohesiveLaw(fr.tensileStrength, fr.fractureEnergy, fr.softening).criticalOpening();
+void SolidModel::buildCrackTopology() const {
+  CrackNetwork &network = crackTopology_;
+  network = CrackNetwork{};
+  crackTopologyVersion_ = topologyVersion_;
   std::vector<int> parent(interfaces_.size());
   std::iota(parent.begin(), parent.end(), 0);
   std::vector<std::vector<int>> facesAtMeshNode(mesh_.nodeCount());
@@ -1443,25 +1442,6 @@ CrackNetwork SolidModel::crackNetwork() const {
     out.sideA = edgeNodes(tri[0], edgeLocal_[face.edge][0]);
     const auto b = edgeNodes(tri[1], edgeLocal_[face.edge][1]);
     out.sideB = {b[1], b[0]};
-    double tx = (x_[2 * out.sideA[1]] - x_[2 * out.sideA[0]]) + (x_[2 * out.sideB[1]] - x_[2 * out.sideB[0]]);
-    double ty = (x_[2 * out.sideA[1] + 1] - x_[2 * out.sideA[0] + 1]) +
-                (x_[2 * out.sideB[1] + 1] - x_[2 * out.sideB[0] + 1]);
-    const double twice = std::hypot(tx, ty);
-    out.length = 0.5 * twice;
-    tx /= twice;
-    ty /= twice;
-    // A face of eroded debris holds no gap: it is reported closed (the frozen debris would
-    // otherwise open a gap as its neighbour moves on).
-    const bool gone = eroded_[tri[0]] != 0 || eroded_[tri[1]] != 0;
-    for (int k = 0; k < 2 && !gone; ++k) {
-      const int p = out.sideA[k], q = out.sideB[k];
-      const double gx = x_[2 * q] - x_[2 * p], gy = x_[2 * q + 1] - x_[2 * p + 1];
-      out.opening[k] = gx * ty - gy * tx;
-      out.sliding[k] = gx * tx + gy * ty;
-    }
-    out.separated = face.separated;
-    out.damage =
-        face.separated ? 1.0 : std::min(1.0, std::max(face.maxOpening[0], face.maxOpening[1]) / critical);
     network.faces.push_back(out);
     for (int node : out.sideA) {
       facesAtMeshNode[meshNode_[node]].push_back(static_cast<int>(i));
@@ -1481,12 +1461,8 @@ CrackNetwork SolidModel::crackNetwork() const {
     }
     crackOf[i] = crackOf[root];
     auto &crack = network.cracks[crackOf[i]];
-    const auto &f = network.faces[i];
     crack.faces.push_back(static_cast<int>(i));
-    crack.length += f.length;
-    crack.area += f.length * 0.5 * (std::max(f.opening[0], 0.0) + std::max(f.opening[1], 0.0));
-    crack.meanOpening += f.length * 0.5 * (f.opening[0] + f.opening[1]);
-    for (int node : f.sideA) {
+    for (int node : network.faces[i].sideA) {
       for (int g : meshNodeGroups_[meshNode_[node]]) {
         if (!crack.touches(g)) {
           crack.boundaries.push_back(g);
@@ -1494,15 +1470,14 @@ CrackNetwork SolidModel::crackNetwork() const {
       }
     }
   }
+  std::vector<int> distance(interfaces_.size(), -1);
   for (auto &crack : network.cracks) {
-    crack.meanOpening = crack.length > 0.0 ? crack.meanOpening / crack.length : 0.0;
     if (crack.boundaries.empty()) {
       crack.orderedFaces = crack.faces;
       continue;
     }
     // Breadth-first from the faces on the first touched boundary, over shared mesh nodes.
     const int group = crack.boundaries.front();
-    std::vector<int> distance(interfaces_.size(), -1);
     std::queue<int> frontier;
     for (int i : crack.faces) {
       for (int node : network.faces[i].sideA) {
@@ -1526,6 +1501,53 @@ CrackNetwork SolidModel::crackNetwork() const {
         }
       }
     }
+  }
+}
+
+CrackNetwork SolidModel::crackNetwork() const {
+  if (interfaces_.empty()) {
+    return {};
+  }
+  // Which faces form which crack changes only when an edge fails or a node splits: the rest is
+  // the faces' state, read afresh each time.
+  if (crackTopologyVersion_ != topologyVersion_ || crackTopology_.faces.size() != interfaces_.size()) {
+    buildCrackTopology();
+  }
+  CrackNetwork network = crackTopology_;
+  const auto &fr = settings_.fracture;
+  const double critical = CohesiveLaw(fr.tensileStrength, fr.fractureEnergy, fr.softening).criticalOpening();
+  for (std::size_t i = 0; i < interfaces_.size(); ++i) {
+    const auto &face = interfaces_[i];
+    const auto &tri = edgeTriangle_[face.edge];
+    CrackFace &out = network.faces[i];
+    double tx = (x_[2 * out.sideA[1]] - x_[2 * out.sideA[0]]) + (x_[2 * out.sideB[1]] - x_[2 * out.sideB[0]]);
+    double ty = (x_[2 * out.sideA[1] + 1] - x_[2 * out.sideA[0] + 1]) +
+                (x_[2 * out.sideB[1] + 1] - x_[2 * out.sideB[0] + 1]);
+    const double twice = std::hypot(tx, ty);
+    out.length = 0.5 * twice;
+    tx /= twice;
+    ty /= twice;
+    // A face of eroded debris holds no gap: it is reported closed (the frozen debris would
+    // otherwise open a gap as its neighbour moves on).
+    const bool gone = eroded_[tri[0]] != 0 || eroded_[tri[1]] != 0;
+    for (int k = 0; k < 2 && !gone; ++k) {
+      const int p = out.sideA[k], q = out.sideB[k];
+      const double gx = x_[2 * q] - x_[2 * p], gy = x_[2 * q + 1] - x_[2 * p + 1];
+      out.opening[k] = gx * ty - gy * tx;
+      out.sliding[k] = gx * tx + gy * ty;
+    }
+    out.separated = face.separated;
+    out.damage =
+        face.separated ? 1.0 : std::min(1.0, std::max(face.maxOpening[0], face.maxOpening[1]) / critical);
+  }
+  for (auto &crack : network.cracks) {
+    for (int i : crack.faces) {
+      const auto &f = network.faces[static_cast<std::size_t>(i)];
+      crack.length += f.length;
+      crack.area += f.length * 0.5 * (std::max(f.opening[0], 0.0) + std::max(f.opening[1], 0.0));
+      crack.meanOpening += f.length * 0.5 * (f.opening[0] + f.opening[1]);
+    }
+    crack.meanOpening = crack.length > 0.0 ? crack.meanOpening / crack.length : 0.0;
   }
   return network;
 }

@@ -21,6 +21,7 @@
 
 #include <array>
 #include <cstddef>
+#include <cstdint>
 #include <functional>
 #include <limits>
 #include <memory>
@@ -263,6 +264,12 @@ private:
   std::vector<TimeFunction> velocityFunctions_;
   std::vector<Constraint> constraints_;
   std::unique_ptr<ContactModel> contact_;
+  // Which faces form which crack (crackNetwork's topology), rebuilt when an edge fails or a node
+  // splits (topologyVersion_ counts both).
+  void buildCrackTopology() const;
+  std::uint64_t topologyVersion_ = 0;
+  mutable std::uint64_t crackTopologyVersion_ = ~std::uint64_t{0};
+  mutable CrackNetwork crackTopology_;
   // energy bookkeeping
   double externalWork_ = 0.0, dampingDissipated_ = 0.0, initialEnergy_ = 0.0;
   double constraintWork_ = 0.0;
