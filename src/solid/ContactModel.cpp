@@ -85,16 +85,26 @@ void ContactModel::setSurface(std::vector<Face> faces, std::vector<int> faceFrag
     newFaceByNodes[f] = {faces[f][0], faces[f][1], static_cast<int>(f)};
   }
   std::sort(newFaceByNodes.begin(), newFaceByNodes.end());
-  std::vector<Face> oldFaces = faces_;
-  std::sort(oldFaces.begin(), oldFaces.end());
-  const auto isOld = [&](const Face &face) {
-    return std::binary_search(oldFaces.begin(), oldFaces.end(), face);
-  };
+  // Faces added and removed since the last surface: one walk along both lists sorted by nodes.
   std::vector<int> addedFaces;
-  for (std::size_t f = 0; f < faces.size(); ++f) {
-    if (!isOld(faces[f])) {
-      addedFaces.push_back(static_cast<int>(f));
+  std::vector<Face> removedFaces;
+  {
+    const auto nodesOf = [](const std::tuple<int, int, int> &f) {
+      return Face{std::get<0>(f), std::get<1>(f)};
+    };
+    std::size_t i = 0, j = 0;
+    while (i < newFaceByNodes.size() || j < facesByNodes_.size()) {
+      if (j == facesByNodes_.size() ||
+          (i < newFaceByNodes.size() && nodesOf(newFaceByNodes[i]) < nodesOf(facesByNodes_[j]))) {
+        addedFaces.push_back(std::get<2>(newFaceByNodes[i++]));
+      } else if (i == newFaceByNodes.size() || nodesOf(facesByNodes_[j]) < nodesOf(newFaceByNodes[i])) {
+        removedFaces.push_back(nodesOf(facesByNodes_[j++]));
+      } else {
+        ++i;
+        ++j;
+      }
     }
+    std::sort(addedFaces.begin(), addedFaces.end());
   }
   // The last search still holds for the nodes and faces that stay (they have not moved beyond the
   // buffer since): the next call then only searches around what changed, unless most did.
@@ -128,6 +138,7 @@ void ContactModel::setSurface(std::vector<Face> faces, std::vector<int> faceFrag
     return std::tie(a.node, a.face) < std::tie(b.node, b.face);
   });
   candidates_ = std::move(kept);
+  facesByNodes_ = std::move(newFaceByNodes);
 
   faces_ = std::move(faces);
   faceFragment_ = std::move(faceFragment);
@@ -157,12 +168,8 @@ void ContactModel::setSurface(std::vector<Face> faces, std::vector<int> faceFrag
       changedNodes.insert(changedNodes.end(),
                           {faces_[static_cast<std::size_t>(f)][0], faces_[static_cast<std::size_t>(f)][1]});
     }
-    for (const Face &face : oldFaces) {
-      const auto it = std::lower_bound(newFaceByNodes.begin(), newFaceByNodes.end(),
-                                       std::tuple<int, int, int>{face[0], face[1], -1});
-      if (it == newFaceByNodes.end() || std::get<0>(*it) != face[0] || std::get<1>(*it) != face[1]) {
-        changedNodes.insert(changedNodes.end(), {face[0], face[1]});
-      }
+    for (const Face &face : removedFaces) {
+      changedNodes.insert(changedNodes.end(), {face[0], face[1]});
     }
   }
   nodeSlot_.assign(nodeCount_, -1);

@@ -27,6 +27,7 @@
 #include <array>
 #include <cstddef>
 #include <span>
+#include <tuple>
 #include <vector>
 
 namespace blast::solid {
@@ -186,6 +187,7 @@ private:
 
   ContactParameters parameters_;
   std::vector<Face> faces_;
+  std::vector<std::tuple<int, int, int>> facesByNodes_; // (a, b, face index), sorted
   std::vector<int> faceFragment_;
   std::vector<int> originalNode_; // per node, or empty: every node is its own original
   std::size_t nodeCount_ = 0;
