@@ -86,8 +86,12 @@ solid:
 coupling:
   splitting: strang            # lie | strang
   solid_steps_per_macro_step: 1
-  max_solid_steps_per_macro_step: 1 # > 1: the macro step adapts to the gas's pressure changes
-  macro_step_pressure_change: 0.01
+  # The macro step adapts: up to 8 solid steps while the driven chambers' pressures move by less
+  # than 5 % of the largest one per macro step (the detonation cells hold it at one cell's interval,
+  # ~1 solid step; late in the run the gas advances ~1 us at a time). Against k = 1 over the first
+  # millisecond: the borehole's pressure within 4.5 %, the validation 109 s instead of 141 s.
+  max_solid_steps_per_macro_step: 8
+  macro_step_pressure_change: 0.05
   loading: coupled             # coupled (the paper's proposed algorithm) | held (ref. [15])
   held_pressure: 1.0e10        # Pa, with `held`: Table 4's P_exp on the borehole wall until
   held_until: -1.0             # s, the end of detonation (-1: the last cell's time)
