@@ -489,7 +489,11 @@ double CoupledSimulation::macroStep(double limit) {
   const int k = stepsPerMacroStep_;
   const std::vector<double> pressuresBefore = pressures_;
   const bool landing = t0 + (k + 0.5) * dt >= limit;
-  double t1 = landing ? limit : t0 + k * dt;
+  double t1 = t0;
+  for (int i = 0; i < k && !landing; ++i) {
+    t1 += dt; // as the solid adds its steps, so that k steps end on it exactly
+  }
+  t1 = landing ? limit : t1;
   double span = t1 - t0;
   if (!(span > 0.0)) {
     throw SolverError("coupling: no positive macro step at t = " + std::to_string(t0) + " s");
@@ -513,12 +517,17 @@ double CoupledSimulation::macroStep(double limit) {
     const auto solidStart = Clock::now();
     if (landing) {
       solid_->advanceTo(t1);
-    } else {
-      // Exactly k steps of the stable step, so that the coupling never changes the solid's steps.
-      for (int i = 0; i < k; ++i) {
+    } else if (k > 1) {
+      // k stable steps to the planned end, where the gas's half step already points; a stable
+      // step that a crack changes on the way must not carry the solid past it (or past a cell, a
+      // record, the end): the last steps land on it.
+      while (solid_->time() + 1.5 * solid_->timeStep() < t1) {
         (void)solid_->step();
       }
-      // A crack may have shortened the stable step on the way: the step ends where the solid is.
+      solid_->advanceTo(t1);
+    } else {
+      // One stable step, exactly, so that the coupling never changes the solid's steps.
+      (void)solid_->step();
       t1 = solid_->time();
       span = t1 - t0;
     }
@@ -595,12 +604,12 @@ double CoupledSimulation::macroStep(double limit) {
   // The pressures now, for records; the next step loads the solid (Lie with these, Strang with its
   // half step's), so that the loads stay what the solid carried over this one.
   readGas();
-  adaptMacroStep(pressuresBefore);
+  adaptMacroStep(pressuresBefore, span / (k * dt));
   couplingSeconds_ += seconds(stepStart) - (gasSeconds_ - gasBefore) - (solidSeconds_ - solidBefore);
   return span;
 }
 
-void CoupledSimulation::adaptMacroStep(std::span<const double> pressuresBefore) {
+void CoupledSimulation::adaptMacroStep(std::span<const double> pressuresBefore, double share) {
   if (settings_.maxSolidStepsPerMacroStep <= settings_.solidStepsPerMacroStep) {
     return;
   }
@@ -615,7 +624,8 @@ void CoupledSimulation::adaptMacroStep(std::span<const double> pressuresBefore) 
     change = std::max(change, std::abs(pressures_[i] - before));
   }
   const double target = settings_.macroStepPressureChange;
-  const double ratio = largest > 0.0 ? change / largest : 0.0;
+  // Per planned step: a step cut short to land on a cell or a record changes the pressures less.
+  const double ratio = largest > 0.0 ? change / largest / std::max(share, 1e-3) : 0.0;
   // Halved at once when the pressures move too fast (a cell, a new crack, a gas spring ringing),
   // grown by one step at a time while they move at less than half the target.
   if (ratio > target) {

@@ -177,8 +177,9 @@ private:
   void advanceGas(double from, double to, std::span<const double> volumeFrom,
                   std::span<const double> volumeTo);
   [[nodiscard]] double gasWork() const;
-  // The next macro step's k from how far the driven chambers' pressures moved over the last one.
-  void adaptMacroStep(std::span<const double> pressuresBefore);
+  // The next macro step's k from how far the driven chambers' pressures moved over the last one,
+  // which was `share` of its planned k steps long.
+  void adaptMacroStep(std::span<const double> pressuresBefore, double share);
 
   std::unique_ptr<solid::SolidModel> solid_;
   std::unique_ptr<gas::ChamberNetwork> network_;
