@@ -1,8 +1,8 @@
 // The coupled Example 3 (models/example3-coupled.yaml): the first microseconds, while the cells
 // detonate and the first cracks take gas (2, 10 us), and the first 0.3 ms, while the block cracks
-// and shatters (thousands of failed edges, ~90 crack chambers). Counters: wall seconds per macro step of the solid, of the
-// gas (ARKODE advances, table builds) and of the coupling's own work (volumes, crack chambers and
-// conduits, loads), and the coupling's share of the solid's (target <= 0.2).
+// and shatters (thousands of failed edges, ~90 crack chambers). Counters: wall seconds per macro step of the
+// solid, of the gas (ARKODE advances, table builds) and of the coupling's own work (volumes, crack chambers
+// and conduits, loads), and the coupling's share of the solid's (target <= 0.2).
 #include "blast/coupling/CoupledModel.h"
 
 #include <benchmark/benchmark.h>
