@@ -241,9 +241,9 @@ loading, {proposed_edges} with the proposed coupling; the held pressure's work {
 against {released / 1e6:.1f} MJ released.
 
 **Not covered:** the paper's 15 ms (Fig. 26 d-f at 5, 10, 15 ms): the coupled run takes about two
-minutes for its first millisecond here and slows as the block shatters (the contact of thousands of
-fragments most of it; a 15 ms run with one solid step per macro step reached 6.6 ms in 29 minutes),
-so the suite stops at 1 ms. The held algorithm is run to 10 us only: at 11 us the 10 GPa held on the wall (half
+minutes for its first millisecond here and slows as the block shatters (a 15 ms run with one solid
+step per macro step took 45 minutes: solid 1019 s, gas 1275 s, coupling 405 s; its interface
+mismatch 7.3e-5 and solid balance 6.4e-3 at 15 ms), so the suite stops at 1 ms. The held algorithm is run to 10 us only: at 11 us the 10 GPa held on the wall (half
 of E) crushes a triangle at the slot's bottom corner inside out, and the solid refuses to go on with
 an inverted element. So Fig. 27's drop at the release (69.4 us) is not reproduced here; the sudden
 expansion it shows is what `loading: held` does at `held_until`: the gas takes at once the volume the
