@@ -415,7 +415,8 @@ std::vector<int> CoupledSimulation::drivenIndex() const {
 }
 
 std::vector<double> CoupledSimulation::sweptRates() const {
-  const WallWork now = wallWork();
+  // Nothing has moved the solid since the last advance ended: its accounts then are the ones now.
+  const WallWork &now = wallWork_;
   std::vector<double> rate(driven_.size(), 0.0);
   for (std::size_t c = 0; c < couplings_.size(); ++c) {
     rate[c] = now.chamber[c].sweptRate;

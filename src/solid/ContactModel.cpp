@@ -35,6 +35,14 @@ double dot(Vec2 a, Vec2 b) {
   return a.x * b.x + a.y * b.y;
 }
 
+// The distance within which a node may reach face [a, b] before the next search, when the two may
+// move `reach` (m) towards each other and the face grow by as much: contact needs a distance of at
+// most `ratio` x the face's length (ContactParameters::maxPenetrationRatio).
+double searchRadius(Vec2 a, Vec2 b, double reach, double ratio) {
+  const double length = std::sqrt((b.x - a.x) * (b.x - a.x) + (b.y - a.y) * (b.y - a.y));
+  return reach + ratio * (length + reach);
+}
+
 // Squared distance from p to the segment [a, b].
 double squaredDistanceToSegment(Vec2 p, Vec2 a, Vec2 b) {
   const Vec2 d{b.x - a.x, b.y - a.y};
@@ -200,11 +208,13 @@ void ContactModel::setSurface(std::vector<Face> faces, std::vector<int> faceFrag
       nodeFaces_[static_cast<std::size_t>(cursor[slot]++)] = static_cast<int>(f);
     }
   }
+  // The pairs kept take their restriction afresh: the nodes' own faces may have changed.
   for (Candidate &c : candidates_) {
     c.slot = nodeSlot_[static_cast<std::size_t>(c.node)];
+    c.ownFace = c.slot >= 0 ? pairing(c.slot, c.face) : excluded;
   }
   std::erase_if(candidates_, [this](const Candidate &c) {
-    if (c.slot >= 0 && !excludedPair(c.slot, c.face)) {
+    if (c.ownFace != excluded) {
       return false;
     }
     if (c.stickStiffness > 0.0) {
@@ -286,10 +296,6 @@ int ContactModel::pairing(int slot, int face) const {
     }
   }
   return ownFace;
-}
-
-bool ContactModel::excludedPair(int slot, int face) const {
-  return pairing(slot, face) == excluded;
 }
 
 ContactModel::Candidate ContactModel::openedPair(const Candidate &pair) {
@@ -406,46 +412,48 @@ double ContactModel::nodeStiffnessBound(std::size_t slot, std::span<const double
   return 4.0 * parameters_.penaltyStiffness * tributary[slot] / shortestFace[slot];
 }
 
+Box ContactModel::searchBox(std::span<const double> positions, std::size_t f, double reach) const {
+  const Vec2 a = at(positions, faces_[f][0]);
+  const Vec2 b = at(positions, faces_[f][1]);
+  const double radius = searchRadius(a, b, reach, parameters_.maxPenetrationRatio);
+  return Box{std::min(a.x, b.x) - radius, std::min(a.y, b.y) - radius, std::max(a.x, b.x) + radius,
+             std::max(a.y, b.y) + radius};
+}
+
+void ContactModel::addCandidate(std::span<const double> positions, std::size_t slot, std::size_t f,
+                                double reach) {
+  const int restriction = pairing(static_cast<int>(slot), static_cast<int>(f));
+  if (restriction == excluded) {
+    return;
+  }
+  const Vec2 p = at(positions, surfaceNodes_[slot]);
+  const Vec2 a = at(positions, faces_[f][0]);
+  const Vec2 b = at(positions, faces_[f][1]);
+  const double radius = searchRadius(a, b, reach, parameters_.maxPenetrationRatio);
+  if (squaredDistanceToSegment(p, a, b) <= radius * radius) {
+    Candidate c;
+    c.node = surfaceNodes_[slot];
+    c.face = static_cast<int>(f);
+    c.slot = static_cast<int>(slot);
+    c.ownFace = restriction;
+    newCandidates_.push_back(c);
+  }
+}
+
 void ContactModel::search(std::span<const double> positions) {
-  const double buffer = parameters_.searchBuffer;
-  const double ratio = parameters_.maxPenetrationRatio;
+  // Until the next search every node moves at most a buffer: distances change by at most 2.
+  const double reach = 2.0 * parameters_.searchBuffer;
   boxes_.resize(faces_.size());
   for (std::size_t f = 0; f < faces_.size(); ++f) {
-    const Vec2 a = at(positions, faces_[f][0]);
-    const Vec2 b = at(positions, faces_[f][1]);
-    const double length = std::sqrt((b.x - a.x) * (b.x - a.x) + (b.y - a.y) * (b.y - a.y));
-    // Until the next search every node moves at most `buffer`, so distances change by at most
-    // 2 buffer and the face grows by at most 2 buffer; contact needs distance <= ratio * length.
-    const double radius = 2.0 * buffer + ratio * (length + 2.0 * buffer);
-    boxes_[f] = Box{std::min(a.x, b.x) - radius, std::min(a.y, b.y) - radius, std::max(a.x, b.x) + radius,
-                    std::max(a.y, b.y) + radius};
+    boxes_[f] = searchBox(positions, f, reach);
   }
   grid_.build(boxes_);
 
   newCandidates_.clear();
   for (std::size_t slot = 0; slot < surfaceNodes_.size(); ++slot) {
-    const int node = surfaceNodes_[slot];
-    const Vec2 p = at(positions, node);
+    const Vec2 p = at(positions, surfaceNodes_[slot]);
     const std::size_t first = newCandidates_.size();
-    grid_.forEachBoxContaining(p.x, p.y, [&](std::size_t f) {
-      const int face = static_cast<int>(f);
-      const int restriction = pairing(static_cast<int>(slot), face);
-      if (restriction == excluded) {
-        return;
-      }
-      const Vec2 a = at(positions, faces_[f][0]);
-      const Vec2 b = at(positions, faces_[f][1]);
-      const double length = std::sqrt((b.x - a.x) * (b.x - a.x) + (b.y - a.y) * (b.y - a.y));
-      const double radius = 2.0 * buffer + ratio * (length + 2.0 * buffer);
-      if (squaredDistanceToSegment(p, a, b) <= radius * radius) {
-        Candidate c;
-        c.node = node;
-        c.face = face;
-        c.slot = static_cast<int>(slot);
-        c.ownFace = restriction;
-        newCandidates_.push_back(c);
-      }
-    });
+    grid_.forEachBoxContaining(p.x, p.y, [&](std::size_t f) { addCandidate(positions, slot, f, reach); });
     std::sort(newCandidates_.begin() + static_cast<std::ptrdiff_t>(first), newCandidates_.end(),
               [](const Candidate &x, const Candidate &y) { return x.face < y.face; });
     searchPositions_[2 * slot] = p.x;
@@ -481,69 +489,37 @@ void ContactModel::searchChanges(std::span<const double> positions) {
   // point may lie a buffer behind), and so may each end of a face: pairs found within 4 buffers
   // (plus the penetration cap) stay complete until then.
   const double reach = 4.0 * parameters_.searchBuffer;
-  const double ratio = parameters_.maxPenetrationRatio;
-  const auto radiusOf = [&](const Vec2 &a, const Vec2 &b) {
-    const double length = std::sqrt((b.x - a.x) * (b.x - a.x) + (b.y - a.y) * (b.y - a.y));
-    return reach + ratio * (length + reach);
-  };
-  const auto boxOf = [&](std::size_t f) {
-    const Vec2 a = at(positions, faces_[f][0]);
-    const Vec2 b = at(positions, faces_[f][1]);
-    const double radius = radiusOf(a, b);
-    return Box{std::min(a.x, b.x) - radius, std::min(a.y, b.y) - radius, std::max(a.x, b.x) + radius,
-               std::max(a.y, b.y) + radius};
-  };
   newCandidates_.clear();
-  const auto consider = [&](std::size_t slot, std::size_t f) {
-    const int restriction = pairing(static_cast<int>(slot), static_cast<int>(f));
-    if (restriction == excluded) {
-      return;
-    }
-    const Vec2 p = at(positions, surfaceNodes_[slot]);
-    const Vec2 a = at(positions, faces_[f][0]);
-    const Vec2 b = at(positions, faces_[f][1]);
-    const double radius = radiusOf(a, b);
-    if (squaredDistanceToSegment(p, a, b) <= radius * radius) {
-      Candidate c;
-      c.node = surfaceNodes_[slot];
-      c.face = static_cast<int>(f);
-      c.slot = static_cast<int>(slot);
-      c.ownFace = restriction;
-      newCandidates_.push_back(c);
-    }
-  };
   // The nodes whose own faces changed, or that are new on the surface, against every face.
   if (!pendingSlots_.empty()) {
     boxes_.resize(faces_.size());
     for (std::size_t f = 0; f < faces_.size(); ++f) {
-      boxes_[f] = boxOf(f);
+      boxes_[f] = searchBox(positions, f, reach);
     }
     grid_.build(boxes_);
     for (const int slot : pendingSlots_) {
       const Vec2 p = at(positions, surfaceNodes_[static_cast<std::size_t>(slot)]);
-      grid_.forEachBoxContaining(p.x, p.y,
-                                 [&](std::size_t f) { consider(static_cast<std::size_t>(slot), f); });
+      grid_.forEachBoxContaining(p.x, p.y, [&](std::size_t f) {
+        addCandidate(positions, static_cast<std::size_t>(slot), f, reach);
+      });
     }
   }
   // Every node against the new faces.
   if (!pendingFaces_.empty()) {
     boxes_.resize(pendingFaces_.size());
     for (std::size_t k = 0; k < pendingFaces_.size(); ++k) {
-      boxes_[k] = boxOf(static_cast<std::size_t>(pendingFaces_[k]));
+      boxes_[k] = searchBox(positions, static_cast<std::size_t>(pendingFaces_[k]), reach);
     }
     grid_.build(boxes_);
     for (std::size_t slot = 0; slot < surfaceNodes_.size(); ++slot) {
       const Vec2 p = at(positions, surfaceNodes_[slot]);
-      grid_.forEachBoxContaining(
-          p.x, p.y, [&](std::size_t k) { consider(slot, static_cast<std::size_t>(pendingFaces_[k])); });
+      grid_.forEachBoxContaining(p.x, p.y, [&](std::size_t k) {
+        addCandidate(positions, slot, static_cast<std::size_t>(pendingFaces_[k]), reach);
+      });
     }
   }
-  // The pairs kept from the last search take their restriction afresh (the nodes' own faces may
-  // have changed), then the new ones join them, the kept state first where both found a pair.
-  for (Candidate &c : candidates_) {
-    c.ownFace = pairing(c.slot, c.face);
-  }
-  std::erase_if(candidates_, [](const Candidate &c) { return c.ownFace == excluded; });
+  // The new pairs join those kept from the last search (restricted afresh by setSurface), the kept
+  // state first where both found a pair.
   const auto kept = static_cast<std::ptrdiff_t>(candidates_.size());
   candidates_.insert(candidates_.end(), newCandidates_.begin(), newCandidates_.end());
   const auto byPair = [](const Candidate &x, const Candidate &y) {

@@ -153,6 +153,10 @@ private:
 
   void search(std::span<const double> positions);
   void searchChanges(std::span<const double> positions);
+  // Where the pairs of face f lie while a node and the face may move `reach` (m) towards each other.
+  [[nodiscard]] Box searchBox(std::span<const double> positions, std::size_t f, double reach) const;
+  // Appends the pair (slot, f) to newCandidates_ unless excluded or beyond the search radius.
+  void addCandidate(std::span<const double> positions, std::size_t slot, std::size_t f, double reach);
   // groupStart_ from candidates_ (sorted by node).
   void groupByNode();
   // Per-node values (x, y) of the last surface into per-slot arrays of this one; `present` marks
@@ -168,7 +172,6 @@ private:
   // For a node (slot) and a face: excluded, unrestricted, or the node's own face that shares a
   // node with the face (a crack tip: contact only while the two faces form a closed vee).
   [[nodiscard]] int pairing(int slot, int face) const;
-  [[nodiscard]] bool excludedPair(int slot, int face) const;
   // The pair out of contact: no friction state, but it keeps its identity, its pairing restriction
   // and its initial-depth allowance (else a pair leaving a patch's nearest face and coming back
   // would return at full depth).
