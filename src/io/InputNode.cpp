@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -46,6 +48,10 @@ std::size_t editDistance(const std::string &a, const std::string &b) {
 // Aliases share nodes, so a small file can expand to billions of them: the walk counts what it
 // visits and refuses a document past kMaxNodes.
 constexpr long kMaxNodes = 2'000'000;
+// yaml-cpp holds ~160 bytes per byte of text while it parses (a 9 MB list: 8 s and 1.4 GB before the
+// walk above can refuse it), so a file past this size is refused before it is read. The largest
+// model in models/ is 7 kB; 4 MiB leaves room for long polygons and tables.
+constexpr std::uintmax_t kMaxFileBytes = 4U << 20U;
 
 void checkStrict(const YAML::Node &node, const std::string &path, const std::string &file, long &visited) {
   if (++visited > kMaxNodes) {
@@ -104,6 +110,13 @@ InputNode InputNode::loadFile(const std::string &path) {
   std::ifstream in(path);
   if (!in) {
     throw InputError(path, 0, "", "cannot open the file");
+  }
+  std::error_code error;
+  const std::uintmax_t bytes = std::filesystem::file_size(path, error);
+  if (!error && bytes > kMaxFileBytes) {
+    throw InputError(path, 0, "",
+                     "the file has " + std::to_string(bytes) + " bytes; a model file is at most " +
+                         std::to_string(kMaxFileBytes) + " bytes (4 MiB), it is not read");
   }
   std::stringstream text;
   text << in.rdbuf();

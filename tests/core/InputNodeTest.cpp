@@ -136,3 +136,19 @@ TEST_CASE("InputNode refuses an alias bomb before expanding it", "[io][input]") 
   CHECK_THAT(messageOf([&] { (void)InputNode::fromString(text.str(), "m.yaml"); }),
              Catch::Contains("expands to more than"));
 }
+
+TEST_CASE("InputNode refuses a file past 4 MiB before parsing it", "[io][input]") {
+  const auto path = std::filesystem::temp_directory_path() / "blast_input_oversized.yaml";
+  {
+    std::ofstream out(path);
+    out << "title: big\njunk: [";
+    for (int k = 0; k < 1'500'000; ++k) {
+      out << (k > 0 ? ", 1" : "1");
+    }
+    out << "]\n";
+  }
+  const std::string message = messageOf([&] { (void)InputNode::loadFile(path.string()); });
+  std::filesystem::remove(path);
+  CHECK_THAT(message,
+             Catch::Contains("blast_input_oversized.yaml") && Catch::Contains("at most 4194304 bytes"));
+}
