@@ -249,6 +249,8 @@ CalibrationSpec CalibrationSpec::load(const std::string &path) {
   }
   spec.jobs = static_cast<int>(root.integer("jobs", 2, Range::closed(1, 1024)));
   spec.failurePenalty = root.number("failure_penalty", 1e6, Range::positive(), "1");
+  // A run that hangs must not hold the search: by default no run outlasts the search's own budget.
+  spec.maxRunSeconds = root.number("max_run_seconds", spec.optimizer.maxSeconds, Range::nonNegative(), "s");
   spec.sensitivityStep = root.number("sensitivity_step", 1e-3, Range::open(0.0, 0.5), "1");
   root.checkUnknownKeys();
   return spec;

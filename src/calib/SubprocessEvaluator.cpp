@@ -9,13 +9,17 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
+#include <chrono>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <thread>
 
 namespace blast::calib {
 namespace {
@@ -103,10 +107,38 @@ std::size_t entryIndex(const io::HistoryReader &reader, const std::string &file,
   throw Error("variable '" + key.variable + "' has no entry '" + key.entry + "' (its " + dimension +
               " entries: " + (known.empty() ? "indices 0.." + std::to_string(length) : known) + ")");
 }
+// Waits for the child; past `limit` seconds (0: none) kills it and sets `overTime`. Polls with a
+// sleep that grows from 1 ms to 50 ms, so a short run is not held up and a long one costs nothing.
+pid_t waitForRun(pid_t pid, double limit, int &status, bool &overTime) {
+  using Clock = std::chrono::steady_clock;
+  const auto start = Clock::now();
+  auto pause = std::chrono::milliseconds(1);
+  for (;;) {
+    const pid_t waited = waitpid(pid, &status, limit > 0.0 ? WNOHANG : 0);
+    if (waited == pid || (waited < 0 && errno != EINTR)) {
+      return waited;
+    }
+    if (waited == 0) {
+      if (std::chrono::duration<double>(Clock::now() - start).count() > limit) {
+        overTime = true;
+        kill(pid, SIGKILL);
+        pid_t reaped = -1;
+        do {
+          reaped = waitpid(pid, &status, 0);
+        } while (reaped < 0 && errno == EINTR);
+        return reaped;
+      }
+      std::this_thread::sleep_for(pause);
+      pause = std::min(2 * pause, std::chrono::milliseconds(50));
+    }
+  }
+}
 } // namespace
 
-SubprocessEvaluator::SubprocessEvaluator(std::string executable, std::string modelPath, std::string scratch)
-    : executable_(std::move(executable)), modelPath_(std::move(modelPath)), scratch_(std::move(scratch)) {}
+SubprocessEvaluator::SubprocessEvaluator(std::string executable, std::string modelPath, std::string scratch,
+                                         double runSeconds)
+    : executable_(std::move(executable)), modelPath_(std::move(modelPath)), scratch_(std::move(scratch)),
+      runSeconds_(runSeconds) {}
 
 std::string SubprocessEvaluator::selfExecutable() {
   std::error_code error;
@@ -153,12 +185,13 @@ RunResult SubprocessEvaluator::run(const Overrides &overrides, const std::vector
     result.message = "cannot start " + executable_ + ": " + std::strerror(spawned);
   } else {
     int status = 0;
-    pid_t waited = -1;
-    do {
-      waited = waitpid(pid, &status, 0);
-    } while (waited < 0 && errno == EINTR);
+    bool overTime = false;
+    const pid_t waited = waitForRun(pid, runSeconds_, status, overTime);
     if (waited < 0) {
       result.message = std::string("waitpid failed: ") + std::strerror(errno);
+    } else if (overTime) {
+      result.message = "the run took longer than its limit of " + formatValue(runSeconds_) +
+                       " s (max_run_seconds) and was stopped: " + logTail(log);
     } else if (WIFSIGNALED(status)) {
       result.message =
           "the run was killed by signal " + std::to_string(WTERMSIG(status)) + ": " + logTail(log);

@@ -73,7 +73,8 @@ int runCalibrate(const CalibrateOptions &options) {
   }
   const std::string output =
       options.output.empty() ? fs::path(options.file).stem().string() + "-calibration" : options.output;
-  calib::SubprocessEvaluator evaluator(calib::SubprocessEvaluator::selfExecutable(), spec.modelPath);
+  calib::SubprocessEvaluator evaluator(calib::SubprocessEvaluator::selfExecutable(), spec.modelPath, "",
+                                       spec.maxRunSeconds);
   calib::Calibration calibration(spec, evaluator, options.quiet ? nullptr : stderr);
   const calib::CalibrationResult result = calibration.run();
   calibration.writeOutputs(result, output);

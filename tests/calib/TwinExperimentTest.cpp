@@ -8,8 +8,10 @@
 #include <catch2/catch.hpp>
 #include <sys/wait.h>
 
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -123,6 +125,26 @@ TEST_CASE("The subprocess evaluator reports failed and rejected runs", "[calib][
   const RunResult notStarted = nothing.run({}, {});
   CHECK(notStarted.status == RunStatus::Failed);
   CHECK_THAT(notStarted.message, Catch::Contains("cannot start"));
+}
+
+TEST_CASE("The subprocess evaluator stops a run past its time limit", "[calib][twin]") {
+  // A stand-in for a model run that hangs: it would sleep for a minute.
+  test::TempDir dir;
+  const std::string hanging = (dir.path() / "hanging-run").string();
+  {
+    std::ofstream script(hanging);
+    script << "#!/bin/sh\nexec sleep 60\n";
+  }
+  std::filesystem::permissions(hanging, std::filesystem::perms::owner_all);
+  SubprocessEvaluator evaluator(hanging, "model.yaml", dir.path().string(), 0.5);
+  const auto start = std::chrono::steady_clock::now();
+  const RunResult result = evaluator.run({}, {});
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  CHECK(result.status == RunStatus::Failed);
+  CHECK_THAT(result.message, Catch::Contains("limit of 0.5 s") && Catch::Contains("max_run_seconds"));
+  // Killed at 0.5 s; the bound leaves room for a loaded machine, far below the minute it would take.
+  CHECK(seconds >= 0.5);
+  CHECK(seconds < 10.0);
 }
 
 TEST_CASE("blastfdem calibrate ends with exit status 2 and a clear message on bad files", "[calib][cli]") {

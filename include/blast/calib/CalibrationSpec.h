@@ -23,6 +23,7 @@ struct CalibrationSpec {
   OptimizerSettings optimizer;
   int jobs = 2;                // parallel model runs (cases, sensitivity)
   double failurePenalty = 1e6; // objective of a failed evaluation
+  double maxRunSeconds = 0.0;  // wall clock of one model run, past which it is killed and fails; 0: none
   double sensitivityStep = 1e-3;
 
   // Throws blast::InputError for any bad key, an unknown parameter path in the model, bounds

@@ -1,7 +1,8 @@
 #pragma once
 // Evaluates a model by running `EXECUTABLE run MODEL -o TMPDIR --quiet --set p=v ...`
 // (posix_spawn + waitpid), each run in its own temporary directory, removed afterwards.
-// Reads the wanted series from TMPDIR/history.nc.
+// Reads the wanted series from TMPDIR/history.nc. A run past its time limit is killed (SIGKILL)
+// and fails, so one model that hangs cannot hold a calibration.
 #include "blast/calib/ModelEvaluator.h"
 
 #include <mutex>
@@ -13,7 +14,9 @@ class SubprocessEvaluator : public ModelEvaluator {
 public:
   // `executable`: the blastfdem program (e.g. "/proc/self/exe" resolved by the caller).
   // `scratch`: where the temporary run directories go ("" = the system temp directory).
-  SubprocessEvaluator(std::string executable, std::string modelPath, std::string scratch = "");
+  // `runSeconds`: wall-clock limit of one run (0: none).
+  SubprocessEvaluator(std::string executable, std::string modelPath, std::string scratch = "",
+                      double runSeconds = 0.0);
 
   [[nodiscard]] RunResult run(const Overrides &overrides, const std::vector<SeriesKey> &wanted) override;
 
@@ -24,6 +27,7 @@ private:
   std::string executable_;
   std::string modelPath_;
   std::string scratch_;
+  double runSeconds_ = 0.0;
   std::mutex netcdfMutex_; // the netCDF C library is not thread-safe
 };
 
