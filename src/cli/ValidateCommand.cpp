@@ -66,6 +66,7 @@ CaseResult runCase(const fs::path &caseDir, const fs::path &outDir, const Valida
   result.title = spec.text("title");
   const std::string script = spec.text("script");
   (void)spec.text("description", "");
+  (void)spec.flag("long", false);
   struct Run {
     std::string name;
     std::string model;
@@ -128,6 +129,21 @@ int validate(const ValidateArguments &arguments) {
     }
   }
   std::sort(cases.begin(), cases.end());
+  // A long case (`long: true`, e.g. the coupled Example 3's 15 ms) runs only when named: the suite
+  // as a whole stays a job of minutes. The report lists it with how to run it.
+  std::vector<std::string> longCases;
+  if (arguments.cases.empty()) {
+    std::vector<fs::path> suiteCases;
+    for (const auto &caseDir : cases) {
+      const io::InputNode spec = io::InputNode::loadFile((caseDir / "case.yaml").string());
+      if (spec.flag("long", false)) {
+        longCases.push_back(caseDir.filename().string());
+      } else {
+        suiteCases.push_back(caseDir);
+      }
+    }
+    cases = suiteCases;
+  }
   if (!arguments.cases.empty()) {
     std::vector<fs::path> chosen;
     for (const auto &name : arguments.cases) {
@@ -179,6 +195,10 @@ int validate(const ValidateArguments &arguments) {
       report << "| " << r.name << " | " << r.title << " | " << (r.passed ? "pass" : "**FAIL**") << " | "
              << std::fixed << std::setprecision(1) << r.seconds << " |\n";
     }
+    for (const auto &name : longCases) {
+      report << "| " << name << " | a long case, run only when named: `blastfdem validate " << name
+             << "` | not run | |\n";
+    }
     for (const auto &r : results) {
       report << "\n";
       const fs::path fragment = out / r.name / "report.md";
@@ -198,6 +218,10 @@ int validate(const ValidateArguments &arguments) {
       std::count_if(results.begin(), results.end(), [](const CaseResult &r) { return !r.passed; });
   std::printf("validation: %zu cases, %ld failed; report %s\n", results.size(), static_cast<long>(failed),
               reportPath.string().c_str());
+  for (const auto &name : longCases) {
+    std::printf("validation: the long case %s was not run (run it by name: blastfdem validate %s)\n",
+                name.c_str(), name.c_str());
+  }
   return failed == 0 ? 0 : 1;
 }
 } // namespace
