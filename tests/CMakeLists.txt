@@ -42,6 +42,7 @@ if(TARGET blast_calib AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/calib/CMakeLists.tx
   add_subdirectory(calib)
 endif()
 add_subdirectory(consumer)
+add_subdirectory(fuzz)
 if(BLAST_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()

@@ -1,6 +1,7 @@
 #include "blast/calib/Objective.h"
 
 #include "blast/core/Error.h"
+#include "blast/core/NumberText.h"
 
 #include <algorithm>
 #include <cmath>
@@ -98,7 +99,7 @@ Evaluation Objective::assess(std::span<const double> x, std::vector<RunResult> r
     if (results[r].status != RunStatus::Ok) {
       std::string which = "run";
       for (const auto &[path, value] : runCases_[r]) {
-        which += " " + path + "=" + std::to_string(value);
+        which += " " + path + "=" + numberText(value);
       }
       return failed(x, which + ": " + results[r].message, results[r].status == RunStatus::BadInput);
     }

@@ -1,6 +1,7 @@
 #include "blast/coupling/CoupledRun.h"
 
 #include "blast/core/Error.h"
+#include "blast/core/NumberText.h"
 #include "blast/core/Progress.h"
 #include "blast/coupling/CoupledHistory.h"
 #include "blast/coupling/CoupledModel.h"
@@ -34,9 +35,8 @@ CoupledRunSummary runCoupledModel(const io::InputNode &root, const CoupledRunOpt
     const double error = history.solidEnergyError();
     if (error > 0.5) {
       // Half of the energy unaccounted for: the explicit integration has become unstable.
-      throw SolverError(
-          "coupled: the solid's energy balance is violated by " + std::to_string(100.0 * error) +
-          " % of the energy released at t = " + std::to_string(sim.time()) + " s (unstable run)");
+      throw SolverError("coupled: the solid's energy balance is violated by " + numberText(100.0 * error) +
+                        " % of the energy released at t = " + numberText(sim.time()) + " s (unstable run)");
     }
     history.record();
   };

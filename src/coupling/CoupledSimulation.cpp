@@ -1,6 +1,7 @@
 #include "blast/coupling/CoupledSimulation.h"
 
 #include "blast/core/Error.h"
+#include "blast/core/NumberText.h"
 
 #include <algorithm>
 #include <chrono>
@@ -497,7 +498,7 @@ double CoupledSimulation::macroStep(double limit) {
   t1 = landing ? limit : t1;
   double span = t1 - t0;
   if (!(span > 0.0)) {
-    throw SolverError("coupling: no positive macro step at t = " + std::to_string(t0) + " s");
+    throw SolverError("coupling: no positive macro step at t = " + numberText(t0) + " s");
   }
   const bool heldBefore = holding(t0);
   if (settings_.loading == Loading::held && !heldBefore && !heldVolumes_.empty()) {
@@ -557,8 +558,8 @@ double CoupledSimulation::macroStep(double limit) {
       }
       if (!(end[c] > 0.0) && !holding(t1)) {
         throw SolverError("coupling: the gas volume of chamber '" +
-                          network_->chamber(couplings_[c].chamber).name + "' is " + std::to_string(end[c]) +
-                          " m^3 at t = " + std::to_string(t1) + " s (the solid has closed it)");
+                          network_->chamber(couplings_[c].chamber).name + "' is " + numberText(end[c]) +
+                          " m^3 at t = " + numberText(t1) + " s (the solid has closed it)");
       }
     }
     takeCrackVolumes(end);

@@ -1,6 +1,7 @@
 #include "blast/gas/ChamberNetwork.h"
 
 #include "blast/core/Error.h"
+#include "blast/core/NumberText.h"
 #include "blast/gas/ViscousConduit.h"
 
 #include <boost/math/tools/roots.hpp>
@@ -26,7 +27,7 @@ double densityFromPressure(const EquationOfState &eos, double pressure, double t
     lo = hi;
     hi = upper;
     if (residual(hi) < 0.0) {
-      throw InputError("pressure " + std::to_string(pressure) + " Pa at " + std::to_string(temperature) +
+      throw InputError("pressure " + numberText(pressure) + " Pa at " + numberText(temperature) +
                        " K is beyond the range of the '" + eos.name() + "' equation of state");
     }
   }
@@ -270,9 +271,9 @@ void ChamberNetwork::addCharge(const ChargeSpec &charge) {
     volumeOf(entry, 0.0, y0, enclosure, rate);
     const double free = enclosure - entry.initialChargeVolume;
     if (!(volume < free)) {
-      throw InputError("the charge's explosive (mass / density = " + std::to_string(volume) +
-                       " m^3) does not fit in chamber '" + entry.spec.name + "' (" + std::to_string(free) +
-                       " m^3 free): the density must be > " + std::to_string(charge.mass / free) + " kg/m^3");
+      throw InputError("the charge's explosive (mass / density = " + numberText(volume) +
+                       " m^3) does not fit in chamber '" + entry.spec.name + "' (" + numberText(free) +
+                       " m^3 free): the density must be > " + numberText(charge.mass / free) + " kg/m^3");
     }
   }
   const auto events = detonationSchedule(charge, *eos_);
@@ -290,8 +291,8 @@ void ChamberNetwork::setExternalVolume(int chamber, double time, double volume, 
     throw Error("chamber '" + entry.spec.name + "' does not take its volume from outside");
   }
   if (!(volume > 0.0) || !std::isfinite(volumeRate) || !std::isfinite(time)) {
-    throw Error("chamber '" + entry.spec.name + "': external volume " + std::to_string(volume) +
-                " m^3 (rate " + std::to_string(volumeRate) + " m^3/s) must be positive and finite");
+    throw Error("chamber '" + entry.spec.name + "': external volume " + numberText(volume) + " m^3 (rate " +
+                numberText(volumeRate) + " m^3/s) must be positive and finite");
   }
   entry.externalVolume = volume;
   entry.externalRate = volumeRate;
@@ -301,13 +302,13 @@ void ChamberNetwork::setExternalVolume(int chamber, double time, double volume, 
 void ChamberNetwork::setInitialVolume(int chamber, double volume) {
   auto &entry = chambers_.at(chamber);
   if (entry.law != VolumeLaw::external || !(volume > 0.0) || !std::isfinite(volume)) {
-    throw Error("chamber '" + entry.spec.name + "': an initial volume of " + std::to_string(volume) +
+    throw Error("chamber '" + entry.spec.name + "': an initial volume of " + numberText(volume) +
                 " m^3 needs an external chamber and a positive volume");
   }
   if (!(volume > entry.initialChargeVolume)) {
     throw Error("chamber '" + entry.spec.name + "': its charges' explosive (" +
-                std::to_string(entry.initialChargeVolume) + " m^3) does not fit in its volume of " +
-                std::to_string(volume) + " m^3");
+                numberText(entry.initialChargeVolume) + " m^3) does not fit in its volume of " +
+                numberText(volume) + " m^3");
   }
   entry.spec.volume = volume;
 }
@@ -513,8 +514,8 @@ void ChamberNetwork::reportNonPhysical() const {
     if (chambers_[i].slot >= 0 &&
         !(thermo_.mass[i] > 0.0 && thermo_.energy[i] > 0.0 && thermo_.volume[i] > 0.0)) {
       throw SolverError("chamber '" + chambers_[i].spec.name + "' reached a non-physical state (mass " +
-                        std::to_string(thermo_.mass[i]) + " kg, energy " + std::to_string(thermo_.energy[i]) +
-                        " J, volume " + std::to_string(thermo_.volume[i]) + " m^3)");
+                        numberText(thermo_.mass[i]) + " kg, energy " + numberText(thermo_.energy[i]) +
+                        " J, volume " + numberText(thermo_.volume[i]) + " m^3)");
     }
   }
   throw SolverError("a chamber reached a non-physical state");
@@ -732,8 +733,8 @@ std::string ChamberNetwork::nonFiniteFlow(int k, const char *what) const {
   const auto &spec = conduits_[static_cast<std::size_t>(k)].spec;
   const auto state = [&](int i) {
     const auto u = static_cast<std::size_t>(i);
-    return "'" + chambers_[u].spec.name + "' (" + std::to_string(thermo_.pressure[u]) + " Pa, " +
-           std::to_string(thermo_.density[u]) + " kg/m^3)";
+    return "'" + chambers_[u].spec.name + "' (" + numberText(thermo_.pressure[u]) + " Pa, " +
+           numberText(thermo_.density[u]) + " kg/m^3)";
   };
   return "conduit '" + spec.name + "': non-finite " + what + " between " + state(spec.from) + " and " +
          state(spec.to);
@@ -774,8 +775,8 @@ void ChamberNetwork::explicitRhs(double t, std::span<const double> y, std::span<
     const double power = thermo_.pressure[i] * thermo_.volumeRate[i];
     if (!std::isfinite(power)) {
       throw SolverError("chamber '" + entry.spec.name + "': non-finite expansion work (pressure " +
-                        std::to_string(thermo_.pressure[i]) + " Pa, volume rate " +
-                        std::to_string(thermo_.volumeRate[i]) + " m^3/s)");
+                        numberText(thermo_.pressure[i]) + " Pa, volume rate " +
+                        numberText(thermo_.volumeRate[i]) + " m^3/s)");
     }
     ydot[entry.slot + 1] -= power;
     ydot[work] += power;

@@ -1,6 +1,7 @@
 #include "blast/gas/Detonation.h"
 
 #include "blast/core/Error.h"
+#include "blast/core/NumberText.h"
 
 #include <boost/math/tools/roots.hpp>
 
@@ -34,7 +35,7 @@ double explosionSpecificEnergy(const ChargeSpec &charge, const EquationOfState &
                                    : charge.temperature;
     return eos.internalEnergy(charge.density, temperature);
   } catch (const SolverError &e) {
-    throw InputError("the explosion state (density " + std::to_string(charge.density) +
+    throw InputError("the explosion state (density " + numberText(charge.density) +
                      " kg/m^3) is outside the '" + eos.name() + "' equation of state: " + e.what());
   }
 }

@@ -1,6 +1,7 @@
 #include "blast/gas/FannoFlow.h"
 
 #include "FlowChecks.h"
+#include "blast/core/NumberText.h"
 
 #include <boost/math/tools/roots.hpp>
 
@@ -91,7 +92,7 @@ double machFromFrictionParameter(double fld, double gamma, Branch branch) {
   } else {
     const double limit = maxSupersonicFrictionParameter(gamma);
     detail::checkArgument(fld < limit,
-                          "supersonic Fanno flow needs fL*/D below its limit " + std::to_string(limit), fld);
+                          "supersonic Fanno flow needs fL*/D below its limit " + numberText(limit), fld);
     upper = 2.0;
     while (residual(upper) <= 0.0) {
       detail::checkArgument(upper < 1e150, "fL*/D too close to its supersonic limit", fld);

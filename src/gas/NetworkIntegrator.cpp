@@ -1,6 +1,7 @@
 #include "blast/gas/NetworkIntegrator.h"
 
 #include "blast/core/Error.h"
+#include "blast/core/NumberText.h"
 
 #include <arkode/arkode_arkstep.h>
 #include <nvector/nvector_serial.h>
@@ -132,7 +133,7 @@ struct NetworkIntegrator::Impl {
     }
     if (flag < 0) {
       std::string message = std::string("gas network integration failed in ") + what + ": " +
-                            ARKStepGetReturnFlagName(flag) + " at t = " + std::to_string(t) + " s";
+                            ARKStepGetReturnFlagName(flag) + " at t = " + numberText(t) + " s";
       if (!lastRecoverable.empty()) {
         message += " (last rejected state: " + lastRecoverable + ")";
       }

@@ -1,6 +1,7 @@
 #include "blast/gas/RealGasCharacteristic.h"
 
 #include "blast/core/Error.h"
+#include "blast/core/NumberText.h"
 #include "blast/gas/RealGasConduit.h"
 
 #include <boost/math/tools/roots.hpp>
@@ -232,7 +233,7 @@ double RealGasCharacteristic::densityAt(double nonIdeality) const {
   while (residual(upper) < 0.0) {
     if (upper >= upperLimit) {
       throw SolverError("the '" + eos_->name() + "' EOS does not reach the non-ideality ln Z = " +
-                        std::to_string(nonIdeality) + " below its largest density");
+                        numberText(nonIdeality) + " below its largest density");
     }
     upper = std::min(4.0 * upper, upperLimit);
   }

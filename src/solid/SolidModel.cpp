@@ -1,6 +1,7 @@
 #include "blast/solid/SolidModel.h"
 
 #include "blast/core/Error.h"
+#include "blast/core/NumberText.h"
 #include "blast/solid/CohesiveLaw.h"
 #include "blast/solid/ContactModel.h"
 #include "blast/solid/Fragments.h"
@@ -370,8 +371,8 @@ void SolidModel::setTimeStep(double dt) {
     throw Error("solid: the time step must be finite and >= 0");
   }
   if (dt > stableTimeStep_ * (1.0 + 1e-12)) {
-    throw Error("solid: the time step " + std::to_string(dt) + " s exceeds the stable step " +
-                std::to_string(stableTimeStep_) + " s");
+    throw Error("solid: the time step " + numberText(dt) + " s exceeds the stable step " +
+                numberText(stableTimeStep_) + " s");
   }
   fixedTimeStep_ = dt;
 }
@@ -818,7 +819,7 @@ double SolidModel::stepWith(double dt) {
   time_ += dt;
   computeForces(true);
   if (!std::isfinite(force_[0]) || !std::isfinite(x_[0])) {
-    throw SolverError("solid: the state became non-finite at t = " + std::to_string(time_) + " s");
+    throw SolverError("solid: the state became non-finite at t = " + numberText(time_) + " s");
   }
   ++steps_;
   if (settings_.fracture.enabled && steps_ % std::max(1, settings_.fracture.checkInterval) == 0) {
@@ -1135,9 +1136,9 @@ std::string SolidModel::invertedMessage(std::size_t t, double jacobian, const st
   const auto &tri = triangles_[t];
   const double cx = (x_[2 * tri[0]] + x_[2 * tri[1]] + x_[2 * tri[2]]) / 3.0;
   const double cy = (x_[2 * tri[0] + 1] + x_[2 * tri[1] + 1] + x_[2 * tri[2] + 1]) / 3.0;
-  return "solid: triangle " + std::to_string(t) + " at (" + std::to_string(cx) + ", " + std::to_string(cy) +
-         ") m is inverted (J = " + std::to_string(jacobian) + ") at t = " + std::to_string(time_) + " s" +
-         why + ": the time step or the loads are too large";
+  return "solid: triangle " + std::to_string(t) + " at (" + numberText(cx) + ", " + numberText(cy) +
+         ") m is inverted (J = " + numberText(jacobian) + ") at t = " + numberText(time_) + " s" + why +
+         ": the time step or the loads are too large";
 }
 
 double SolidModel::planeJacobian(std::size_t t) const {

@@ -1,6 +1,7 @@
 #include "blast/solid/SolidRun.h"
 
 #include "blast/core/Error.h"
+#include "blast/core/NumberText.h"
 #include "blast/core/Progress.h"
 #include "blast/io/HistoryFile.h"
 #include "blast/io/RunLimits.h"
@@ -285,9 +286,8 @@ int runSolidModel(const io::InputNode &root, const SolidRunOptions &options) {
     const auto e = model->energies();
     if (e.relativeError() > 0.5) {
       // Half of the energy unaccounted for: the explicit integration has become unstable.
-      throw SolverError("solid: the energy balance is violated by " +
-                        std::to_string(100.0 * e.relativeError()) +
-                        " % at t = " + std::to_string(model->time()) + " s (unstable run)");
+      throw SolverError("solid: the energy balance is violated by " + numberText(100.0 * e.relativeError()) +
+                        " % at t = " + numberText(model->time()) + " s (unstable run)");
     }
     history.beginRecord(model->time());
     series.write(*model);
