@@ -63,7 +63,14 @@ SeriesKey readKey(const InputNode &node) {
 Parameter readParameter(const InputNode &node, const YAML::Node &model, const std::string &modelFile) {
   Parameter p;
   p.path = node.text("path");
-  const double current = modelValue(model, modelFile, node, "path", p.path);
+  // A key the model leaves at its default can be fitted from a stated initial value; whether the
+  // model knows it, its first run says (exit 2 stops the calibration with the model's message).
+  const bool leftOut = ModelPath::leftOut(model, p.path);
+  if (leftOut && !node.has("initial")) {
+    node.fail("path",
+              "the model leaves '" + p.path + "' at its default; give the parameter an initial value");
+  }
+  const double current = leftOut ? 0.0 : modelValue(model, modelFile, node, "path", p.path);
   p.scale = node.choice("scale", "linear", {"linear", "log"}) == "log" ? Scale::Log : Scale::Linear;
   p.lower = node.number("lower", Range::any(), "unit of " + p.path);
   p.upper = node.number("upper", Range::above(p.lower), "unit of " + p.path);
@@ -150,7 +157,9 @@ ScalarTarget readScalar(const InputNode &node, const std::string &name, const YA
       c.value = item.number("value", Range::any(), "unit of " + key.variable);
       if (const auto set = item.optionalChild("set")) {
         for (const auto &path : set->keys()) {
-          modelValue(model, modelFile, *set, path, path);
+          if (!ModelPath::leftOut(model, path)) {
+            (void)modelValue(model, modelFile, *set, path, path);
+          }
           const bool fitted = std::any_of(parameters.begin(), parameters.end(),
                                           [&](const Parameter &p) { return p.path == path; });
           if (fitted) {
@@ -206,7 +215,9 @@ CalibrationSpec CalibrationSpec::load(const std::string &path) {
 
   if (const auto set = root.optionalChild("set")) {
     for (const auto &key : set->keys()) {
-      modelValue(model, spec.modelPath, *set, key, key);
+      if (!ModelPath::leftOut(model, key)) {
+        (void)modelValue(model, spec.modelPath, *set, key, key);
+      }
       const bool fitted = std::any_of(spec.parameters.begin(), spec.parameters.end(),
                                       [&](const Parameter &p) { return p.path == key; });
       if (fitted) {

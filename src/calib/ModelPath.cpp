@@ -18,16 +18,13 @@ std::vector<std::string> split(const std::string &path) {
 bool isIndex(const std::string &text) {
   return !text.empty() && text.find_first_not_of("0123456789") == std::string::npos;
 }
-} // namespace
 
-YAML::Node ModelPath::resolve(const YAML::Node &root, const std::string &path, std::string &problem) {
-  const auto parts = split(path);
-  if (parts.empty() || path.back() == '.') {
-    problem = "empty path segment";
-    return YAML::Node(YAML::NodeType::Undefined);
-  }
+// The node at `parts` (of any kind), or an undefined node with `problem` saying what is missing.
+// `where` ends as the walked path in quotes.
+YAML::Node walk(const YAML::Node &root, const std::vector<std::string> &parts, std::string &problem,
+                std::string &where) {
   std::vector<YAML::Node> chain{root}; // yaml-cpp nodes are handles: keep each level alive
-  std::string where = "the model's top level";
+  where = "the model's top level";
   for (const auto &part : parts) {
     const YAML::Node &node = chain.back();
     YAML::Node next(YAML::NodeType::Undefined);
@@ -76,11 +73,44 @@ YAML::Node ModelPath::resolve(const YAML::Node &root, const std::string &path, s
             "'";
     chain.push_back(next);
   }
-  if (!chain.back().IsScalar()) {
+  return chain.back();
+}
+} // namespace
+
+YAML::Node ModelPath::resolve(const YAML::Node &root, const std::string &path, std::string &problem) {
+  const auto parts = split(path);
+  if (parts.empty() || path.back() == '.') {
+    problem = "empty path segment";
+    return YAML::Node(YAML::NodeType::Undefined);
+  }
+  std::string where;
+  YAML::Node value = walk(root, parts, problem, where);
+  if (value.IsDefined() && !value.IsScalar()) {
     problem = where + " is not a single value";
     return YAML::Node(YAML::NodeType::Undefined);
   }
-  return chain.back();
+  return value;
+}
+
+bool ModelPath::leftOut(const YAML::Node &root, const std::string &path) {
+  auto parts = split(path);
+  if (parts.empty() || path.back() == '.' || parts.back().empty() || isIndex(parts.back())) {
+    return false;
+  }
+  const std::string key = parts.back();
+  parts.pop_back();
+  std::string problem;
+  std::string where;
+  const YAML::Node parent = walk(root, parts, problem, where);
+  if (!parent.IsMap()) {
+    return false;
+  }
+  for (const auto &entry : parent) {
+    if (entry.first.as<std::string>() == key) {
+      return false;
+    }
+  }
+  return true;
 }
 
 } // namespace blast::calib

@@ -13,6 +13,9 @@ public:
   // The scalar at `path`, or an undefined node; `problem` then says what is missing and
   // which keys or names exist there.
   static YAML::Node resolve(const YAML::Node &root, const std::string &path, std::string &problem);
+  // True when `path` names a key its mapping leaves out (at its default): `run --set` adds such a
+  // key, and the model's reader refuses it if it does not know it.
+  static bool leftOut(const YAML::Node &root, const std::string &path);
 };
 
 } // namespace blast::calib

@@ -147,18 +147,28 @@ void InputNode::applyOverride(const std::string &assignment) {
   YAML::Node current;
   current.reset(node_);
   std::string walked;
+  std::string readerPath; // the path as the readers name it: "conduits[0].friction"
   for (std::size_t i = 0; i < parts.size(); ++i) {
     const std::string &part = parts[i];
     walked += (walked.empty() ? "" : ".") + part;
     YAML::Node next;
     if (current.IsMap()) {
+      readerPath += (readerPath.empty() ? "" : ".") + part;
       const YAML::Node &constCurrent = current;
       const YAML::Node found = constCurrent[part];
-      if (!found.IsDefined()) {
-        throw InputError(document_->file, lineOf(current), walked,
-                         "override path does not exist in the model (--set " + assignment + ")");
+      if (found.IsDefined()) {
+        next.reset(found);
+      } else {
+        // A key the file leaves at its default (or a block it leaves out) is added here; the
+        // readers then take it as if written, and a key no reader asks for is refused by
+        // checkUnknownKeys as unknown, with the keys allowed there.
+        current[part] = i + 1 == parts.size() ? YAML::Node(value) : YAML::Node(YAML::NodeType::Map);
+        document_->added[readerPath] = assignment;
+        next.reset(current[part]);
+        if (i + 1 == parts.size()) {
+          return;
+        }
       }
-      next.reset(found);
     } else if (current.IsSequence()) {
       bool found = false;
       for (std::size_t k = 0; k < current.size() && !found; ++k) {
@@ -166,6 +176,7 @@ void InputNode::applyOverride(const std::string &assignment) {
         if ((entry.IsMap() && entry["name"] && entry["name"].IsScalar() && entry["name"].Scalar() == part) ||
             std::to_string(k) == part) {
           next.reset(entry);
+          readerPath.append("[").append(std::to_string(k)).append("]");
           found = true;
         }
       }
@@ -459,6 +470,11 @@ void InputNode::checkUnknownKeys(const YAML::Node &node, const std::string &path
     if (asked == document_->askedKeys.end() || asked->second.count(key) == 0) {
       const std::string allowed =
           asked == document_->askedKeys.end() ? std::string("none") : joinKeys(asked->second);
+      const auto added = document_->added.find(childPath);
+      if (added != document_->added.end()) {
+        throw InputError(document_->file, lineOf(node), childPath,
+                         "no such key in the model (--set " + added->second + "); allowed here: " + allowed);
+      }
       throw InputError(document_->file, lineOf(entry.first), childPath,
                        "unknown key; allowed here: " + allowed);
     }

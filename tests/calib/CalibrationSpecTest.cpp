@@ -141,7 +141,12 @@ TEST_CASE("Bad calibration files end with an InputError naming file, line and ke
   SECTION("unknown parameter path") {
     fails(replaced(calibrationText(), "conduits.orifice.friction", "conduits.muzzle.friction"),
           "parameters[1].path", "unknown parameter path");
-    fails(replaced(calibrationText(), "eos.gamma", "eos.gama"), "parameters[0].path", "gamma");
+    // A key its mapping leaves out may be one at its default: it needs an initial value (the
+    // model's first run refuses it if it does not know it; tests/calib/TwinExperimentTest.cpp).
+    fails(replaced(replaced(calibrationText(), "eos.gamma", "eos.gama"), "    initial: 1.3\n", ""),
+          "parameters[0].path", "give the parameter an initial value");
+    CHECK_NOTHROW(
+        CalibrationSpec::load(files.calibration(replaced(calibrationText(), "eos.gamma", "eos.gama"))));
   }
   SECTION("bounds that exclude the initial value") {
     fails(replaced(calibrationText(), "initial: 1.3", "initial: 1.8"), "parameters[0].initial",
@@ -184,7 +189,7 @@ TEST_CASE("Bad calibration files end with an InputError naming file, line and ke
     fails(replaced(calibrationText(), "model: model.yaml", "model: nowhere.yaml"), "model", "cannot open");
     fails(replaced(calibrationText(), "solver.end_time: 0.05", "eos.gamma: 1.2"), "set.eos.gamma",
           "fitted parameter");
-    fails(replaced(calibrationText(), "solver.end_time: 0.05", "solver.end: 0.05"), "set.solver.end",
+    fails(replaced(calibrationText(), "solver.end_time: 0.05", "solvr.end_time: 0.05"), "set.solvr.end_time",
           "unknown parameter path");
   }
 }

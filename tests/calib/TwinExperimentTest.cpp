@@ -184,6 +184,18 @@ TEST_CASE("blastfdem calibrate ends with exit status 2 and a clear message on ba
     CHECK(status == 2);
     CHECK_THAT(message, Catch::Contains("targets[0].value_column") && Catch::Contains("'pressure [Pa]'"));
   }
+  SECTION("a misspelt key, taken for one left at its default, is refused by the model's first run") {
+    const auto [status, message] =
+        calibrate("{path: eos.gama, lower: 1.1, upper: 1.6, initial: 1.4}", "pressure");
+    CHECK(status == 2);
+    CHECK_THAT(message, Catch::Contains("--set eos.gama=") && Catch::Contains("allowed here: gamma"));
+  }
+  SECTION("a key left at its default is fitted from its initial value") {
+    // vessel-blowdown.yaml leaves the nozzle's friction out (0): the search starts from 0.01.
+    const auto [status, message] =
+        calibrate("{path: conduits.nozzle.friction, lower: 0.0, upper: 0.05, initial: 0.01}", "pressure");
+    CHECK(status == 0);
+  }
   SECTION("a model that rejects the initial point") {
     // gamma = 1.0 passes the calibration file's bounds but not the EOS (gamma > 1).
     const auto [status, message] =

@@ -83,9 +83,44 @@ TEST_CASE("Overrides address map keys, named list entries and indices", "[io][in
   CHECK(root.child("eos").number("gamma", Range::any(), "1") == 1.3);
   CHECK(root.list("conduits")[0].number("friction", Range::any(), "1") == 0.02);
   CHECK(root.list("charges")[0].number("mass", Range::any(), "kg") == 0.5);
-  CHECK_THROWS_WITH(InputNode::loadFile(path.string(), {"eos.gama=1"}), Catch::Contains("eos.gama"));
+  // A key nobody reads is refused where the readers' keys are checked, naming the --set.
+  const auto misspelt = InputNode::loadFile(path.string(), {"eos.gama=1"});
+  (void)misspelt.child("eos").number("gamma", Range::any(), "1");
+  (void)misspelt.list("conduits")[0].number("friction", Range::any(), "1");
+  (void)misspelt.list("charges")[0].number("mass", Range::any(), "kg");
+  CHECK_THROWS_WITH(misspelt.checkUnknownKeys(), Catch::Contains("eos.gama") &&
+                                                     Catch::Contains("--set eos.gama=1") &&
+                                                     Catch::Contains("gamma"));
   CHECK_THROWS_AS(InputNode::loadFile(path.string(), {"conduits.vent.friction=1"}), InputError);
   CHECK_THROWS_AS(InputNode::loadFile(path.string(), {"eos=1"}), InputError);
+  std::filesystem::remove(path);
+}
+
+TEST_CASE("Overrides reach keys and blocks the file leaves at their defaults", "[io][input]") {
+  const auto path = std::filesystem::temp_directory_path() / "blast_override_default_test.yaml";
+  {
+    std::ofstream out(path);
+    out << "eos: {gamma: 1.2}\nconduits:\n  - name: muzzle\n    length: 1.0\n";
+  }
+  const auto root = InputNode::loadFile(
+      path.string(), {"eos.gas_constant=287", "conduits.muzzle.friction=0.02", "solver.time_step=1e-3"});
+  CHECK(root.child("eos").number("gamma", Range::any(), "1") == 1.2);
+  CHECK(root.child("eos").number("gas_constant", 264.0, Range::positive(), "J/(kg K)") == 287.0);
+  const auto conduit = root.list("conduits")[0];
+  CHECK(conduit.text("name") == "muzzle");
+  CHECK(conduit.number("length", Range::positive(), "m") == 1.0);
+  CHECK(conduit.number("friction", 0.0, Range::nonNegative(), "1") == 0.02);
+  const auto solver = root.optionalChild("solver");
+  REQUIRE(solver.has_value());
+  CHECK(solver->number("time_step", 0.0, Range::nonNegative(), "s") == 1e-3);
+  CHECK_NOTHROW(root.checkUnknownKeys());
+  // A value out of range names the key as a written one would.
+  const auto bad = InputNode::loadFile(path.string(), {"eos.gas_constant=-1"});
+  CHECK_THROWS_WITH((void)bad.child("eos").number("gas_constant", 264.0, Range::positive(), "J/(kg K)"),
+                    Catch::Contains("eos.gas_constant") && Catch::Contains("out of range"));
+  // A list entry must exist: --set does not invent chambers or conduits.
+  CHECK_THROWS_WITH(InputNode::loadFile(path.string(), {"conduits.vent.friction=1"}),
+                    Catch::Contains("no list entry"));
   std::filesystem::remove(path);
 }
 

@@ -22,7 +22,8 @@ public:
   static InputNode fromString(const std::string &text, const std::string &sourceName);
   // Parses a file and applies overrides "PATH=VALUE" before anything reads it. PATH is
   // dot-separated; a list entry is named by its `name:` value or by its index
-  // ("conduits.muzzle.friction=0.01", "charges.0.mass=0.005"). The path must exist.
+  // ("conduits.muzzle.friction=0.01", "charges.0.mass=0.005"). A key (or block) the file leaves
+  // out is added; if no reader asks for it, checkUnknownKeys() refuses it. List entries must exist.
   static InputNode loadFile(const std::string &path, const std::vector<std::string> &overrides);
 
   [[nodiscard]] bool has(const std::string &key) const;
@@ -75,6 +76,7 @@ private:
     std::string file;
     std::map<std::string, std::set<std::string>> askedKeys; // mapping path -> keys asked for
     std::set<std::string> opaque;                           // subtrees read elsewhere
+    std::map<std::string, std::string> added;               // key path -> the --set that added it
   };
   InputNode(const YAML::Node &node, std::shared_ptr<Document> document, std::string path);
   void applyOverride(const std::string &assignment);
