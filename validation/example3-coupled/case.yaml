@@ -6,9 +6,9 @@ description: >
   crack patterns at 0.3, 0.5, 0.55 and 1 ms (Fig. 26), the algorithm of the paper's ref. [15]
   (pressure held until detonation ends) against the proposed coupling over the first 10 us (at 11 us
   the held 10 GPa turns a triangle at the slot's bottom corner inside out, and the solid stops)
-  (Figs. 27-29), and the effective stress at 0.05-0.5 ms (Figs. 30-32). The paper's 15 ms are not
-  run here: the coupled run takes about two minutes for its first millisecond on this machine and
-  slows as the block shatters (a 15 ms run took 45 minutes).
+  (Figs. 27-29), and the effective stress at 0.05-0.5 ms (Figs. 30-32). The paper's 15 ms, with
+  Fig. 26 d-f, are the long case example3-coupled-15ms (run by name: the coupled run takes about
+  two minutes for its first millisecond on this machine and slows as the block shatters).
 runs:
   # Fig. 21 needs records finer than the cells' 0.17 us; the millisecond run records every 1 us.
   - {name: detonation, model: ../../models/example3-coupled.yaml,

@@ -240,10 +240,10 @@ at 20 us; {before / 1e9:.3f} GPa at the last cell and {p_column[after_index] / 1
 loading, {proposed_edges} with the proposed coupling; the held pressure's work {held_work / 1e6:.0f} MJ
 against {released / 1e6:.1f} MJ released.
 
-**Not covered:** the paper's 15 ms (Fig. 26 d-f at 5, 10, 15 ms): the coupled run takes about two
-minutes for its first millisecond here and slows as the block shatters (a 15 ms run with one solid
-step per macro step took 45 minutes: solid 1019 s, gas 1275 s, coupling 405 s; its interface
-mismatch 7.3e-5 and solid balance 6.4e-3 at 15 ms), so the suite stops at 1 ms. The held algorithm is run to 10 us only: at 11 us the 10 GPa held on the wall (half
+**Not covered here:** the paper's 15 ms (Fig. 26 d-f at 5, 10, 15 ms) are the long case
+example3-coupled-15ms, which `blastfdem validate` runs only when named
+(`blastfdem validate example3-coupled-15ms`): the coupled run takes about two minutes for its
+first millisecond here and slows as the block shatters, so the suite stops at 1 ms. The held algorithm is run to 10 us only: at 11 us the 10 GPa held on the wall (half
 of E) crushes a triangle at the slot's bottom corner inside out, and the solid refuses to go on with
 an inverted element. So Fig. 27's drop at the release (69.4 us) is not reproduced here; the sudden
 expansion it shows is what `loading: held` does at `held_until`: the gas takes at once the volume the
