@@ -1,6 +1,6 @@
-// `blastfdem run MODEL.yaml [-o OUT] [--set PATH=VALUE ...] [--quiet]`: a model whose root has a
-// `coupling:` block runs the gas network and the solid together, one with only a `solid:` block
-// the FEM/DEM solid; otherwise it is a gas-network model.
+// `blastfdem run MODEL.yaml [-o OUT] [--set PATH=VALUE ...] [--quiet] [--check | --keys]`: a model whose root
+// has a `coupling:` block runs the gas network and the solid together, one with only a `solid:` block the
+// FEM/DEM solid; otherwise it is a gas-network model.
 #include "Commands.h"
 #include "blast/core/Error.h"
 #include "blast/gas/GasRun.h"
@@ -27,8 +27,62 @@ struct RunArguments {
   std::string output = "out";
   std::vector<std::string> overrides;
   bool quiet = false;
+  bool check = false;
+  bool keys = false;
 };
 
+// Reads the model and runs the reader of its kind (a `coupling:` block: gas and solid together;
+// a `solid:` block alone: the FEM/DEM solid; otherwise a gas network), or with `checkOnly` only
+// reads, builds and checks it.
+int dispatch(const io::InputNode &root, const std::string &outputDirectory, bool quiet, bool checkOnly) {
+  if (root.has("coupling")) {
+#ifdef BLAST_HAVE_COUPLING
+    coupling::CoupledRunOptions options;
+    options.outputDirectory = outputDirectory;
+    options.quiet = quiet;
+    options.checkOnly = checkOnly;
+    (void)coupling::runCoupledModel(root, options);
+    return 0;
+#else
+    root.fail("coupling", "this blastfdem was built without the coupling library (it needs the solid)");
+#endif
+  }
+  if (root.has("solid")) {
+#ifdef BLAST_HAVE_SOLID
+    solid::SolidRunOptions options;
+    options.outputDirectory = outputDirectory;
+    options.quiet = quiet;
+    options.checkOnly = checkOnly;
+    return solid::runSolidModel(root, options);
+#else
+    root.fail("solid", "this blastfdem was built without the solid library (BLAST_BUILD_SOLID=OFF)");
+#endif
+  }
+  gas::GasRunOptions options;
+  options.outputDirectory = outputDirectory;
+  options.quiet = quiet;
+  options.checkOnly = checkOnly;
+  (void)gas::runGasModel(root, options);
+  return 0;
+}
+
+// `--check` and `--keys`: the model read, built and checked; with `--keys`, every key its readers
+// took, with its value in the file, its default, what is allowed and its unit.
+int checkModelFile(const std::string &model, const std::vector<std::string> &overrides, bool keys) {
+  const io::InputNode root = io::InputNode::loadFile(model, overrides);
+  (void)dispatch(root, "", true, true);
+  if (keys) {
+    std::printf("%-48s %-16s %-14s %-28s %s\n", "key", "value", "default", "allowed", "unit");
+    for (const auto &key : root.keysRead()) {
+      std::printf("%-48s %-16s %-14s %-28s %s\n", key.path.c_str(),
+                  key.value.empty() ? "-" : key.value.c_str(), key.fallback.c_str(), key.allowed.c_str(),
+                  key.unit.c_str());
+    }
+  } else {
+    std::printf("%s: the model reads and builds; every key is known and in range\n", model.c_str());
+  }
+  return 0;
+}
 } // namespace
 
 int runModelFile(const std::string &model, const std::string &outputDirectory,
@@ -48,32 +102,7 @@ int runModelFile(const std::string &model, const std::string &outputDirectory,
                  lock.path().string().c_str());
   }
   io::clearRunOutputs(outputDirectory);
-  if (root.has("coupling")) {
-#ifdef BLAST_HAVE_COUPLING
-    coupling::CoupledRunOptions options;
-    options.outputDirectory = outputDirectory;
-    options.quiet = quiet;
-    (void)coupling::runCoupledModel(root, options);
-    return 0;
-#else
-    root.fail("coupling", "this blastfdem was built without the coupling library (it needs the solid)");
-#endif
-  }
-  if (root.has("solid")) {
-#ifdef BLAST_HAVE_SOLID
-    solid::SolidRunOptions options;
-    options.outputDirectory = outputDirectory;
-    options.quiet = quiet;
-    return solid::runSolidModel(root, options);
-#else
-    root.fail("solid", "this blastfdem was built without the solid library (BLAST_BUILD_SOLID=OFF)");
-#endif
-  }
-  gas::GasRunOptions options;
-  options.outputDirectory = outputDirectory;
-  options.quiet = quiet;
-  (void)gas::runGasModel(root, options);
-  return 0;
+  return dispatch(root, outputDirectory, quiet, false);
 }
 
 void addRunCommand(CLI::App &app, CommandAction &chosen) {
@@ -87,8 +116,15 @@ void addRunCommand(CLI::App &app, CommandAction &chosen) {
       ->expected(1)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   run->add_flag("-q,--quiet", arguments->quiet, "No progress and no summary");
+  run->add_flag("--check", arguments->check, "Read, build and check the model; run nothing, write nothing");
+  run->add_flag(
+      "--keys", arguments->keys,
+      "As --check, then list every key the model takes: its value, default, allowed range and unit");
   run->callback([arguments, &chosen] {
     chosen = [arguments] {
+      if (arguments->check || arguments->keys) {
+        return checkModelFile(arguments->model, arguments->overrides, arguments->keys);
+      }
       return runModelFile(arguments->model, arguments->output, arguments->overrides, arguments->quiet);
     };
   });

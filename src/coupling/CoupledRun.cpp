@@ -20,6 +20,9 @@ CoupledRunSummary runCoupledModel(const io::InputNode &root, const CoupledRunOpt
   const auto wallStart = std::chrono::steady_clock::now();
   CoupledModel model = loadCoupledModel(root);
   root.checkUnknownKeys();
+  if (options.checkOnly) {
+    return {};
+  }
   auto &sim = *model.simulation;
 
   const std::filesystem::path out = options.outputDirectory.empty() ? "." : options.outputDirectory;

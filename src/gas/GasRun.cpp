@@ -16,6 +16,9 @@ GasRunSummary runGasModel(const io::InputNode &root, const GasRunOptions &option
   const auto wallStart = std::chrono::steady_clock::now();
   GasModel model = loadGasModel(root, EosRegistry::withBuiltins());
   root.checkUnknownKeys();
+  if (options.checkOnly) {
+    return {};
+  }
 
   std::filesystem::create_directories(options.outputDirectory);
   NetworkIntegrator integrator(*model.network, model.integrator);

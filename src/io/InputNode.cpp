@@ -1,6 +1,7 @@
 #include "blast/io/InputNode.h"
 
 #include "blast/core/Error.h"
+#include "blast/core/NumberText.h"
 
 #include <algorithm>
 #include <cmath>
@@ -14,6 +15,14 @@ namespace {
 int lineOf(const YAML::Node &node) {
   const auto mark = node.Mark();
   return mark.line >= 0 ? mark.line + 1 : 0;
+}
+
+std::string joinChoices(const std::vector<std::string> &choices) {
+  std::string out;
+  for (const auto &choice : choices) {
+    out += (out.empty() ? "" : " | ") + choice;
+  }
+  return out;
 }
 
 std::string joinKeys(const std::set<std::string> &keys) {
@@ -308,15 +317,18 @@ double InputNode::toNumber(const YAML::Node &value, const std::string &key, cons
 }
 
 double InputNode::number(const std::string &key, const Range &range, const std::string &unit) const {
+  describe(key, "(required)", range.describe(), unit);
   return toNumber(require(key), key, range, unit);
 }
 
 double InputNode::number(const std::string &key, double fallback, const Range &range,
                          const std::string &unit) const {
+  describe(key, numberText(fallback), range.describe(), unit);
   return has(key) ? toNumber(lookup(key), key, range, unit) : fallback;
 }
 
 long InputNode::integer(const std::string &key, const Range &range) const {
+  describe(key, "(required)", range.describe() + ", whole", "1");
   const YAML::Node value = require(key);
   const double number = toNumber(value, key, range, "1");
   if (std::floor(number) != number || std::fabs(number) > 1e15) {
@@ -326,11 +338,18 @@ long InputNode::integer(const std::string &key, const Range &range) const {
 }
 
 long InputNode::integer(const std::string &key, long fallback, const Range &range) const {
-  return has(key) ? integer(key, range) : fallback;
+  if (!has(key)) {
+    describe(key, std::to_string(fallback), range.describe() + ", whole", "1");
+    return fallback;
+  }
+  const long value = integer(key, range);
+  describe(key, std::to_string(fallback), range.describe() + ", whole", "1");
+  return value;
 }
 
 std::vector<double> InputNode::numbers(const std::string &key, const Range &range,
                                        const std::string &unit) const {
+  describe(key, "(required)", "a list in " + range.describe(), unit);
   const YAML::Node value = require(key);
   if (!value.IsSequence()) {
     failAt(value, key, "expected a list of numbers in " + range.describe() + " [" + unit + "]");
@@ -344,6 +363,7 @@ std::vector<double> InputNode::numbers(const std::string &key, const Range &rang
 }
 
 bool InputNode::flag(const std::string &key) const {
+  describe(key, "(required)", "true | false", "");
   const YAML::Node value = require(key);
   bool result = false;
   if (!value.IsScalar() || !YAML::convert<bool>::decode(value, result)) {
@@ -353,10 +373,13 @@ bool InputNode::flag(const std::string &key) const {
 }
 
 bool InputNode::flag(const std::string &key, bool fallback) const {
-  return has(key) ? flag(key) : fallback;
+  const bool value = has(key) ? flag(key) : fallback;
+  describe(key, fallback ? "true" : "false", "true | false", "");
+  return value;
 }
 
 std::string InputNode::text(const std::string &key) const {
+  describe(key, "(required)", "text", "");
   const YAML::Node value = require(key);
   if (!value.IsScalar()) {
     failAt(value, key, "expected a text value");
@@ -365,11 +388,14 @@ std::string InputNode::text(const std::string &key) const {
 }
 
 std::string InputNode::text(const std::string &key, const std::string &fallback) const {
-  return has(key) ? text(key) : fallback;
+  const std::string value = has(key) ? text(key) : fallback;
+  describe(key, "'" + fallback + "'", "text", "");
+  return value;
 }
 
 std::string InputNode::choice(const std::string &key, const std::vector<std::string> &allowed) const {
   std::string value = text(key);
+  describe(key, "(required)", joinChoices(allowed), "");
   if (std::find(allowed.begin(), allowed.end(), value) != allowed.end()) {
     return value;
   }
@@ -382,7 +408,32 @@ std::string InputNode::choice(const std::string &key, const std::vector<std::str
 
 std::string InputNode::choice(const std::string &key, const std::string &fallback,
                               const std::vector<std::string> &allowed) const {
-  return has(key) ? choice(key, allowed) : fallback;
+  const std::string value = has(key) ? choice(key, allowed) : fallback;
+  describe(key, fallback, joinChoices(allowed), "");
+  return value;
+}
+
+void InputNode::describe(const std::string &key, const std::string &fallback, const std::string &allowed,
+                         const std::string &unit) const {
+  KeyDescription &entry = document_->catalogue[keyPath(key)];
+  entry.path = keyPath(key);
+  entry.fallback = fallback;
+  entry.allowed = allowed;
+  entry.unit = unit;
+  const YAML::Node value = node_.IsMap() ? static_cast<const YAML::Node &>(node_)[key] : YAML::Node();
+  entry.value = value.IsDefined() && value.IsScalar() ? value.Scalar() : std::string();
+  if (value.IsDefined() && value.IsSequence()) {
+    entry.value = "[" + std::to_string(value.size()) + " values]";
+  }
+}
+
+std::vector<InputNode::KeyDescription> InputNode::keysRead() const {
+  std::vector<KeyDescription> out;
+  out.reserve(document_->catalogue.size());
+  for (const auto &[path, entry] : document_->catalogue) {
+    out.push_back(entry);
+  }
+  return out;
 }
 
 InputNode InputNode::child(const std::string &key) const {

@@ -274,6 +274,9 @@ int runSolidModel(const io::InputNode &root, const SolidRunOptions &options) {
       solver.fail("time_step", e.what());
     }
   }
+  if (options.checkOnly) {
+    return 0;
+  }
   const std::filesystem::path out = options.outputDirectory.empty() ? "." : options.outputDirectory;
   std::filesystem::create_directories(out);
   io::HistoryWriter history((out / "history.nc").string());

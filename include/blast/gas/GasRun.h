@@ -10,7 +10,8 @@ namespace blast::gas {
 
 struct GasRunOptions {
   std::string outputDirectory = "out";
-  bool quiet = false; // no progress and no summary
+  bool quiet = false;     // no progress and no summary
+  bool checkOnly = false; // read, build and check the model; run nothing, write nothing
 };
 
 struct GasRunSummary {

@@ -65,6 +65,18 @@ public:
   // lists the keys that are allowed there.
   void checkUnknownKeys() const;
 
+  // Every key a reader asked for so far, in path order: its value in the file (empty when left
+  // out), its default ("(required)" when it has none), what is allowed and its unit. With the
+  // readers run over a model, the catalogue of the keys that model can take.
+  struct KeyDescription {
+    std::string path;
+    std::string value;
+    std::string fallback;
+    std::string allowed;
+    std::string unit;
+  };
+  [[nodiscard]] std::vector<KeyDescription> keysRead() const;
+
   [[nodiscard]] int line() const;
   [[nodiscard]] const std::string &file() const;
   [[nodiscard]] const std::string &path() const { return path_; }
@@ -77,6 +89,7 @@ private:
     std::map<std::string, std::set<std::string>> askedKeys; // mapping path -> keys asked for
     std::set<std::string> opaque;                           // subtrees read elsewhere
     std::map<std::string, std::string> added;               // key path -> the --set that added it
+    std::map<std::string, KeyDescription> catalogue;        // key path -> what its reader takes
   };
   InputNode(const YAML::Node &node, std::shared_ptr<Document> document, std::string path);
   void applyOverride(const std::string &assignment);
@@ -86,6 +99,8 @@ private:
                                 const std::string &unit) const;
   [[noreturn]] void failAt(const YAML::Node &where, const std::string &key, const std::string &message) const;
   void checkUnknownKeys(const YAML::Node &node, const std::string &path) const;
+  void describe(const std::string &key, const std::string &fallback, const std::string &allowed,
+                const std::string &unit) const;
 
   YAML::Node node_;
   std::shared_ptr<Document> document_;

@@ -13,7 +13,8 @@ namespace blast::solid {
 
 struct SolidRunOptions {
   std::string outputDirectory;
-  bool quiet = false; // no progress on stderr
+  bool quiet = false;     // no progress on stderr
+  bool checkOnly = false; // read, build and check the model; run nothing, write nothing
 };
 
 // Parses the model (root InputNode, keys under `solid:` plus the shared `solver`/`output` keys),

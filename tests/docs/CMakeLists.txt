@@ -1,0 +1,16 @@
+# The README against the code: every key the readers of the models in models/ ask for (their own
+# catalogue, `blastfdem run MODEL --keys`) is named in README.md. And `run --check` / `--keys`
+# themselves. The sanitizer preset leaves out the catalogue check ("docs" label): reading the
+# coupled model meshes its slot with Gmsh, whose mesher fails under ASan (see tests/coupling).
+if(TARGET blastfdem)
+  add_test(NAME "docs: every key the models take is named in the README"
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/readme_keys.py $<TARGET_FILE:blastfdem>
+                   ${PROJECT_SOURCE_DIR})
+  set_tests_properties("docs: every key the models take is named in the README" PROPERTIES LABELS docs)
+endif()
+blast_add_command_test(core "run --keys lists the keys a model leaves at their defaults, with default and range" 0
+                       "solver\\.max_step +- +0 +\\[0, inf\\) +s"
+                       run ${PROJECT_SOURCE_DIR}/models/vessel-blowdown.yaml --keys)
+blast_add_command_test(core "run --check refuses a key no reader takes (exit 2), writing nothing" 2
+                       "solver\\.max_stp': no such key in the model \\(--set solver\\.max_stp=1\\)"
+                       run ${PROJECT_SOURCE_DIR}/models/vessel-blowdown.yaml --check --set solver.max_stp=1)
