@@ -388,7 +388,7 @@ std::string InputNode::text(const std::string &key) const {
 }
 
 std::string InputNode::text(const std::string &key, const std::string &fallback) const {
-  const std::string value = has(key) ? text(key) : fallback;
+  std::string value = has(key) ? text(key) : fallback;
   describe(key, "'" + fallback + "'", "text", "");
   return value;
 }
@@ -408,7 +408,7 @@ std::string InputNode::choice(const std::string &key, const std::vector<std::str
 
 std::string InputNode::choice(const std::string &key, const std::string &fallback,
                               const std::vector<std::string> &allowed) const {
-  const std::string value = has(key) ? choice(key, allowed) : fallback;
+  std::string value = has(key) ? choice(key, allowed) : fallback;
   describe(key, fallback, joinChoices(allowed), "");
   return value;
 }
