@@ -16,6 +16,7 @@
 
 namespace blast::solid {
 namespace {
+constexpr long kStepsBeforeInstabilityCheck = 50;
 
 // A key that is either a number (constant) or a table {time: [s], value: [unit]}.
 TimeTable readTimeFunction(const io::InputNode &node, const std::string &key, const Range &range,
@@ -287,8 +288,12 @@ int runSolidModel(const io::InputNode &root, const SolidRunOptions &options) {
 
   const auto record = [&] {
     const auto e = model->energies();
-    if (e.relativeError() > 0.5) {
-      // Half of the energy unaccounted for: the explicit integration has become unstable.
+    // Half of the energy unaccounted for: the explicit integration has become unstable. Not over
+    // the first steps: a load applied at once, at a step near the stable one, leaves a leapfrog
+    // residual of the order of the little energy put in so far (100 % at 1.5 steps, 23 % at 2.4,
+    // 6 % at 5 in Example 3's block) that falls as the wave enters the block, while an
+    // instability grows by a factor per step and passes any bound within a few steps more.
+    if (model->steps() >= kStepsBeforeInstabilityCheck && e.relativeError() > 0.5) {
       throw SolverError("solid: the energy balance is violated by " + numberText(100.0 * e.relativeError()) +
                         " % at t = " + numberText(model->time()) + " s (unstable run)");
     }
