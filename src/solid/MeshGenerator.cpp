@@ -17,11 +17,11 @@ constexpr double pi = 3.14159265358979323846;
 
 // Converts the current Gmsh model's 2D mesh: triangles of every surface, faces of every named 1D
 // physical group, regions from 2D physical groups. Nodes that no triangle uses are dropped.
-Mesh extractMesh() {
+Mesh extractMesh(const GmshApi &gmsh) {
   Mesh mesh;
   std::vector<std::size_t> nodeTags;
-  std::vector<double> coords, parametric;
-  gmsh::model::mesh::getNodes(nodeTags, coords, parametric, -1, -1, false, false);
+  std::vector<double> coords;
+  gmsh.nodes(nodeTags, coords);
   std::unordered_map<std::size_t, std::size_t> tagIndex;
   for (std::size_t i = 0; i < nodeTags.size(); ++i) {
     tagIndex[nodeTags[i]] = i;
@@ -40,19 +40,14 @@ Mesh extractMesh() {
     }
     return id;
   };
-  const auto groupName = [](int dim, int tag) {
-    std::string name;
-    gmsh::model::getPhysicalName(dim, tag, name);
+  const auto groupName = [&gmsh](int dim, int tag) {
+    const std::string name = gmsh.physicalName(dim, tag);
     return name.empty() ? "group" + std::to_string(tag) : name;
   };
-  gmsh::vectorpair surfaces;
-  gmsh::model::getEntities(surfaces, 2);
-  for (const auto &[dim, tag] : surfaces) {
-    std::vector<int> physical;
-    gmsh::model::getPhysicalGroupsForEntity(dim, tag, physical);
+  for (const auto &[dim, tag] : gmsh.entities(2)) {
+    const std::vector<int> physical = gmsh.physicalGroupsForEntity(dim, tag);
     const int region = physical.empty() ? -1 : mesh.addGroup(groupName(2, physical.front()));
-    std::vector<std::size_t> elementTags, elementNodes;
-    gmsh::model::mesh::getElementsByType(2, elementTags, elementNodes, tag);
+    const std::vector<std::size_t> elementNodes = gmsh.elementNodes(2, tag);
     for (std::size_t e = 0; e + 2 < elementNodes.size(); e += 3) {
       mesh.triangles.push_back({node(elementNodes[e]), node(elementNodes[e + 1]), node(elementNodes[e + 2])});
       mesh.triangleRegion.push_back(region);
@@ -61,15 +56,10 @@ Mesh extractMesh() {
   if (mesh.triangles.empty()) {
     throw Error("mesh: no linear triangles (Gmsh element type 2) in the model");
   }
-  gmsh::vectorpair groups;
-  gmsh::model::getPhysicalGroups(groups, 1);
-  for (const auto &[dim, tag] : groups) {
+  for (const auto &[dim, tag] : gmsh.physicalGroups(1)) {
     const int group = mesh.addGroup(groupName(dim, tag));
-    std::vector<int> entities;
-    gmsh::model::getEntitiesForPhysicalGroup(dim, tag, entities);
-    for (int entity : entities) {
-      std::vector<std::size_t> elementTags, elementNodes;
-      gmsh::model::mesh::getElementsByType(1, elementTags, elementNodes, entity);
+    for (int entity : gmsh.entitiesForPhysicalGroup(dim, tag)) {
+      const std::vector<std::size_t> elementNodes = gmsh.elementNodes(1, entity);
       for (std::size_t e = 0; e + 1 < elementNodes.size(); e += 2) {
         const auto a = tagIndex.find(elementNodes[e]), b = tagIndex.find(elementNodes[e + 1]);
         if (a == tagIndex.end() || b == tagIndex.end() || newIndex[a->second] < 0 ||
@@ -86,9 +76,9 @@ Mesh extractMesh() {
 
 template <class Build> Mesh runGmsh(const std::string &what, Build build) {
   try {
-    GmshSession session;
-    build();
-    return extractMesh();
+    const GmshSession session;
+    build(session.gmsh());
+    return extractMesh(session.gmsh());
   } catch (const blast::Error &) {
     throw;
   } catch (const std::exception &e) {
@@ -99,54 +89,53 @@ template <class Build> Mesh runGmsh(const std::string &what, Build build) {
 }
 
 // A closed loop of straight lines through the given points; returns the line tags.
-std::vector<int> polygon(const std::vector<std::array<double, 2>> &points, double size) {
+std::vector<int> polygon(const GmshApi &gmsh, const std::vector<std::array<double, 2>> &points, double size) {
   std::vector<int> pointTags, lines;
   for (const auto &p : points) {
-    pointTags.push_back(gmsh::model::geo::addPoint(p[0], p[1], 0.0, size));
+    pointTags.push_back(gmsh.addPoint(p[0], p[1], 0.0, size));
   }
   for (std::size_t i = 0; i < pointTags.size(); ++i) {
-    lines.push_back(gmsh::model::geo::addLine(pointTags[i], pointTags[(i + 1) % pointTags.size()]));
+    lines.push_back(gmsh.addLine(pointTags[i], pointTags[(i + 1) % pointTags.size()]));
   }
   return lines;
 }
 
-std::vector<int> circle(double cx, double cy, double radius, double size) {
-  const int center = gmsh::model::geo::addPoint(cx, cy, 0.0, size);
+std::vector<int> circle(const GmshApi &gmsh, double cx, double cy, double radius, double size) {
+  const int center = gmsh.addPoint(cx, cy, 0.0, size);
   std::vector<int> points, arcs;
   for (int k = 0; k < 4; ++k) {
     const double angle = 0.5 * pi * k;
-    points.push_back(
-        gmsh::model::geo::addPoint(cx + radius * std::cos(angle), cy + radius * std::sin(angle), 0.0, size));
+    points.push_back(gmsh.addPoint(cx + radius * std::cos(angle), cy + radius * std::sin(angle), 0.0, size));
   }
   for (int k = 0; k < 4; ++k) {
-    arcs.push_back(gmsh::model::geo::addCircleArc(points[k], center, points[(k + 1) % 4]));
+    arcs.push_back(gmsh.addCircleArc(points[k], center, points[(k + 1) % 4]));
   }
   return arcs;
 }
 
 // Size field: the hole's size within its own boundary, growing linearly to the block size over
 // `distance` (Gmsh Distance + Threshold fields, minimum over all holes).
-void refineNear(const std::vector<std::pair<std::vector<int>, double>> &curvesAndSizes, double farSize,
-                double distance) {
+void refineNear(const GmshApi &gmsh, const std::vector<std::pair<std::vector<int>, double>> &curvesAndSizes,
+                double farSize, double distance) {
   std::vector<double> thresholds;
   for (const auto &[curves, size] : curvesAndSizes) {
-    const int d = gmsh::model::mesh::field::add("Distance");
-    gmsh::model::mesh::field::setNumbers(d, "CurvesList", std::vector<double>(curves.begin(), curves.end()));
-    gmsh::model::mesh::field::setNumber(d, "NumPointsPerCurve", 100);
-    const int t = gmsh::model::mesh::field::add("Threshold");
-    gmsh::model::mesh::field::setNumber(t, "InField", d);
-    gmsh::model::mesh::field::setNumber(t, "SizeMin", size);
-    gmsh::model::mesh::field::setNumber(t, "SizeMax", farSize);
-    gmsh::model::mesh::field::setNumber(t, "DistMin", 0.0);
-    gmsh::model::mesh::field::setNumber(t, "DistMax", distance);
+    const int d = gmsh.addField("Distance");
+    gmsh.setFieldNumbers(d, "CurvesList", std::vector<double>(curves.begin(), curves.end()));
+    gmsh.setFieldNumber(d, "NumPointsPerCurve", 100);
+    const int t = gmsh.addField("Threshold");
+    gmsh.setFieldNumber(t, "InField", d);
+    gmsh.setFieldNumber(t, "SizeMin", size);
+    gmsh.setFieldNumber(t, "SizeMax", farSize);
+    gmsh.setFieldNumber(t, "DistMin", 0.0);
+    gmsh.setFieldNumber(t, "DistMax", distance);
     thresholds.push_back(t);
   }
-  const int m = gmsh::model::mesh::field::add("Min");
-  gmsh::model::mesh::field::setNumbers(m, "FieldsList", thresholds);
-  gmsh::model::mesh::field::setAsBackgroundMesh(m);
-  gmsh::option::setNumber("Mesh.MeshSizeExtendFromBoundary", 0);
-  gmsh::option::setNumber("Mesh.MeshSizeFromPoints", 0);
-  gmsh::option::setNumber("Mesh.MeshSizeFromCurvature", 0);
+  const int m = gmsh.addField("Min");
+  gmsh.setFieldNumbers(m, "FieldsList", thresholds);
+  gmsh.setBackgroundField(m);
+  gmsh.setOption("Mesh.MeshSizeExtendFromBoundary", 0);
+  gmsh.setOption("Mesh.MeshSizeFromPoints", 0);
+  gmsh.setOption("Mesh.MeshSizeFromCurvature", 0);
 }
 
 } // namespace
@@ -169,48 +158,49 @@ Mesh MeshGenerator::block(const BlockGeometry &g) {
       throw Error("mesh: hole '" + hole.name + "' must have a positive radius and lie inside the block");
     }
   }
-  return runGmsh("mesh the block", [&] {
-    gmsh::model::add("block");
+  return runGmsh("mesh the block", [&](const GmshApi &gmsh) {
+    gmsh.addModel("block");
     const double x1 = g.x0 + g.width, y1 = g.y0 + g.height;
-    const auto outer = polygon({{g.x0, g.y0}, {x1, g.y0}, {x1, y1}, {g.x0, y1}}, g.size);
-    std::vector<int> loops{gmsh::model::geo::addCurveLoop(outer)};
+    const auto outer = polygon(gmsh, {{g.x0, g.y0}, {x1, g.y0}, {x1, y1}, {g.x0, y1}}, g.size);
+    std::vector<int> loops{gmsh.addCurveLoop(outer)};
     std::vector<std::pair<std::string, std::vector<int>>> named{
         {"bottom", {outer[0]}}, {"right", {outer[1]}}, {"top", {outer[2]}}, {"left", {outer[3]}}};
     std::vector<std::pair<std::vector<int>, double>> refined;
     for (const auto &slot : g.slots) {
       const double size = slot.size > 0.0 ? slot.size : g.size;
       const double hx = 0.5 * slot.width, hy = 0.5 * slot.height;
-      const auto lines = polygon({{slot.centerX - hx, slot.centerY - hy},
+      const auto lines = polygon(gmsh,
+                                 {{slot.centerX - hx, slot.centerY - hy},
                                   {slot.centerX + hx, slot.centerY - hy},
                                   {slot.centerX + hx, slot.centerY + hy},
                                   {slot.centerX - hx, slot.centerY + hy}},
                                  size);
-      loops.push_back(gmsh::model::geo::addCurveLoop(lines));
+      loops.push_back(gmsh.addCurveLoop(lines));
       named.emplace_back(slot.name, lines);
       refined.emplace_back(lines, size);
     }
     for (const auto &hole : g.holes) {
       const double size = hole.size > 0.0 ? hole.size : g.size;
-      const auto arcs = circle(hole.centerX, hole.centerY, hole.radius, size);
-      loops.push_back(gmsh::model::geo::addCurveLoop(arcs));
+      const auto arcs = circle(gmsh, hole.centerX, hole.centerY, hole.radius, size);
+      loops.push_back(gmsh.addCurveLoop(arcs));
       named.emplace_back(hole.name, arcs);
       refined.emplace_back(arcs, size);
     }
-    const int surface = gmsh::model::geo::addPlaneSurface(loops);
-    gmsh::model::geo::synchronize();
+    const int surface = gmsh.addPlaneSurface(loops);
+    gmsh.synchronize();
     std::map<std::string, std::vector<int>> byName;
     for (const auto &[name, curves] : named) {
       auto &list = byName[name];
       list.insert(list.end(), curves.begin(), curves.end());
     }
     for (const auto &[name, curves] : byName) {
-      gmsh::model::setPhysicalName(1, gmsh::model::addPhysicalGroup(1, curves), name);
+      gmsh.setPhysicalName(1, gmsh.addPhysicalGroup(1, curves), name);
     }
-    gmsh::model::setPhysicalName(2, gmsh::model::addPhysicalGroup(2, {surface}), g.region);
+    gmsh.setPhysicalName(2, gmsh.addPhysicalGroup(2, {surface}), g.region);
     if (!refined.empty() && g.refinementDistance > 0.0) {
-      refineNear(refined, g.size, g.refinementDistance);
+      refineNear(gmsh, refined, g.size, g.refinementDistance);
     }
-    gmsh::model::mesh::generate(2);
+    gmsh.generate(2);
   });
 }
 
@@ -218,14 +208,14 @@ Mesh MeshGenerator::disc(double centerX, double centerY, double radius, double s
   if (!(radius > 0.0) || !(size > 0.0)) {
     throw Error("mesh: a disc needs a positive radius and element size");
   }
-  return runGmsh("mesh the disc", [&] {
-    gmsh::model::add("disc");
-    const auto arcs = circle(centerX, centerY, radius, size);
-    const int surface = gmsh::model::geo::addPlaneSurface({gmsh::model::geo::addCurveLoop(arcs)});
-    gmsh::model::geo::synchronize();
-    gmsh::model::setPhysicalName(1, gmsh::model::addPhysicalGroup(1, arcs), "boundary");
-    gmsh::model::setPhysicalName(2, gmsh::model::addPhysicalGroup(2, {surface}), "solid");
-    gmsh::model::mesh::generate(2);
+  return runGmsh("mesh the disc", [&](const GmshApi &gmsh) {
+    gmsh.addModel("disc");
+    const auto arcs = circle(gmsh, centerX, centerY, radius, size);
+    const int surface = gmsh.addPlaneSurface({gmsh.addCurveLoop(arcs)});
+    gmsh.synchronize();
+    gmsh.setPhysicalName(1, gmsh.addPhysicalGroup(1, arcs), "boundary");
+    gmsh.setPhysicalName(2, gmsh.addPhysicalGroup(2, {surface}), "solid");
+    gmsh.generate(2);
   });
 }
 
@@ -233,7 +223,7 @@ Mesh MeshGenerator::importFile(const std::string &path) {
   if (!std::filesystem::is_regular_file(path)) {
     throw Error("mesh: cannot read '" + path + "' (no such file)");
   }
-  return runGmsh("read '" + path + "'", [&] { gmsh::open(path); });
+  return runGmsh("read '" + path + "'", [&](const GmshApi &gmsh) { gmsh.open(path); });
 }
 
 } // namespace blast::solid
