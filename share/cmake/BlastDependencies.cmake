@@ -34,10 +34,11 @@ if(NOT BLAST_CONSUMER)
     blast_require(NLopt libnlopt-cxx-dev CONFIG)
   endif()
   if(BLAST_BUILD_SOLID)
-    find_path(GMSH_INCLUDE_DIR gmsh.h)
+    # Gmsh's C API header (the solid opens the library at run time; src/solid/GmshApi.h).
+    find_path(GMSH_INCLUDE_DIR gmshc.h)
     find_library(GMSH_LIBRARY gmsh)
     if(NOT GMSH_INCLUDE_DIR OR NOT GMSH_LIBRARY)
-      message(FATAL_ERROR "blastfdem: Gmsh C++ API not found. On Debian: apt-get install libgmsh-dev "
+      message(FATAL_ERROR "blastfdem: Gmsh's C API not found. On Debian: apt-get install libgmsh-dev "
                           "(or configure with -DBLAST_BUILD_SOLID=OFF for the gas library alone).")
     endif()
     find_package(OpenMP COMPONENTS CXX)
