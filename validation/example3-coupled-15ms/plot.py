@@ -113,7 +113,8 @@ def draw(ax, solid_vtu, crack_vtu, title):
         cracks = blastval.read_vtu(crack_vtu)
         if cracks["points"].size:
             segments = cracks["points"][:, :2].reshape(-1, 2, 2)
-            ax.add_collection(LineCollection(segments, colors="red", linewidths=0.4))
+            # Nearly every edge has failed: thin lines, so that the fragments stay visible.
+            ax.add_collection(LineCollection(segments, colors="red", linewidths=0.15, alpha=0.6))
     ax.add_patch(plt.Rectangle((0.0, 0.0), 2.0, 2.0, fill=False, ls=":", lw=0.6, color="blue"))
     ax.set_aspect("equal")
     ax.set_title(title, fontsize=9)
@@ -123,9 +124,9 @@ def draw(ax, solid_vtu, crack_vtu, title):
 shots = blastval.snapshots(os.path.join(case.out_dir, "runs", "long"))
 fig, axes = plt.subplots(1, 4, figsize=(16, 4.8))
 spans = []
-for ax, (label, time) in zip(axes.flat, (("1 ms", 1e-3), ("(d)", 5e-3), ("(e)", 1e-2), ("(f)", 1.5e-2))):
+for ax, (label, time) in zip(axes.flat, (("", 1e-3), ("(d) ", 5e-3), ("(e) ", 1e-2), ("(f) ", 1.5e-2))):
     shot = min(shots, key=lambda s: abs(s[0] - time))
-    points = draw(ax, shot[1], shot[2], f"{label} t = {shot[0] * 1e3:.2f} ms")
+    points = draw(ax, shot[1], shot[2], f"{label}t = {shot[0] * 1e3:.2f} ms")
     spans.append((points.min(axis=0), points.max(axis=0)))
 low = np.maximum(np.min([s[0] for s in spans], axis=0), -2.0)
 high = np.minimum(np.max([s[1] for s in spans], axis=0), 4.0)
