@@ -191,9 +191,7 @@ void ChamberNetwork::buildCharacteristics(ConduitEntry &entry) const {
     entry.realReverse.reset();
     return;
   }
-  entry.forward = atlas_ && atlas_->serves(entry.spec.geometry)
-                      ? atlas_->characteristic(entry.spec.geometry)
-                      : std::make_unique<ConduitCharacteristic>(entry.spec.geometry, eos_->gamma(), mode_);
+  entry.forward = perfectGasTable(entry.spec.geometry);
   // Built on the first reversed flow: most conduits never reverse, and a table of a duct with
   // friction and area change costs ~17 ms.
   entry.reverse.reset();
@@ -201,12 +199,21 @@ void ChamberNetwork::buildCharacteristics(ConduitEntry &entry) const {
 
 const ConduitCharacteristic &ChamberNetwork::reverseCharacteristic(const ConduitEntry &entry) const {
   if (!entry.reverse) {
-    const ConduitGeometry reversed = entry.spec.geometry.reversed();
-    entry.reverse = atlas_ && atlas_->serves(reversed)
-                        ? atlas_->characteristic(reversed)
-                        : std::make_unique<ConduitCharacteristic>(reversed, eos_->gamma(), mode_);
+    entry.reverse = perfectGasTable(entry.spec.geometry.reversed());
   }
   return *entry.reverse;
+}
+
+std::shared_ptr<const ConduitCharacteristic>
+ChamberNetwork::perfectGasTable(const ConduitGeometry &geometry) const {
+  // The exact values as the key: a conduit gets the very table it would build itself.
+  auto &table = perfectGasTables_[{geometry.outletArea / geometry.inletArea, geometry.frictionParameter()}];
+  if (!table) {
+    table = atlas_ && atlas_->serves(geometry)
+                ? atlas_->characteristic(geometry)
+                : std::make_unique<ConduitCharacteristic>(geometry, eos_->gamma(), mode_);
+  }
+  return table;
 }
 
 int ChamberNetwork::addConduit(const ConduitSpec &spec) {

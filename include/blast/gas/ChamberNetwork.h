@@ -163,8 +163,9 @@ private:
   struct ConduitEntry {
     ConduitSpec spec;
     bool open = true;
-    std::unique_ptr<ConduitCharacteristic> forward;
-    mutable std::unique_ptr<ConduitCharacteristic> reverse; // built on first use
+    // Shared by every conduit of exactly the same A2/A1 and fL/D (ChamberNetwork::perfectGasTable).
+    std::shared_ptr<const ConduitCharacteristic> forward;
+    mutable std::shared_ptr<const ConduitCharacteristic> reverse; // built on first use
     // A real gas (EOS not isPerfectGas()): Phi(Pb/P0, ln Z0) instead of the two above, shared by
     // every conduit of the same A2/A1 and fL/D (the dimensionless flux depends on nothing else).
     std::shared_ptr<const RealGasCharacteristic> realForward;
@@ -216,6 +217,8 @@ private:
   [[nodiscard]] std::string nonFiniteFlow(int conduit, const char *what) const;
   void buildCharacteristics(ConduitEntry &entry) const;
   [[nodiscard]] const ConduitCharacteristic &reverseCharacteristic(const ConduitEntry &entry) const;
+  [[nodiscard]] std::shared_ptr<const ConduitCharacteristic>
+  perfectGasTable(const ConduitGeometry &geometry) const;
   void buildPattern() const;
   [[nodiscard]] int ventedMassSlot() const;
   void structureChanged();
@@ -226,6 +229,9 @@ private:
   // Real-gas tables by (A2/A1, fL/D, dv, intervals), kept for the run.
   mutable std::map<std::tuple<double, double, double, int>, std::shared_ptr<const RealGasCharacteristic>>
       realGasTables_;
+  // Perfect-gas tables by their exact (A2/A1, fL/D): a network of many equal conduits builds one
+  // (a chain of 10 000 conduits spent most of its reading building the same table 10 000 times).
+  mutable std::map<std::pair<double, double>, std::shared_ptr<const ConduitCharacteristic>> perfectGasTables_;
   GasViscosity viscosity_;
   std::unique_ptr<ConduitAtlas> atlas_; // shared crack tables, when enabled
   std::vector<ChamberEntry> chambers_;
