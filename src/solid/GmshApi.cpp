@@ -7,38 +7,42 @@
 
 namespace blast::solid {
 
+// The C functions used, each once: the pointers below and their lookups are made from this list.
+#define BLAST_GMSH_FUNCTIONS(X)                                                                              \
+  X(gmshInitialize)                                                                                          \
+  X(gmshFinalize)                                                                                            \
+  X(gmshOpen)                                                                                                \
+  X(gmshOptionSetNumber)                                                                                     \
+  X(gmshModelAdd)                                                                                            \
+  X(gmshModelGeoAddPoint)                                                                                    \
+  X(gmshModelGeoAddLine)                                                                                     \
+  X(gmshModelGeoAddCircleArc)                                                                                \
+  X(gmshModelGeoAddCurveLoop)                                                                                \
+  X(gmshModelGeoAddPlaneSurface)                                                                             \
+  X(gmshModelGeoSynchronize)                                                                                 \
+  X(gmshModelAddPhysicalGroup)                                                                               \
+  X(gmshModelSetPhysicalName)                                                                                \
+  X(gmshModelGetPhysicalName)                                                                                \
+  X(gmshModelGetEntities)                                                                                    \
+  X(gmshModelGetPhysicalGroups)                                                                              \
+  X(gmshModelGetPhysicalGroupsForEntity)                                                                     \
+  X(gmshModelGetEntitiesForPhysicalGroup)                                                                    \
+  X(gmshModelMeshGenerate)                                                                                   \
+  X(gmshModelMeshGetNodes)                                                                                   \
+  X(gmshModelMeshGetElementsByType)                                                                          \
+  X(gmshModelMeshFieldAdd)                                                                                   \
+  X(gmshModelMeshFieldSetNumber)                                                                             \
+  X(gmshModelMeshFieldSetNumbers)                                                                            \
+  X(gmshModelMeshFieldSetAsBackgroundMesh)                                                                   \
+  X(gmshFree)                                                                                                \
+  X(gmshLoggerGetLastError)
+
 // Each pointer has the type of its declaration in gmshc.h (decltype: no link dependency).
 struct GmshApi::Functions {
 // NOLINTNEXTLINE(bugprone-macro-parentheses): the argument names a member, it is no expression
-#define BLAST_GMSH_FUNCTION(name) decltype(&::name) name = nullptr;
-  BLAST_GMSH_FUNCTION(gmshInitialize)
-  BLAST_GMSH_FUNCTION(gmshFinalize)
-  BLAST_GMSH_FUNCTION(gmshOpen)
-  BLAST_GMSH_FUNCTION(gmshOptionSetNumber)
-  BLAST_GMSH_FUNCTION(gmshModelAdd)
-  BLAST_GMSH_FUNCTION(gmshModelGeoAddPoint)
-  BLAST_GMSH_FUNCTION(gmshModelGeoAddLine)
-  BLAST_GMSH_FUNCTION(gmshModelGeoAddCircleArc)
-  BLAST_GMSH_FUNCTION(gmshModelGeoAddCurveLoop)
-  BLAST_GMSH_FUNCTION(gmshModelGeoAddPlaneSurface)
-  BLAST_GMSH_FUNCTION(gmshModelGeoSynchronize)
-  BLAST_GMSH_FUNCTION(gmshModelAddPhysicalGroup)
-  BLAST_GMSH_FUNCTION(gmshModelSetPhysicalName)
-  BLAST_GMSH_FUNCTION(gmshModelGetPhysicalName)
-  BLAST_GMSH_FUNCTION(gmshModelGetEntities)
-  BLAST_GMSH_FUNCTION(gmshModelGetPhysicalGroups)
-  BLAST_GMSH_FUNCTION(gmshModelGetPhysicalGroupsForEntity)
-  BLAST_GMSH_FUNCTION(gmshModelGetEntitiesForPhysicalGroup)
-  BLAST_GMSH_FUNCTION(gmshModelMeshGenerate)
-  BLAST_GMSH_FUNCTION(gmshModelMeshGetNodes)
-  BLAST_GMSH_FUNCTION(gmshModelMeshGetElementsByType)
-  BLAST_GMSH_FUNCTION(gmshModelMeshFieldAdd)
-  BLAST_GMSH_FUNCTION(gmshModelMeshFieldSetNumber)
-  BLAST_GMSH_FUNCTION(gmshModelMeshFieldSetNumbers)
-  BLAST_GMSH_FUNCTION(gmshModelMeshFieldSetAsBackgroundMesh)
-  BLAST_GMSH_FUNCTION(gmshFree)
-  BLAST_GMSH_FUNCTION(gmshLoggerGetLastError)
-#undef BLAST_GMSH_FUNCTION
+#define BLAST_GMSH_MEMBER(name) decltype(&::name) name = nullptr;
+  BLAST_GMSH_FUNCTIONS(BLAST_GMSH_MEMBER)
+#undef BLAST_GMSH_MEMBER
 };
 
 namespace {
@@ -65,33 +69,7 @@ GmshApi::GmshApi() : functions_(std::make_unique<Functions>()) {
   }
   Functions &f = *functions_;
 #define BLAST_GMSH_RESOLVE(name) resolve(handle_, f.name, #name);
-  BLAST_GMSH_RESOLVE(gmshInitialize)
-  BLAST_GMSH_RESOLVE(gmshFinalize)
-  BLAST_GMSH_RESOLVE(gmshOpen)
-  BLAST_GMSH_RESOLVE(gmshOptionSetNumber)
-  BLAST_GMSH_RESOLVE(gmshModelAdd)
-  BLAST_GMSH_RESOLVE(gmshModelGeoAddPoint)
-  BLAST_GMSH_RESOLVE(gmshModelGeoAddLine)
-  BLAST_GMSH_RESOLVE(gmshModelGeoAddCircleArc)
-  BLAST_GMSH_RESOLVE(gmshModelGeoAddCurveLoop)
-  BLAST_GMSH_RESOLVE(gmshModelGeoAddPlaneSurface)
-  BLAST_GMSH_RESOLVE(gmshModelGeoSynchronize)
-  BLAST_GMSH_RESOLVE(gmshModelAddPhysicalGroup)
-  BLAST_GMSH_RESOLVE(gmshModelSetPhysicalName)
-  BLAST_GMSH_RESOLVE(gmshModelGetPhysicalName)
-  BLAST_GMSH_RESOLVE(gmshModelGetEntities)
-  BLAST_GMSH_RESOLVE(gmshModelGetPhysicalGroups)
-  BLAST_GMSH_RESOLVE(gmshModelGetPhysicalGroupsForEntity)
-  BLAST_GMSH_RESOLVE(gmshModelGetEntitiesForPhysicalGroup)
-  BLAST_GMSH_RESOLVE(gmshModelMeshGenerate)
-  BLAST_GMSH_RESOLVE(gmshModelMeshGetNodes)
-  BLAST_GMSH_RESOLVE(gmshModelMeshGetElementsByType)
-  BLAST_GMSH_RESOLVE(gmshModelMeshFieldAdd)
-  BLAST_GMSH_RESOLVE(gmshModelMeshFieldSetNumber)
-  BLAST_GMSH_RESOLVE(gmshModelMeshFieldSetNumbers)
-  BLAST_GMSH_RESOLVE(gmshModelMeshFieldSetAsBackgroundMesh)
-  BLAST_GMSH_RESOLVE(gmshFree)
-  BLAST_GMSH_RESOLVE(gmshLoggerGetLastError)
+  BLAST_GMSH_FUNCTIONS(BLAST_GMSH_RESOLVE)
 #undef BLAST_GMSH_RESOLVE
 }
 
