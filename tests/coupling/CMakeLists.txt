@@ -6,9 +6,9 @@ blast_add_catch_test(test_coupling SOURCES ChamberEnclosureTest.cpp CrackChamber
 # Example 3 end to end over its first 0.2 ms, with cracks on both of the borehole's chambers: the
 # run's interface work stays within the coupling's 1e-3 of the gas energy (1.5e-5 measured; when
 # the two chambers' crack volumes went to each other's crack chambers it was 7e-3 by 0.2 ms).
-# "slow: " (15-20 s in Release), so the sanitizer preset leaves it out; under ASan Gmsh's own mesher
-# also fails on this slot geometry (a bad free in libgmsh's fullMatrix::luSolve, whose Eigen
-# temporaries resolve to the sanitized binary's instantiation).
+# "slow: " (15-20 s in Release), so the sanitizer preset leaves it out. (Under ASan Gmsh's mesher
+# used to fail on this slot with a bad free, its Eigen temporaries resolving to the sanitized
+# binary's instantiation; opened with dlopen, RTLD_LOCAL, it meshes the slot there too.)
 blast_add_command_test(coupling "slow: coupled run: Example 3's first 0.2 ms keep the interface work within 1e-3" 0
                        "interface: [^\n]*mismatch [0-9]\\.[0-9]+e-(0[4-9]|[1-9][0-9]) of the gas energy"
                        run ${PROJECT_SOURCE_DIR}/models/example3-coupled.yaml -o ${CMAKE_CURRENT_BINARY_DIR}/example3-coupled

@@ -1,7 +1,6 @@
 # The README against the code: every key the readers of the models in models/ ask for (their own
 # catalogue, `blastfdem run MODEL --keys`) is named in README.md. And `run --check` / `--keys`
-# themselves. The sanitizer preset leaves out the catalogue check ("docs" label): reading the
-# coupled model meshes its slot with Gmsh, whose mesher fails under ASan (see tests/coupling).
+# themselves.
 if(TARGET blastfdem)
   add_test(NAME "docs: every key the models take is named in the README"
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/readme_keys.py $<TARGET_FILE:blastfdem>
