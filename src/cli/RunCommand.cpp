@@ -17,6 +17,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <regex>
 #include <string>
 #include <vector>
 
@@ -67,16 +68,19 @@ int dispatch(const io::InputNode &root, const std::string &outputDirectory, bool
 }
 
 // `--check` and `--keys`: the model read, built and checked; with `--keys`, every key its readers
-// took, with its value in the file, its default, what is allowed and its unit.
+// took for this model, with its value in the file, its default ("(none)": the reader has no
+// default, the key is required or its absence means something), what is allowed and its unit.
+// Keys of blocks the file leaves out are not read, so not listed.
 int checkModelFile(const std::string &model, const std::vector<std::string> &overrides, bool keys) {
   const io::InputNode root = io::InputNode::loadFile(model, overrides);
   (void)dispatch(root, "", true, true);
   if (keys) {
     std::printf("%-48s %-16s %-14s %-28s %s\n", "key", "value", "default", "allowed", "unit");
     for (const auto &key : root.keysRead()) {
-      std::printf("%-48s %-16s %-14s %-28s %s\n", key.path.c_str(),
-                  key.value.empty() ? "-" : key.value.c_str(), key.fallback.c_str(), key.allowed.c_str(),
-                  key.unit.c_str());
+      // As --set takes it: a list entry by its index ("chambers.0.pressure").
+      const std::string path = std::regex_replace(key.path, std::regex(R"(\[(\d+)\])"), ".$1");
+      std::printf("%-48s %-16s %-14s %-28s %s\n", path.c_str(), key.value.empty() ? "-" : key.value.c_str(),
+                  key.fallback.c_str(), key.allowed.c_str(), key.unit.c_str());
     }
   } else {
     std::printf("%s: the model reads and builds; every key is known and in range\n", model.c_str());

@@ -1,5 +1,6 @@
 #include "blast/gas/ChamberNetwork.h"
 
+#include "ConduitDuct.h"
 #include "blast/core/Error.h"
 #include "blast/core/NumberText.h"
 #include "blast/gas/ViscousConduit.h"
@@ -82,6 +83,13 @@ ConduitCharacteristic::Flux regularisedFlux(const ConduitCharacteristic &charact
   }
   const double matched = characteristic.evaluateFlux(1.0 - band).massFlux;
   return {matched * std::max(deficit, 0.0) / band, -matched / band};
+}
+
+// A table key: the value to 30 significant bits.
+double roundedKey(double value) {
+  int exponent = 0;
+  const double mantissa = std::frexp(value, &exponent);
+  return std::ldexp(std::round(std::ldexp(mantissa, 30)), exponent - 30);
 }
 
 ConduitSolution regularised(const ConduitCharacteristic &characteristic, double ratio, double band) {
@@ -206,8 +214,11 @@ const ConduitCharacteristic &ChamberNetwork::reverseCharacteristic(const Conduit
 
 std::shared_ptr<const ConduitCharacteristic>
 ChamberNetwork::perfectGasTable(const ConduitGeometry &geometry) const {
-  // The exact values as the key: a conduit gets the very table it would build itself.
-  auto &table = perfectGasTables_[{geometry.outletArea / geometry.inletArea, geometry.frictionParameter()}];
+  (void)detail::makeDuct(geometry, eos_->gamma(), mode_); // this conduit's own checks of its geometry
+  // The key to 30 significant bits, as the real-gas tables': crack conduits whose f L / D sits on
+  // the coupling's grid differ in their last bits, and an exact key would keep a table per update.
+  auto &table = perfectGasTables_[{roundedKey(geometry.outletArea / geometry.inletArea),
+                                   roundedKey(geometry.frictionParameter())}];
   if (!table) {
     table = atlas_ && atlas_->serves(geometry)
                 ? atlas_->characteristic(geometry)
@@ -328,6 +339,7 @@ void ChamberNetwork::setConduitGeometry(int conduit, const ConduitGeometry &geom
 
 void ChamberNetwork::shareCrackCharacteristics(double logStep) {
   atlas_ = std::make_unique<ConduitAtlas>(eos_->gamma(), mode_, logStep);
+  perfectGasTables_.clear(); // conduits added or updated from now on take the atlas's tables
 }
 
 void ChamberNetwork::setConduitOpen(int conduit, bool open) {
@@ -999,13 +1011,8 @@ ChamberNetwork::realGasTable(const ConduitGeometry &geometry,
                              const CharacteristicResolution &resolution) const {
   // The key to 30 significant bits: equal geometries computed along different paths (a coupling's
   // crack lengths rounded to shared values of f L / D) differ in their last bits.
-  const auto rounded = [](double value) {
-    int exponent = 0;
-    const double mantissa = std::frexp(value, &exponent);
-    return std::ldexp(std::round(std::ldexp(mantissa, 30)), exponent - 30);
-  };
-  const std::tuple<double, double, double, int> key{rounded(geometry.outletArea / geometry.inletArea),
-                                                    rounded(geometry.frictionParameter()),
+  const std::tuple<double, double, double, int> key{roundedKey(geometry.outletArea / geometry.inletArea),
+                                                    roundedKey(geometry.frictionParameter()),
                                                     resolution.nonIdealitySpacing, resolution.intervals};
   // Tables are kept for the whole run (a crack that returns to a shape finds its table again).
   auto &table = realGasTables_[key];

@@ -122,14 +122,22 @@ InputNode InputNode::loadFile(const std::string &path) {
   }
   std::error_code error;
   const std::uintmax_t bytes = std::filesystem::file_size(path, error);
+  const auto tooLarge = [&](const std::string &size) {
+    return InputError(path, 0, "",
+                      "the file has " + size + " bytes; a model file is at most " +
+                          std::to_string(kMaxFileBytes) + " bytes (4 MiB), it is not read");
+  };
   if (!error && bytes > kMaxFileBytes) {
-    throw InputError(path, 0, "",
-                     "the file has " + std::to_string(bytes) + " bytes; a model file is at most " +
-                         std::to_string(kMaxFileBytes) + " bytes (4 MiB), it is not read");
+    throw tooLarge(std::to_string(bytes));
   }
-  std::stringstream text;
-  text << in.rdbuf();
-  return fromString(text.str(), path);
+  // Read with the same bound: a pipe or a special file has no size to ask for beforehand.
+  std::string text(kMaxFileBytes + 1, '\0');
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
+  text.resize(static_cast<std::size_t>(in.gcount()));
+  if (text.size() > kMaxFileBytes) {
+    throw tooLarge("more than " + std::to_string(kMaxFileBytes));
+  }
+  return fromString(text, path);
 }
 
 InputNode InputNode::loadFile(const std::string &path, const std::vector<std::string> &overrides) {
@@ -167,6 +175,13 @@ void InputNode::applyOverride(const std::string &assignment) {
       const YAML::Node found = constCurrent[part];
       if (found.IsDefined()) {
         next.reset(found);
+      } else if (part.find_first_not_of("0123456789") == std::string::npos ||
+                 (i + 1 < parts.size() &&
+                  parts[i + 1].find_first_not_of("0123456789") == std::string::npos)) {
+        // A list entry is never added: `--set charges.0.mass=...` needs the charge in the file.
+        throw InputError(document_->file, lineOf(current), walked,
+                         "no such list in the model, and --set adds no list entries (--set " + assignment +
+                             ")");
       } else {
         // A key the file leaves at its default (or a block it leaves out) is added here; the
         // readers then take it as if written, and a key no reader asks for is refused by
@@ -317,7 +332,7 @@ double InputNode::toNumber(const YAML::Node &value, const std::string &key, cons
 }
 
 double InputNode::number(const std::string &key, const Range &range, const std::string &unit) const {
-  describe(key, "(required)", range.describe(), unit);
+  describe(key, "(none)", range.describe(), unit);
   return toNumber(require(key), key, range, unit);
 }
 
@@ -328,7 +343,7 @@ double InputNode::number(const std::string &key, double fallback, const Range &r
 }
 
 long InputNode::integer(const std::string &key, const Range &range) const {
-  describe(key, "(required)", range.describe() + ", whole", "1");
+  describe(key, "(none)", range.describe() + ", whole", "1");
   const YAML::Node value = require(key);
   const double number = toNumber(value, key, range, "1");
   if (std::floor(number) != number || std::fabs(number) > 1e15) {
@@ -349,7 +364,7 @@ long InputNode::integer(const std::string &key, long fallback, const Range &rang
 
 std::vector<double> InputNode::numbers(const std::string &key, const Range &range,
                                        const std::string &unit) const {
-  describe(key, "(required)", "a list in " + range.describe(), unit);
+  describe(key, "(none)", "a list in " + range.describe(), unit);
   const YAML::Node value = require(key);
   if (!value.IsSequence()) {
     failAt(value, key, "expected a list of numbers in " + range.describe() + " [" + unit + "]");
@@ -363,7 +378,7 @@ std::vector<double> InputNode::numbers(const std::string &key, const Range &rang
 }
 
 bool InputNode::flag(const std::string &key) const {
-  describe(key, "(required)", "true | false", "");
+  describe(key, "(none)", "true | false", "");
   const YAML::Node value = require(key);
   bool result = false;
   if (!value.IsScalar() || !YAML::convert<bool>::decode(value, result)) {
@@ -379,7 +394,7 @@ bool InputNode::flag(const std::string &key, bool fallback) const {
 }
 
 std::string InputNode::text(const std::string &key) const {
-  describe(key, "(required)", "text", "");
+  describe(key, "(none)", "text", "");
   const YAML::Node value = require(key);
   if (!value.IsScalar()) {
     failAt(value, key, "expected a text value");
@@ -395,7 +410,7 @@ std::string InputNode::text(const std::string &key, const std::string &fallback)
 
 std::string InputNode::choice(const std::string &key, const std::vector<std::string> &allowed) const {
   std::string value = text(key);
-  describe(key, "(required)", joinChoices(allowed), "");
+  describe(key, "(none)", joinChoices(allowed), "");
   if (std::find(allowed.begin(), allowed.end(), value) != allowed.end()) {
     return value;
   }

@@ -5,6 +5,8 @@
 #include <dlfcn.h>
 #include <gmshc.h>
 
+#include <stdexcept>
+
 namespace blast::solid {
 
 // The C functions used, each once: the pointers below and their lookups are made from this list.
@@ -86,7 +88,8 @@ void GmshApi::check(int error, const char *call) const {
   if (text != nullptr) {
     functions_->gmshFree(text);
   }
-  throw Error(std::string("Gmsh ") + call + " failed" + (message.empty() ? "" : ": " + message));
+  // Not a blast::Error: the mesh job that called wraps it with what it was doing.
+  throw std::runtime_error(std::string(call) + (message.empty() ? "" : ": " + message));
 }
 
 namespace {

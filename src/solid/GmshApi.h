@@ -2,7 +2,8 @@
 // Gmsh's C API (gmshc.h), opened with dlopen on the first mesh job and kept for the process.
 // Linking libgmsh would load it and the ~90 libraries it pulls in (OpenCASCADE, FLTK, ...) into
 // every blastfdem process, ~0.19 s of CPU before main, also for gas models and calibration runs
-// that mesh nothing. Each call checks Gmsh's error flag and throws blast::Error with its message.
+// that mesh nothing. Each call checks Gmsh's error flag and throws std::runtime_error with its
+// message (the mesh job wraps it in a blast::Error saying what it was doing).
 #include <memory>
 #include <string>
 #include <utility>

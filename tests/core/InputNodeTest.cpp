@@ -118,9 +118,11 @@ TEST_CASE("Overrides reach keys and blocks the file leaves at their defaults", "
   const auto bad = InputNode::loadFile(path.string(), {"eos.gas_constant=-1"});
   CHECK_THROWS_WITH((void)bad.child("eos").number("gas_constant", 264.0, Range::positive(), "J/(kg K)"),
                     Catch::Contains("eos.gas_constant") && Catch::Contains("out of range"));
-  // A list entry must exist: --set does not invent chambers or conduits.
+  // A list entry must exist: --set does not invent chambers, conduits or charges.
   CHECK_THROWS_WITH(InputNode::loadFile(path.string(), {"conduits.vent.friction=1"}),
                     Catch::Contains("no list entry"));
+  CHECK_THROWS_WITH(InputNode::loadFile(path.string(), {"charges.0.mass=1"}),
+                    Catch::Contains("adds no list entries"));
   std::filesystem::remove(path);
 }
 

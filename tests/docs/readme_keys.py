@@ -1,7 +1,8 @@
 """Every key the models in models/ take is documented in the README: runs `blastfdem run MODEL
 --keys` (the readers' own catalogue: each key they ask for, with its default and range) on each
-model and looks for each key's name, in backticks, in README.md. A key added to a reader and not
-to the README fails here, so the README's tables cannot drift from the code.
+model and looks for each key's name, in backticks, in README.md. A key these models' readers take
+and the README does not name fails here (keys of blocks no model in models/ writes are not read,
+so not checked: a model of each kind keeps the check wide).
 
     python3 readme_keys.py BLASTFDEM SOURCE_DIR
 """

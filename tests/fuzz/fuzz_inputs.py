@@ -17,6 +17,7 @@ import os
 import random
 import re
 import shutil
+import signal
 import subprocess
 import sys
 import tempfile
@@ -32,9 +33,12 @@ MODEL_BASES = [
     ("models/solid/example3-block.yaml", {"end_time": "1.0e-5"}, 1),
     ("models/example3-coupled.yaml", {"end_time": "2.0e-6"}, 1),
 ]
+# A calibration gets a wall-clock bound of its own (max_seconds): it stops its search and kills a
+# model run past it; it prints no progress a hung one could be told from.
 CALIBRATION_BASES = [
-    ("validation/calibration/twin/vessel-twin-bobyqa.yaml", {"max_evaluations": "3"}, 1),
+    ("validation/calibration/twin/vessel-twin-bobyqa.yaml", {"max_evaluations": "3", "max_seconds": "10"}, 1),
 ]
+
 REPLACEMENTS = ["0", "-1", "1e300", "-1e300", "1e-300", "nan", ".nan", "inf", "-.inf", "abc", "2147483648",
                 "1.5", "''", "[]", "{}", "~", "true", "0x10", "1e5"]
 NUMBER = re.compile(r"(?<![\w.])-?\d+(\.\d*)?([eE][-+]?\d+)?(?![\w.])")
@@ -120,9 +124,15 @@ def run_case(case):
     number, executable, mutant, command, kind, base = case
     out = mutant + ".out"
     args = [executable, command, mutant, "-o", out] + (["--no-plot", "--jobs", "1"] if command == "calibrate" else [])
+    # In a session of its own, so that a calibration's model runs go with it when it is stopped.
+    process = subprocess.Popen(args, stdin=subprocess.DEVNULL, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                               start_new_session=True)
     try:
-        done = subprocess.run(args, stdin=subprocess.DEVNULL, capture_output=True, timeout=TIME_LIMIT)
+        stdout, stderr_bytes = process.communicate(timeout=TIME_LIMIT)
+        done = subprocess.CompletedProcess(args, process.returncode, stdout, stderr_bytes)
     except subprocess.TimeoutExpired as timeout:
+        os.killpg(process.pid, signal.SIGKILL)
+        timeout.stderr = (timeout.stderr or b"") + process.communicate()[1]
         # A valid model may ask for a long run (end_time mutated to 264 s): not a hang while its
         # progress, printed on wall-clock time, still moves on. Silence or a standstill is one.
         shutil.rmtree(out, ignore_errors=True)

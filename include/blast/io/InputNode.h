@@ -65,9 +65,10 @@ public:
   // lists the keys that are allowed there.
   void checkUnknownKeys() const;
 
-  // Every key a reader asked for so far, in path order: its value in the file (empty when left
-  // out), its default ("(required)" when it has none), what is allowed and its unit. With the
-  // readers run over a model, the catalogue of the keys that model can take.
+  // Every key a reader asked for so far with a typed read, in path order: its value in the file
+  // (empty when left out), its default ("(none)" when the read has none), what is allowed and its
+  // unit. With the readers run over a model, the keys that model takes; those of blocks it leaves
+  // out are not read, so not listed.
   struct KeyDescription {
     std::string path;
     std::string value;
