@@ -353,12 +353,8 @@ long InputNode::integer(const std::string &key, const Range &range) const {
 }
 
 long InputNode::integer(const std::string &key, long fallback, const Range &range) const {
-  if (!has(key)) {
-    describe(key, std::to_string(fallback), range.describe() + ", whole", "1");
-    return fallback;
-  }
-  const long value = integer(key, range);
-  describe(key, std::to_string(fallback), range.describe() + ", whole", "1");
+  const long value = has(key) ? integer(key, range) : fallback;
+  describe(key, std::to_string(fallback), range.describe() + ", whole", "1"); // over the one without
   return value;
 }
 

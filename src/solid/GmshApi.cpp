@@ -5,6 +5,7 @@
 #include <dlfcn.h>
 #include <gmshc.h>
 
+#include <functional>
 #include <stdexcept>
 
 namespace blast::solid {
@@ -108,6 +109,15 @@ std::vector<std::pair<int, int>> pairs(const std::vector<int> &flat) {
 }
 } // namespace
 
+std::vector<int> GmshApi::tagList(const TagListCall &call, const char *name) const {
+  int error = 0;
+  int *tags = nullptr;
+  std::size_t size = 0;
+  call(&tags, &size, &error);
+  check(error, name);
+  return taken(tags, size, functions_->gmshFree);
+}
+
 void GmshApi::initialize() const {
   int error = 0;
   functions_->gmshInitialize(0, nullptr, 0, &error);
@@ -194,36 +204,28 @@ std::string GmshApi::physicalName(int dim, int tag) const {
   return out;
 }
 std::vector<std::pair<int, int>> GmshApi::entities(int dim) const {
-  int error = 0;
-  int *dimTags = nullptr;
-  std::size_t size = 0;
-  functions_->gmshModelGetEntities(&dimTags, &size, dim, &error);
-  check(error, "model::getEntities");
-  return pairs(taken(dimTags, size, functions_->gmshFree));
+  return pairs(tagList([&](int **tags, std::size_t *size,
+                           int *error) { functions_->gmshModelGetEntities(tags, size, dim, error); },
+                       "model::getEntities"));
 }
 std::vector<std::pair<int, int>> GmshApi::physicalGroups(int dim) const {
-  int error = 0;
-  int *dimTags = nullptr;
-  std::size_t size = 0;
-  functions_->gmshModelGetPhysicalGroups(&dimTags, &size, dim, &error);
-  check(error, "model::getPhysicalGroups");
-  return pairs(taken(dimTags, size, functions_->gmshFree));
+  return pairs(tagList([&](int **tags, std::size_t *size,
+                           int *error) { functions_->gmshModelGetPhysicalGroups(tags, size, dim, error); },
+                       "model::getPhysicalGroups"));
 }
 std::vector<int> GmshApi::physicalGroupsForEntity(int dim, int tag) const {
-  int error = 0;
-  int *tags = nullptr;
-  std::size_t size = 0;
-  functions_->gmshModelGetPhysicalGroupsForEntity(dim, tag, &tags, &size, &error);
-  check(error, "model::getPhysicalGroupsForEntity");
-  return taken(tags, size, functions_->gmshFree);
+  return tagList(
+      [&](int **tags, std::size_t *size, int *error) {
+        functions_->gmshModelGetPhysicalGroupsForEntity(dim, tag, tags, size, error);
+      },
+      "model::getPhysicalGroupsForEntity");
 }
 std::vector<int> GmshApi::entitiesForPhysicalGroup(int dim, int tag) const {
-  int error = 0;
-  int *tags = nullptr;
-  std::size_t size = 0;
-  functions_->gmshModelGetEntitiesForPhysicalGroup(dim, tag, &tags, &size, &error);
-  check(error, "model::getEntitiesForPhysicalGroup");
-  return taken(tags, size, functions_->gmshFree);
+  return tagList(
+      [&](int **tags, std::size_t *size, int *error) {
+        functions_->gmshModelGetEntitiesForPhysicalGroup(dim, tag, tags, size, error);
+      },
+      "model::getEntitiesForPhysicalGroup");
 }
 void GmshApi::generate(int dim) const {
   int error = 0;

@@ -4,6 +4,7 @@
 // every blastfdem process, ~0.19 s of CPU before main, also for gas models and calibration runs
 // that mesh nothing. Each call checks Gmsh's error flag and throws std::runtime_error with its
 // message (the mesh job wraps it in a blast::Error saying what it was doing).
+#include <functional>
 #include <memory>
 #include <string>
 #include <utility>
@@ -54,6 +55,9 @@ private:
   GmshApi();
   struct Functions;
   void check(int error, const char *call) const;
+  // The getters of tag lists share one shape: `call(&tags, &size, &error)` fills an array Gmsh owns.
+  using TagListCall = std::function<void(int **, std::size_t *, int *)>;
+  [[nodiscard]] std::vector<int> tagList(const TagListCall &call, const char *name) const;
 
   // The library stays loaded for the process (Gmsh's own static state is not meant to unload).
   void *handle_ = nullptr;
