@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "blast/io/RunCheckpoint.h"
+
 namespace blast::cli {
 
 using CommandAction = std::function<int()>;
@@ -15,7 +17,8 @@ using CommandAction = std::function<int()>;
 // stores the action to run in `chosen`.
 // Runs one model file as `blastfdem run` does; returns the exit status.
 int runModelFile(const std::string &model, const std::string &outputDirectory,
-                 const std::vector<std::string> &overrides, bool quiet);
+                 const std::vector<std::string> &overrides, bool quiet,
+                 const io::CheckpointOptions &checkpoint = {});
 
 void addRunCommand(CLI::App &app, CommandAction &chosen);
 void addFlowCommand(CLI::App &app, CommandAction &chosen);

@@ -6,6 +6,7 @@
 #include "blast/gas/GasRun.h"
 #include "blast/io/InputNode.h"
 #include "blast/io/OutputLock.h"
+#include "blast/io/RunCheckpoint.h"
 
 #ifdef BLAST_HAVE_SOLID
 #include "blast/solid/SolidRun.h"
@@ -30,18 +31,21 @@ struct RunArguments {
   bool quiet = false;
   bool check = false;
   bool keys = false;
+  io::CheckpointOptions checkpoint;
 };
 
 // Reads the model and runs the reader of its kind (a `coupling:` block: gas and solid together;
 // a `solid:` block alone: the FEM/DEM solid; otherwise a gas network), or with `checkOnly` only
 // reads, builds and checks it.
-int dispatch(const io::InputNode &root, const std::string &outputDirectory, bool quiet, bool checkOnly) {
+int dispatch(const io::InputNode &root, const std::string &outputDirectory, bool quiet, bool checkOnly,
+             const io::CheckpointOptions &checkpoint = {}) {
   if (root.has("coupling")) {
 #ifdef BLAST_HAVE_COUPLING
     coupling::CoupledRunOptions options;
     options.outputDirectory = outputDirectory;
     options.quiet = quiet;
     options.checkOnly = checkOnly;
+    options.checkpoint = checkpoint;
     (void)coupling::runCoupledModel(root, options);
     return 0;
 #else
@@ -54,6 +58,7 @@ int dispatch(const io::InputNode &root, const std::string &outputDirectory, bool
     options.outputDirectory = outputDirectory;
     options.quiet = quiet;
     options.checkOnly = checkOnly;
+    options.checkpoint = checkpoint;
     return solid::runSolidModel(root, options);
 #else
     root.fail("solid", "this blastfdem was built without the solid library (BLAST_BUILD_SOLID=OFF)");
@@ -63,6 +68,7 @@ int dispatch(const io::InputNode &root, const std::string &outputDirectory, bool
   options.outputDirectory = outputDirectory;
   options.quiet = quiet;
   options.checkOnly = checkOnly;
+  options.checkpoint = checkpoint;
   (void)gas::runGasModel(root, options);
   return 0;
 }
@@ -90,7 +96,7 @@ int checkModelFile(const std::string &model, const std::vector<std::string> &ove
 } // namespace
 
 int runModelFile(const std::string &model, const std::string &outputDirectory,
-                 const std::vector<std::string> &overrides, bool quiet) {
+                 const std::vector<std::string> &overrides, bool quiet, const io::CheckpointOptions &checkpoint) {
   // Bad usage, refused before anything runs (exit 2).
   if (outputDirectory.empty()) {
     throw InputError("-o: the output directory must not be empty");
@@ -105,8 +111,17 @@ int runModelFile(const std::string &model, const std::string &outputDirectory,
     std::fprintf(stderr, "blastfdem: took over the lock of a run that no longer exists (%s)\n",
                  lock.path().string().c_str());
   }
-  io::clearRunOutputs(outputDirectory);
-  return dispatch(root, outputDirectory, quiet, false);
+  // A restart into the folder of its restart file continues that run's files; it rewrites them.
+  std::error_code error;
+  const auto restartFolder = checkpoint.restartFrom.parent_path();
+  const bool continuesInPlace =
+      !checkpoint.restartFrom.empty() &&
+      std::filesystem::equivalent(restartFolder.empty() ? std::filesystem::path(".") : restartFolder,
+                                  outputDirectory, error);
+  if (!continuesInPlace) {
+    io::clearRunOutputs(outputDirectory);
+  }
+  return dispatch(root, outputDirectory, quiet, false, checkpoint);
 }
 
 void addRunCommand(CLI::App &app, CommandAction &chosen) {
@@ -120,6 +135,14 @@ void addRunCommand(CLI::App &app, CommandAction &chosen) {
       ->expected(1)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   run->add_flag("-q,--quiet", arguments->quiet, "No progress and no summary");
+  run->add_option("--checkpoint-every", arguments->checkpoint.every,
+                  "Write OUT/restart.nc after a record once SECONDS of wall time have passed since the last "
+                  "one (0: after every record), and after the last record")
+      ->check(CLI::NonNegativeNumber);
+  run->add_option("--restart", arguments->checkpoint.restartFrom,
+                  "Continue the run that wrote this restart file (the same model; solver.end_time may "
+                  "change), its history.nc beside it")
+      ->check(CLI::ExistingFile);
   run->add_flag("--check", arguments->check, "Read, build and check the model; run nothing, write nothing");
   run->add_flag(
       "--keys", arguments->keys,
@@ -129,7 +152,8 @@ void addRunCommand(CLI::App &app, CommandAction &chosen) {
       if (arguments->check || arguments->keys) {
         return checkModelFile(arguments->model, arguments->overrides, arguments->keys);
       }
-      return runModelFile(arguments->model, arguments->output, arguments->overrides, arguments->quiet);
+      return runModelFile(arguments->model, arguments->output, arguments->overrides, arguments->quiet,
+                          arguments->checkpoint);
     };
   });
 }

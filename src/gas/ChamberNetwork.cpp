@@ -947,6 +947,49 @@ void ChamberNetwork::fireEvent(const std::string &event) {
   }
 }
 
+NetworkDynamicState ChamberNetwork::dynamicState() const {
+  NetworkDynamicState saved;
+  for (const auto &entry : chambers_) {
+    saved.chambers.push_back({entry.chargeVolume, entry.externalVolume, entry.externalRate, entry.externalTime});
+  }
+  for (const auto &entry : conduits_) {
+    saved.conduitsOpen.push_back(static_cast<char>(entry.open));
+  }
+  for (const auto &entry : bodies_) {
+    saved.bodiesExited.push_back(static_cast<char>(entry.exited));
+  }
+  saved.sources = {detonatedMass_, detonatedEnergy_, addedMass_, addedEnergy_};
+  return saved;
+}
+
+void ChamberNetwork::restoreDynamicState(const NetworkDynamicState &saved) {
+  if (saved.chambers.size() != chambers_.size() || saved.conduitsOpen.size() != conduits_.size() ||
+      saved.bodiesExited.size() != bodies_.size()) {
+    throw Error("gas network state: " + std::to_string(saved.chambers.size()) + " chambers, " +
+                std::to_string(saved.conduitsOpen.size()) + " conduits and " +
+                std::to_string(saved.bodiesExited.size()) + " bodies saved, the network has " +
+                std::to_string(chambers_.size()) + ", " + std::to_string(conduits_.size()) + " and " +
+                std::to_string(bodies_.size()));
+  }
+  for (std::size_t i = 0; i < chambers_.size(); ++i) {
+    auto &entry = chambers_[i];
+    entry.chargeVolume = saved.chambers[i][0];
+    entry.externalVolume = saved.chambers[i][1];
+    entry.externalRate = saved.chambers[i][2];
+    entry.externalTime = saved.chambers[i][3];
+  }
+  for (std::size_t k = 0; k < conduits_.size(); ++k) {
+    conduits_[k].open = saved.conduitsOpen[k] != 0;
+  }
+  for (std::size_t b = 0; b < bodies_.size(); ++b) {
+    bodies_[b].exited = saved.bodiesExited[b] != 0;
+  }
+  detonatedMass_ = saved.sources[0];
+  detonatedEnergy_ = saved.sources[1];
+  addedMass_ = saved.sources[2];
+  addedEnergy_ = saved.sources[3];
+}
+
 void ChamberNetwork::applyDetonation(const DetonationEvent &event, std::span<double> y) {
   auto &entry = chambers_.at(event.chamber);
   // The released volume joins the gas at once: no wall moves, so no work is done.

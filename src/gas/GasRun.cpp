@@ -1,6 +1,7 @@
 #include "blast/gas/GasRun.h"
 
 #include "blast/core/Progress.h"
+#include "blast/gas/GasCheckpoint.h"
 #include "blast/gas/GasHistory.h"
 #include "blast/gas/GasModel.h"
 
@@ -9,6 +10,8 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <memory>
+#include <optional>
 
 namespace blast::gas {
 
@@ -20,31 +23,64 @@ GasRunSummary runGasModel(const io::InputNode &root, const GasRunOptions &option
     return {};
   }
 
-  std::filesystem::create_directories(options.outputDirectory);
-  NetworkIntegrator integrator(*model.network, model.integrator);
-  io::HistoryWriter writer((std::filesystem::path(options.outputDirectory) / "history.nc").string());
+  const std::filesystem::path out = options.outputDirectory;
+  std::filesystem::create_directories(out);
+  const double start = model.integrator.startTime;
+  std::unique_ptr<NetworkIntegrator> resumed;
+  std::optional<io::OpenedRestart> restart;
+  std::optional<io::PreviousHistory> previous;
+  if (!options.checkpoint.restartFrom.empty()) {
+    restart = io::openRestart(options.checkpoint.restartFrom, "gas", root, model.outputInterval, 0.0);
+    resumed = resumeGasState(*restart->reader, "gas", *model.network, model.integrator);
+    previous.emplace(options.checkpoint.restartFrom, out);
+  } else {
+    resumed = std::make_unique<NetworkIntegrator>(*model.network, model.integrator);
+  }
+  NetworkIntegrator &integrator = *resumed;
+  io::HistoryWriter writer((out / "history.nc").string());
   writer.addGlobalAttribute("title", model.title);
   writer.addGlobalAttribute("source", "blastfdem gas network");
   GasHistory history(writer, *model.network);
   writer.endDefinition();
-  const auto record = [&] {
+  io::CheckpointSchedule checkpoints(options.checkpoint, out);
+  // After each record the method starts afresh (NetworkIntegrator::restartMethod), so that a
+  // restart file written there continues as this run does.
+  const auto record = [&](long index, bool last) {
     writer.beginRecord(integrator.time());
     history.write(integrator.time(), integrator.state());
     writer.flush();
+    integrator.restartMethod();
+    if (checkpoints.due(last)) {
+      io::RestartWriter entries;
+      saveGasState(entries, "gas", *model.network, integrator);
+      entries.putInteger("gas.next_record", index + 1);
+      checkpoints.write(entries, "gas", root, {integrator.time(), writer.records(), 0, model.outputInterval, 0.0});
+    }
   };
   Progress progress("gas", model.integrator.startTime, model.endTime, options.quiet ? nullptr : stderr);
   // Also between records: a run whose steps are small reports where it is.
   integrator.setProgressObserver([&progress](double t, long steps) { progress.update(t, steps); });
-  record();
-  const double start = integrator.time();
   const auto records = static_cast<long>(std::ceil((model.endTime - start) / model.outputInterval - 1e-9));
+  long first = 1;
+  if (restart) {
+    writer.copyRecords(previous->path(), restart->position.records);
+    previous->copied();
+    first = static_cast<long>(restart->reader->integer("gas.next_record"));
+  } else {
+    record(0, records == 0);
+  }
   std::chrono::steady_clock::duration integrating{};
-  for (long k = 1; k <= records; ++k) {
-    const double target = std::min(model.endTime, start + static_cast<double>(k) * model.outputInterval);
+  for (long k = first; k <= records; ++k) {
+    // Records on the grid start + k interval; an end time within round-off of the grid counts as on
+    // it (so that a run to T/2 stops where a run to T records). A last record before the grid is
+    // the end's: a run continued past it records k again.
+    const double grid = start + static_cast<double>(k) * model.outputInterval;
+    const bool onGrid = grid <= model.endTime + 1e-9 * model.outputInterval;
+    const double target = onGrid ? grid : model.endTime;
     const auto stepStart = std::chrono::steady_clock::now();
     integrator.advanceTo(target);
     integrating += std::chrono::steady_clock::now() - stepStart;
-    record();
+    record(onGrid ? k : k - 1, k == records);
     progress.update(integrator.time(), integrator.statistics().steps);
   }
   progress.finish(integrator.time(), integrator.statistics().steps);
@@ -72,8 +108,10 @@ GasRunSummary runGasModel(const io::InputNode &root, const GasRunOptions &option
                 b.initialEnergy, b.detonatedEnergy, b.ventedEnergy, b.work, b.expectedEnergy(), b.gasEnergy,
                 b.energyError());
     std::printf("  history: %s (%zu records)\n",
-                (std::filesystem::path(options.outputDirectory) / "history.nc").string().c_str(),
-                summary.records);
+                (out / "history.nc").string().c_str(), summary.records);
+    if (checkpoints.enabled()) {
+      std::printf("  restart file: %s\n", checkpoints.path().string().c_str());
+    }
   }
   return summary;
 }

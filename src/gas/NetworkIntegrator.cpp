@@ -48,6 +48,8 @@ struct NetworkIntegrator::Impl {
   long chunks = 0;          // chunks of steps in a row that ended short of their stop
   long collapsedChunks = 0; // of them, in a row, those whose step predicts far beyond the budget
   std::function<void(double, long)> observer;
+  IntegratorStatistics base; // of the methods before the current one
+  double startStep = 0.0;    // the current method's first step (0: ARKODE's estimate)
   // The first exception thrown inside a callback; rethrown once ARKODE returns.
   std::exception_ptr failure;
   std::string lastRecoverable;
@@ -141,17 +143,56 @@ struct NetworkIntegrator::Impl {
     }
   }
 
-  void create() {
+  // A new run from the network's initial state, or (`from`) one resumed from a checkpoint.
+  void create(const IntegratorCheckpoint *from) {
     check(SUNContext_Create(nullptr, &context), "SUNContext_Create");
     const auto n = static_cast<sunindextype>(network.stateSize());
     y = N_VNew_Serial(n, context);
     tolerances = N_VNew_Serial(n, context);
-    const auto y0 = network.initialState();
-    std::copy(y0.begin(), y0.end(), view(y).begin());
-    t = options.startTime;
+    if (y == nullptr || tolerances == nullptr) {
+      throw SolverError("could not allocate the gas network state");
+    }
     structureVersion = network.structureVersion();
     scheduledDetonations = network.detonations().size();
-    applyDetonationsUpTo(t);
+    if (from == nullptr) {
+      const auto y0 = network.initialState();
+      std::copy(y0.begin(), y0.end(), view(y).begin());
+      t = options.startTime;
+      applyDetonationsUpTo(t);
+      startMethod(options.initialStep);
+      return;
+    }
+    if (from->state.size() != network.stateSize() || from->nextDetonation > scheduledDetonations) {
+      throw Error("gas network checkpoint: its state has " + std::to_string(from->state.size()) +
+                  " entries and " + std::to_string(from->nextDetonation) + " cells fired, this network " +
+                  std::to_string(network.stateSize()) + " and " + std::to_string(scheduledDetonations) +
+                  " cells (a checkpoint of another model?)");
+    }
+    std::copy(from->state.begin(), from->state.end(), view(y).begin());
+    t = from->time;
+    nextDetonation = from->nextDetonation;
+    base = from->statistics;
+    jacobianCalls = from->statistics.jacobianEvaluations;
+    restarts = from->statistics.restarts;
+    resizes = from->statistics.resizes;
+    startMethod(from->step);
+  }
+
+  // A new ARKODE memory (and linear solver) at (t, y) whose first step is `step` (0: ARKODE's
+  // estimate): nothing of an earlier method's history (error estimates, Jacobian, KLU pivots)
+  // carries over, so the same (t, y, step) always continues alike.
+  void startMethod(double step) {
+    if (arkode != nullptr) {
+      IntegratorStatistics sofar = arkodeStatistics();
+      base.steps += sofar.steps;
+      base.failedSteps += sofar.failedSteps;
+      base.explicitRhsEvaluations += sofar.explicitRhsEvaluations;
+      base.implicitRhsEvaluations += sofar.implicitRhsEvaluations;
+      base.newtonIterations += sofar.newtonIterations;
+      base.linearSetups += sofar.linearSetups;
+      ARKStepFree(&arkode);
+    }
+    startStep = step;
     arkode = ARKStepCreate(explicitPart, implicitPart, t, y, context);
     if (arkode == nullptr) {
       throw SolverError("ARKStepCreate failed");
@@ -164,10 +205,35 @@ struct NetworkIntegrator::Impl {
     if (options.maxStep > 0.0) {
       check(ARKStepSetMaxStep(arkode, options.maxStep), "ARKStepSetMaxStep");
     }
-    if (options.initialStep > 0.0) {
-      check(ARKStepSetInitStep(arkode, options.initialStep), "ARKStepSetInitStep");
+    if (step > 0.0) {
+      check(ARKStepSetInitStep(arkode, step), "ARKStepSetInitStep");
     }
     initRoots();
+  }
+
+  // After a record: the method starts afresh from the step it was about to take.
+  void restartMethod() {
+    if (network.structureVersion() != structureVersion) {
+      resize();
+    }
+    sunrealtype step = 0.0;
+    ARKStepGetCurrentStep(arkode, &step);
+    if (arkodeStatistics().steps == 0) {
+      step = startStep; // no step since the last start: the same start again
+    }
+    startMethod(step);
+    ++restarts;
+  }
+
+  // ARKODE's counters for the current method (since startMethod).
+  [[nodiscard]] IntegratorStatistics arkodeStatistics() const {
+    IntegratorStatistics s;
+    ARKStepGetNumSteps(arkode, &s.steps);
+    ARKStepGetNumErrTestFails(arkode, &s.failedSteps);
+    ARKStepGetNumRhsEvals(arkode, &s.explicitRhsEvaluations, &s.implicitRhsEvaluations);
+    ARKStepGetNumNonlinSolvIters(arkode, &s.newtonIterations);
+    ARKStepGetNumLinSolvSetups(arkode, &s.linearSetups);
+    return s;
   }
 
   void setTolerances() {
@@ -311,6 +377,7 @@ struct NetworkIntegrator::Impl {
     ++chunks;
     long steps = 0;
     ARKStepGetNumSteps(arkode, &steps);
+    steps += base.steps;
     sunrealtype step = 0.0;
     ARKStepGetCurrentStep(arkode, &step);
     if (chunks * chunk >= options.maxSteps) {
@@ -385,7 +452,31 @@ struct NetworkIntegrator::Impl {
 
 NetworkIntegrator::NetworkIntegrator(ChamberNetwork &network, const IntegratorOptions &options)
     : impl_(std::make_unique<Impl>(network, options)) {
-  impl_->create();
+  impl_->create(nullptr);
+}
+
+NetworkIntegrator::NetworkIntegrator(ChamberNetwork &network, const IntegratorOptions &options,
+                                     const IntegratorCheckpoint &from)
+    : impl_(std::make_unique<Impl>(network, options)) {
+  impl_->create(&from);
+}
+
+void NetworkIntegrator::restartMethod() {
+  impl_->restartMethod();
+}
+
+IntegratorCheckpoint NetworkIntegrator::checkpoint() const {
+  if (impl_->arkodeStatistics().steps != 0) {
+    throw Error("NetworkIntegrator::checkpoint: only right after restartMethod()");
+  }
+  IntegratorCheckpoint c;
+  c.time = impl_->t;
+  const auto y = impl_->view(impl_->y);
+  c.state.assign(y.begin(), y.end());
+  c.step = impl_->startStep;
+  c.nextDetonation = impl_->nextDetonation;
+  c.statistics = statistics();
+  return c;
 }
 
 NetworkIntegrator::~NetworkIntegrator() = default;
@@ -410,13 +501,14 @@ void NetworkIntegrator::setProgressObserver(std::function<void(double, long)> ob
 }
 
 IntegratorStatistics NetworkIntegrator::statistics() const {
-  IntegratorStatistics s;
-  void *mem = impl_->arkode;
-  ARKStepGetNumSteps(mem, &s.steps);
-  ARKStepGetNumErrTestFails(mem, &s.failedSteps);
-  ARKStepGetNumRhsEvals(mem, &s.explicitRhsEvaluations, &s.implicitRhsEvaluations);
-  ARKStepGetNumNonlinSolvIters(mem, &s.newtonIterations);
-  ARKStepGetNumLinSolvSetups(mem, &s.linearSetups);
+  IntegratorStatistics s = impl_->arkodeStatistics();
+  const IntegratorStatistics &base = impl_->base;
+  s.steps += base.steps;
+  s.failedSteps += base.failedSteps;
+  s.explicitRhsEvaluations += base.explicitRhsEvaluations;
+  s.implicitRhsEvaluations += base.implicitRhsEvaluations;
+  s.newtonIterations += base.newtonIterations;
+  s.linearSetups += base.linearSetups;
   s.jacobianEvaluations = impl_->jacobianCalls;
   s.restarts = impl_->restarts;
   s.resizes = impl_->resizes;

@@ -141,6 +141,43 @@ void HistoryWriter::write(int series, std::span<const double> values) {
   check(nc_put_vara_double(ncid_, entry.varId, start, count, values.data()), "writing " + entry.name);
 }
 
+void HistoryWriter::copyRecords(const std::string &source, std::size_t count) {
+  if (defining_) {
+    endDefinition();
+  }
+  if (records_ != 0) {
+    throw Error(path_ + ": records copied into a history that has records");
+  }
+  const HistoryReader reader(source);
+  if (reader.dimensionLength("time") < count) {
+    throw InputError(source + ": holds " + std::to_string(reader.dimensionLength("time")) +
+                     " records, the restart file was written after " + std::to_string(count));
+  }
+  const auto copy = [&](const std::string &name, int var, std::size_t length) {
+    if (!reader.hasVariable(name)) {
+      throw InputError(source + ": has no series '" + name + "' (the history of another model?)");
+    }
+    std::vector<double> values(count * length);
+    for (std::size_t j = 0; j < length; ++j) {
+      const std::vector<double> column = reader.series(name, j);
+      for (std::size_t i = 0; i < count; ++i) {
+        values[i * length + j] = column[i];
+      }
+    }
+    if (count > 0) {
+      const std::size_t start[2] = {0, 0};
+      const std::size_t extent[2] = {count, length};
+      check(nc_put_vara_double(ncid_, var, start, extent, values.data()), "copying " + name);
+    }
+  };
+  copy("time", timeVar_, 1);
+  for (const auto &entry : series_) {
+    copy(entry.name, entry.varId, entry.length);
+  }
+  records_ = count;
+  flush();
+}
+
 void HistoryWriter::flush() {
   check(nc_sync(ncid_), "syncing");
 }

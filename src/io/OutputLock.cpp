@@ -79,6 +79,8 @@ void clearRunOutputs(const std::filesystem::path &directory) {
   std::filesystem::remove(directory / "history.nc", ignored);
   std::filesystem::remove(directory / "mesh.pvd", ignored);
   std::filesystem::remove(directory / "mesh.pvd.tmp", ignored);
+  std::filesystem::remove(directory / "restart.nc", ignored);
+  std::filesystem::remove(directory / "restart.nc.tmp", ignored);
   const auto mesh = directory / "mesh";
   if (!std::filesystem::is_directory(mesh, ignored)) {
     return;

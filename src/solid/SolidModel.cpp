@@ -1583,4 +1583,147 @@ std::vector<FragmentSummary> SolidModel::fragments() const {
   return out;
 }
 
+void SolidModel::saveState(io::RestartWriter &out, const std::string &prefix) const {
+  out.put(prefix + ".times", std::vector<double>{time_, fixedTimeStep_, stableTimeStep_, elementTimeStep_,
+                                                 contactTimeStep_, lastTimeStep_, minimumMass_});
+  out.putIntegers(prefix + ".counters",
+                  std::vector<std::int64_t>{steps_, started_ ? 1 : 0, surfaceDirty_ ? 1 : 0,
+                                            nodesDuplicated_ ? 1 : 0, fragmentsDirty_ ? 1 : 0, threads_,
+                                            static_cast<std::int64_t>(topologyVersion_)});
+  out.put(prefix + ".energies", std::vector<double>{externalWork_, dampingDissipated_, initialEnergy_,
+                                                    constraintWork_, insertionEnergy_, erodedEnergy_});
+  out.put(prefix + ".reference_positions", X_);
+  out.put(prefix + ".positions", x_);
+  out.put(prefix + ".velocities", v_);
+  out.put(prefix + ".forces", force_);
+  out.put(prefix + ".masses", mass_);
+  out.put(prefix + ".inverse_masses", invMass_);
+  out.putRecords(prefix + ".mesh_node", meshNode_);
+  out.putRecords(prefix + ".constrained_dof", constrainedDof_);
+  out.putRecords(prefix + ".triangles", triangles_);
+  out.putRecords(prefix + ".inverse_shape", inverseShape_);
+  out.put(prefix + ".volume", volume_);
+  out.put(prefix + ".inverse_radius3", inverseRadius3_);
+  out.putRecords(prefix + ".material", material_);
+  out.putRecords(prefix + ".lame", lame_);
+  out.putRecords(prefix + ".stress", stress_);
+  out.putRecords(prefix + ".edge_triangle", edgeTriangle_);
+  out.putRecords(prefix + ".edge_local", edgeLocal_);
+  out.putRecords(prefix + ".triangle_edge", triangleEdge_);
+  out.putRecords(prefix + ".edge_interface", edgeInterface_);
+  out.putNested(prefix + ".node_triangles", nodeTriangles_);
+  out.putRecords(prefix + ".boundary_edge_group", boundaryEdgeGroup_);
+  out.putRecords(prefix + ".interfaces", interfaces_);
+  out.putRecords(prefix + ".triangle_fragment", triangleFragment_);
+  std::vector<std::array<double, 2>> resultants;
+  for (const auto &load : loads_) {
+    resultants.push_back(load.resultant);
+  }
+  out.putRecords(prefix + ".load_resultants", resultants);
+  out.putRecords(prefix + ".load_faces", loadFaces_);
+  out.putRecords(prefix + ".constraints", constraints_);
+  out.putNested(prefix + ".group_faces", groupFaces_);
+  out.putNested(prefix + ".mesh_node_groups", meshNodeGroups_);
+  out.putRecords(prefix + ".eroded", eroded_);
+  out.putRecords(prefix + ".eroded_nodes", erodedNodes_);
+  out.putInteger(prefix + ".has_contact", contact_ ? 1 : 0);
+  if (contact_) {
+    contact_->saveState(out, prefix + ".contact");
+  }
+}
+
+void SolidModel::restoreState(const io::RestartReader &in, const std::string &prefix) {
+  const auto times = in.reals(prefix + ".times");
+  in.expectCount(prefix + ".times", 7, times.size());
+  const auto counters = in.integers(prefix + ".counters");
+  in.expectCount(prefix + ".counters", 7, counters.size());
+  const auto energies = in.reals(prefix + ".energies");
+  in.expectCount(prefix + ".energies", 6, energies.size());
+  if (counters[5] != threads_) {
+    in.fail(prefix + ".counters", "the run was checkpointed with " + std::to_string(counters[5]) +
+                                      " threads, this one has " + std::to_string(threads_) +
+                                      " (set solid.threads to continue it bit for bit)");
+  }
+  if ((in.integer(prefix + ".has_contact") != 0) != static_cast<bool>(contact_)) {
+    in.fail(prefix + ".has_contact", "contact is on in one of the two runs only");
+  }
+  std::vector<std::array<double, 2>> resultants = in.records<std::array<double, 2>>(prefix + ".load_resultants");
+  in.expectCount(prefix + ".load_resultants", loads_.size(), resultants.size());
+  std::vector<Constraint> constraints = in.records<Constraint>(prefix + ".constraints");
+  in.expectCount(prefix + ".constraints", constraints_.size(), constraints.size());
+  std::vector<LoadFace> loadFaces = in.records<LoadFace>(prefix + ".load_faces");
+  in.expectCount(prefix + ".load_faces", loadFaces_.size(), loadFaces.size());
+  std::vector<std::array<int, 3>> triangles = in.records<std::array<int, 3>>(prefix + ".triangles");
+  in.expectCount(prefix + ".triangles", triangles_.size(), triangles.size());
+
+  time_ = times[0];
+  fixedTimeStep_ = times[1];
+  stableTimeStep_ = times[2];
+  elementTimeStep_ = times[3];
+  contactTimeStep_ = times[4];
+  lastTimeStep_ = times[5];
+  minimumMass_ = times[6];
+  steps_ = counters[0];
+  started_ = counters[1] != 0;
+  surfaceDirty_ = counters[2] != 0;
+  nodesDuplicated_ = counters[3] != 0;
+  fragmentsDirty_ = counters[4] != 0;
+  topologyVersion_ = static_cast<std::uint64_t>(counters[6]);
+  crackTopologyVersion_ = ~std::uint64_t{0}; // the crack graph is rebuilt from the topology
+  externalWork_ = energies[0];
+  dampingDissipated_ = energies[1];
+  initialEnergy_ = energies[2];
+  constraintWork_ = energies[3];
+  insertionEnergy_ = energies[4];
+  erodedEnergy_ = energies[5];
+  X_ = in.reals(prefix + ".reference_positions");
+  x_ = in.reals(prefix + ".positions");
+  v_ = in.reals(prefix + ".velocities");
+  force_ = in.reals(prefix + ".forces");
+  mass_ = in.reals(prefix + ".masses");
+  invMass_ = in.reals(prefix + ".inverse_masses");
+  const std::size_t dofs = 2 * mass_.size();
+  in.expectCount(prefix + ".positions", dofs, x_.size());
+  in.expectCount(prefix + ".velocities", dofs, v_.size());
+  in.expectCount(prefix + ".reference_positions", dofs, X_.size());
+  in.expectCount(prefix + ".forces", dofs, force_.size());
+  in.expectCount(prefix + ".inverse_masses", dofs, invMass_.size());
+  meshNode_ = in.records<int>(prefix + ".mesh_node");
+  constrainedDof_ = in.records<char>(prefix + ".constrained_dof");
+  triangles_ = std::move(triangles);
+  inverseShape_ = in.records<std::array<double, 4>>(prefix + ".inverse_shape");
+  volume_ = in.reals(prefix + ".volume");
+  inverseRadius3_ = in.reals(prefix + ".inverse_radius3");
+  material_ = in.records<int>(prefix + ".material");
+  lame_ = in.records<std::array<double, 3>>(prefix + ".lame");
+  stress_ = in.records<std::array<double, 3>>(prefix + ".stress");
+  edgeTriangle_ = in.records<std::array<int, 2>>(prefix + ".edge_triangle");
+  edgeLocal_ = in.records<std::array<int, 2>>(prefix + ".edge_local");
+  triangleEdge_ = in.records<std::array<int, 3>>(prefix + ".triangle_edge");
+  edgeInterface_ = in.records<int>(prefix + ".edge_interface");
+  nodeTriangles_ = in.nested<int>(prefix + ".node_triangles");
+  boundaryEdgeGroup_ = in.records<int>(prefix + ".boundary_edge_group");
+  interfaces_ = in.records<Interface>(prefix + ".interfaces");
+  triangleFragment_ = in.records<int>(prefix + ".triangle_fragment");
+  for (std::size_t i = 0; i < loads_.size(); ++i) {
+    loads_[i].resultant = resultants[i];
+  }
+  loadFaces_ = std::move(loadFaces);
+  constraints_ = std::move(constraints);
+  groupFaces_ = in.nested<std::array<int, 2>>(prefix + ".group_faces");
+  meshNodeGroups_ = in.nested<int>(prefix + ".mesh_node_groups");
+  eroded_ = in.records<char>(prefix + ".eroded");
+  erodedNodes_ = in.records<int>(prefix + ".eroded_nodes");
+  in.expectCount(prefix + ".mesh_node", mass_.size(), meshNode_.size());
+  in.expectCount(prefix + ".eroded", triangles_.size(), eroded_.size());
+  in.expectCount(prefix + ".node_triangles", mass_.size(), nodeTriangles_.size());
+  for (auto &buffer : threadForces_) {
+    buffer.assign(x_.size(), 0.0);
+  }
+  debris_.clear();
+  if (contact_) {
+    contact_->restoreState(in, prefix + ".contact");
+  }
+}
+
 } // namespace blast::solid

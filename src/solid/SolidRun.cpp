@@ -13,6 +13,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 
 namespace blast::solid {
 namespace {
@@ -280,11 +281,22 @@ int runSolidModel(const io::InputNode &root, const SolidRunOptions &options) {
   }
   const std::filesystem::path out = options.outputDirectory.empty() ? "." : options.outputDirectory;
   std::filesystem::create_directories(out);
+  double nextHistory = historyInterval, nextSnapshot = snapshotInterval;
+  std::optional<io::OpenedRestart> restart;
+  std::optional<io::PreviousHistory> previous;
+  if (!options.checkpoint.restartFrom.empty()) {
+    restart = io::openRestart(options.checkpoint.restartFrom, "solid", root, historyInterval, snapshotInterval);
+    model->restoreState(*restart->reader, "solid");
+    nextHistory = restart->reader->real("solid.next_record");
+    nextSnapshot = restart->reader->real("solid.next_snapshot");
+    previous.emplace(options.checkpoint.restartFrom, out);
+  }
   io::HistoryWriter history((out / "history.nc").string());
   history.addGlobalAttribute("source", "blastfdem solid (FEM/DEM)");
   SolidHistory series(history, closed);
   history.endDefinition();
   VtuWriter snapshots(out.string());
+  io::CheckpointSchedule checkpoints(options.checkpoint, out);
 
   const auto record = [&] {
     const auto e = model->energies();
@@ -301,12 +313,37 @@ int runSolidModel(const io::InputNode &root, const SolidRunOptions &options) {
     series.write(*model);
     history.flush();
   };
+  // After a record and its snapshot: the state, the next record and snapshot times.
+  const auto checkpoint = [&] {
+    io::RestartWriter entries;
+    model->saveState(entries, "solid");
+    entries.put("solid.next_record", nextHistory);
+    entries.put("solid.next_snapshot", nextSnapshot);
+    entries.put("solid.snapshot_times", snapshots.times());
+    checkpoints.write(entries, "solid", root,
+                      {model->time(), history.records(), static_cast<std::size_t>(snapshots.snapshots()),
+                       historyInterval, snapshotInterval});
+  };
   Progress progress("solid", 0.0, endTime, options.quiet ? nullptr : stderr);
-  record();
-  snapshots.write(*model);
-  double nextHistory = historyInterval, nextSnapshot = snapshotInterval;
+  if (restart) {
+    history.copyRecords(previous->path(), restart->position.records);
+    previous->copied();
+    const auto times = restart->reader->reals("solid.snapshot_times");
+    restart->reader->expectCount("solid.snapshot_times", restart->position.snapshots, times.size());
+    snapshots.resume(times, options.checkpoint.restartFrom.parent_path().string());
+  } else {
+    record();
+    snapshots.write(*model);
+    if (checkpoints.due(false)) {
+      checkpoint();
+    }
+  }
   while (model->time() < endTime * (1.0 - 1e-12)) {
-    const double target = std::min({nextHistory, nextSnapshot, endTime});
+    // An end time within round-off of the next record or snapshot is that time, so that a run to
+    // T/2 stops where a run to T records.
+    const double next = std::min(nextHistory, nextSnapshot);
+    const double end = std::abs(next - endTime) <= 1e-9 * historyInterval ? next : endTime;
+    const double target = std::min(next, end);
     while (model->time() < target * (1.0 - 1e-12)) {
       const double dt = model->timeStep();
       model->advanceTo(std::min(target, model->time() + 64.0 * dt));
@@ -314,13 +351,18 @@ int runSolidModel(const io::InputNode &root, const SolidRunOptions &options) {
         progress.update(model->time(), model->steps());
       }
     }
-    if (model->time() >= nextHistory * (1.0 - 1e-12) || model->time() >= endTime * (1.0 - 1e-12)) {
+    const bool last = model->time() >= end * (1.0 - 1e-12);
+    const bool recorded = model->time() >= nextHistory * (1.0 - 1e-12) || last;
+    if (recorded) {
       record();
       nextHistory += historyInterval;
     }
-    if (model->time() >= nextSnapshot * (1.0 - 1e-12) || model->time() >= endTime * (1.0 - 1e-12)) {
+    if (model->time() >= nextSnapshot * (1.0 - 1e-12) || last) {
       snapshots.write(*model);
       nextSnapshot += snapshotInterval;
+    }
+    if (recorded && checkpoints.due(last)) {
+      checkpoint();
     }
   }
   if (!options.quiet) {
@@ -339,6 +381,9 @@ int runSolidModel(const io::InputNode &root, const SolidRunOptions &options) {
                 e.initial, e.residual(), e.relativeError());
     std::printf("  history: %s, snapshots: %s\n", (out / "history.nc").string().c_str(),
                 snapshots.pvdPath().c_str());
+    if (checkpoints.enabled()) {
+      std::printf("  restart file: %s\n", checkpoints.path().string().c_str());
+    }
   }
   return 0;
 }

@@ -173,6 +173,41 @@ void VtuWriter::write(const SolidModel &model, std::span<const double> crackPres
   writePvd();
 }
 
+void VtuWriter::resume(std::span<const double> times, const std::string &previousDirectory) {
+  namespace fs = std::filesystem;
+  const fs::path from = fs::path(previousDirectory) / "mesh";
+  const fs::path to = fs::path(directory_) / "mesh";
+  std::error_code error;
+  const bool sameFolder = fs::equivalent(from, to, error);
+  char name[64];
+  for (std::size_t i = 0; i < times.size(); ++i) {
+    for (const char *part : {"solid", "cracks"}) {
+      std::snprintf(name, sizeof(name), "%s_%05zu.vtu", part, i);
+      if (!fs::exists(from / name)) {
+        throw InputError("--restart: the snapshot " + (from / name).string() +
+                         " of the checkpointed run is missing");
+      }
+      if (!sameFolder) {
+        fs::copy_file(from / name, to / name, fs::copy_options::overwrite_existing);
+      }
+    }
+  }
+  if (sameFolder) {
+    for (std::size_t i = times.size();; ++i) {
+      bool any = false;
+      for (const char *part : {"solid", "cracks"}) {
+        std::snprintf(name, sizeof(name), "%s_%05zu.vtu", part, i);
+        any = fs::remove(to / name, error) || any;
+      }
+      if (!any) {
+        break;
+      }
+    }
+  }
+  times_.assign(times.begin(), times.end());
+  writePvd();
+}
+
 void VtuWriter::writePvd() const {
   std::ostringstream xml;
   xml << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"1.0\" "

@@ -4,6 +4,7 @@
 // OUT/mesh/*.vtu + OUT/mesh.pvd every output.snapshot_interval, and prints the gas mass and energy
 // balances, the solid's energy balance and the work across the interface.
 #include "blast/io/InputNode.h"
+#include "blast/io/RunCheckpoint.h"
 
 #include <string>
 
@@ -13,6 +14,7 @@ struct CoupledRunOptions {
   std::string outputDirectory = "out";
   bool quiet = false;     // no progress and no summary
   bool checkOnly = false; // read, build and check the model; run nothing, write nothing
+  io::CheckpointOptions checkpoint; // restart files (--checkpoint-every, --restart)
 };
 
 struct CoupledRunSummary {

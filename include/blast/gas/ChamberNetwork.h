@@ -52,6 +52,16 @@ struct SparsePattern {
   std::vector<std::int64_t> rowIndex;    // one per nonzero
 };
 
+// What changes in a network during a run besides the state vector: the explosive left in each
+// chamber, the external volume laws, which conduits are open and bodies gone, and the booked
+// sources. Saved in a restart file; restored into a network built the same way.
+struct NetworkDynamicState {
+  std::vector<std::array<double, 4>> chambers; // charge volume, external volume, rate, time
+  std::vector<char> conduitsOpen;
+  std::vector<char> bodiesExited;
+  std::array<double, 4> sources{}; // detonated mass and energy, added mass and energy
+};
+
 class ChamberNetwork {
 public:
   ChamberNetwork(std::shared_ptr<const EquationOfState> eos, FlowMode mode);
@@ -142,6 +152,9 @@ public:
   [[nodiscard]] double chargeVolume(int i) const { return chambers_.at(i).chargeVolume; }
   // Opens the conduits waiting on `event`.
   void fireEvent(const std::string &event);
+  [[nodiscard]] NetworkDynamicState dynamicState() const;
+  // Throws blast::Error unless `saved` has this network's chambers, conduits and bodies.
+  void restoreDynamicState(const NetworkDynamicState &saved);
 
 private:
   struct ChamberEntry {

@@ -3,6 +3,7 @@
 #include "blast/gas/NetworkBalance.h"
 #include "blast/gas/NetworkIntegrator.h"
 #include "blast/io/InputNode.h"
+#include "blast/io/RunCheckpoint.h"
 
 #include <string>
 
@@ -12,6 +13,7 @@ struct GasRunOptions {
   std::string outputDirectory = "out";
   bool quiet = false;     // no progress and no summary
   bool checkOnly = false; // read, build and check the model; run nothing, write nothing
+  io::CheckpointOptions checkpoint;
 };
 
 struct GasRunSummary {

@@ -50,6 +50,16 @@ struct IntegratorStatistics {
   long resizes = 0;  // the network changed structure during the run
 };
 
+// What an integrator needs to go on exactly from where restartMethod() left it, with the
+// network's own ChamberNetwork::dynamicState (a run's restart file holds both).
+struct IntegratorCheckpoint {
+  double time = 0.0;
+  std::vector<double> state;
+  double step = 0.0; // the first step of the method started there (0: ARKODE's estimate)
+  std::size_t nextDetonation = 0;
+  IntegratorStatistics statistics;
+};
+
 struct IntegratorEvent {
   double time = 0.0;
   std::string name; // "detonation", "<body>_exit"
@@ -58,6 +68,8 @@ struct IntegratorEvent {
 class NetworkIntegrator {
 public:
   NetworkIntegrator(ChamberNetwork &network, const IntegratorOptions &options);
+  // Resumes a checkpoint of a network built the same way, its dynamic state restored.
+  NetworkIntegrator(ChamberNetwork &network, const IntegratorOptions &options, const IntegratorCheckpoint &from);
   ~NetworkIntegrator();
   NetworkIntegrator(const NetworkIntegrator &) = delete;
   NetworkIntegrator &operator=(const NetworkIntegrator &) = delete;
@@ -72,6 +84,13 @@ public:
   // Restart after the network was changed from outside: values (a volume, a conduit geometry or
   // opening) or structure (chambers, conduits, bodies added), see above.
   void restart();
+  // Starts the method afresh at the current time and state from the step size it had reached, as
+  // a run resumed from a checkpoint there does: runs call it after each record, so that a run
+  // restarted from any record goes on bit for bit as the one that did not stop. Costs a Jacobian
+  // and a KLU analysis per record.
+  void restartMethod();
+  // The integrator's state; only right after restartMethod() (or construction).
+  [[nodiscard]] IntegratorCheckpoint checkpoint() const;
   // Called every few thousand steps inside advanceTo (time, steps so far): a run's progress report
   // between its records, when its steps are small.
   void setProgressObserver(std::function<void(double time, long steps)> observer);

@@ -32,6 +32,10 @@ public:
   void write(int series, std::span<const double> values);
   // Makes the records so far durable on disk.
   void flush();
+  // A restarted run's first records: records 0..count-1 of every series of this file (time
+  // included) copied from `source`, a history of the same model (the run it continues), which must
+  // hold them under the same names and shapes. After endDefinition, before any record.
+  void copyRecords(const std::string &source, std::size_t count);
   [[nodiscard]] std::size_t records() const { return records_; }
 
 private:

@@ -28,8 +28,8 @@ private:
   bool stale_ = false;
 };
 
-// Removes what an earlier run wrote into `directory` (history.nc, mesh.pvd and the mesh/ snapshots
-// named solid_N.vtu and cracks_N.vtu), so that a new run's files are not mixed with stale ones.
+// Removes what an earlier run wrote into `directory` (history.nc, restart.nc, mesh.pvd and the mesh/
+// snapshots named solid_N.vtu and cracks_N.vtu), so that a new run's files are not mixed with stale ones.
 // Other files are left alone. Call it while holding the folder's OutputLock.
 void clearRunOutputs(const std::filesystem::path &directory);
 

@@ -24,6 +24,8 @@
 // counts as dissipated. Node groups are resolved in parallel (OpenMP) on large surfaces.
 #include "blast/solid/SpatialGrid.h"
 
+#include "blast/io/RestartFile.h"
+
 #include <array>
 #include <cstddef>
 #include <span>
@@ -104,6 +106,12 @@ public:
   [[nodiscard]] std::size_t partialSearches() const;
   [[nodiscard]] std::size_t candidatePairs() const; // node-face pairs kept by the last search
   [[nodiscard]] const ContactParameters &parameters() const { return parameters_; }
+
+  // The whole state between two addForces calls (surface, candidates and their friction state,
+  // the last search's positions, the totals) under entries "<prefix>.*" of a restart file: a model
+  // of the same parameters given it continues bit for bit.
+  void saveState(io::RestartWriter &out, const std::string &prefix) const;
+  void restoreState(const io::RestartReader &in, const std::string &prefix);
 
 private:
   struct Candidate {

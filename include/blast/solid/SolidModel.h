@@ -18,6 +18,7 @@
 #include "blast/solid/EnergyBalance.h"
 #include "blast/solid/Mesh.h"
 #include "blast/solid/SolidSettings.h"
+#include "blast/io/RestartFile.h"
 
 #include <array>
 #include <cstddef>
@@ -143,6 +144,14 @@ public:
   // Debris removed by erosion (SolidSettings::erosionJacobian): a flag per triangle, and their count.
   [[nodiscard]] std::span<const char> erodedTriangles() const { return eroded_; }
   [[nodiscard]] std::size_t erodedTriangleCount() const { return erodedNodes_.size() / 3; }
+
+  // The whole state between two steps (nodes, duplicated ones included, the topology, the cohesive
+  // interfaces, the load and constraint accounts, the contact, erosion and the energy books) under
+  // entries "<prefix>.*" of a restart file. A model built from the same input with the same loads
+  // and conditions, given it, continues bit for bit (with the same thread count). Time functions
+  // and pressure callbacks are the model's, not state: they are not saved.
+  void saveState(io::RestartWriter &out, const std::string &prefix) const;
+  void restoreState(const io::RestartReader &in, const std::string &prefix);
 
 private:
   // The trapezoidal work of a face's load, and for a pressure the volume the face swept while

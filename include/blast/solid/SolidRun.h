@@ -4,6 +4,7 @@
 // writes OUT/history.nc (energies, balance, cracks, fragments) and OUT/mesh/*.vtu + OUT/mesh.pvd
 // every output.snapshot_interval.
 #include "blast/io/InputNode.h"
+#include "blast/io/RunCheckpoint.h"
 #include "blast/solid/SolidModel.h"
 
 #include <memory>
@@ -15,6 +16,7 @@ struct SolidRunOptions {
   std::string outputDirectory;
   bool quiet = false;     // no progress on stderr
   bool checkOnly = false; // read, build and check the model; run nothing, write nothing
+  io::CheckpointOptions checkpoint; // restart files (--checkpoint-every, --restart)
 };
 
 // Parses the model (root InputNode, keys under `solid:` plus the shared `solver`/`output` keys),

@@ -21,6 +21,11 @@ public:
   // faces beyond its end get 0.
   void write(const SolidModel &model, std::span<const double> crackPressure = {});
   [[nodiscard]] int snapshots() const { return static_cast<int>(times_.size()); }
+  [[nodiscard]] const std::vector<double> &times() const { return times_; }
+  // A restarted run: its first snapshots are those at `times` of the run that wrote them into
+  // `previousDirectory` (copied from there when that is another folder; any later ones there, left
+  // by the run after its checkpoint, removed when it is this one).
+  void resume(std::span<const double> times, const std::string &previousDirectory);
   [[nodiscard]] const std::string &pvdPath() const { return pvdPath_; }
 
 private:
