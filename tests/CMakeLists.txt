@@ -43,6 +43,7 @@ if(TARGET blast_calib AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/calib/CMakeLists.tx
 endif()
 add_subdirectory(consumer)
 add_subdirectory(fuzz)
+add_subdirectory(restart)
 add_subdirectory(docs)
 if(BLAST_BUILD_BENCHMARKS)
   add_subdirectory(bench)

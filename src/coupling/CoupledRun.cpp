@@ -13,6 +13,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 
 namespace blast::coupling {
 
@@ -27,8 +28,24 @@ CoupledRunSummary runCoupledModel(const io::InputNode &root, const CoupledRunOpt
 
   const std::filesystem::path out = options.outputDirectory.empty() ? "." : options.outputDirectory;
   std::filesystem::create_directories(out);
+  std::optional<io::OpenedRestart> restart;
+  std::optional<io::PreviousHistory> previous;
+  if (!options.checkpoint.restartFrom.empty()) {
+    restart = io::openRestart(options.checkpoint.restartFrom, "coupled", root, model.outputInterval,
+                              model.snapshotInterval);
+    previous.emplace(options.checkpoint.restartFrom, out);
+  }
+  // Defined by the network as the model builds it (the crack chambers a run adds are not series).
   CoupledHistory history((out / "history.nc").string(), sim, model.title);
   solid::VtuWriter snapshots(out.string());
+  io::CheckpointSchedule checkpoints(options.checkpoint, out);
+  const double start = sim.time();
+  long nextRecord = 1, nextSnapshot = 1;
+  if (restart) {
+    sim.restoreState(*restart->reader, "coupled");
+    nextRecord = static_cast<long>(restart->reader->integer("coupled.next_record"));
+    nextSnapshot = static_cast<long>(restart->reader->integer("coupled.next_snapshot"));
+  }
   Progress progress("coupled", sim.time(), model.endTime, options.quiet ? nullptr : stderr);
 
   const auto record = [&] {
@@ -42,29 +59,64 @@ CoupledRunSummary runCoupledModel(const io::InputNode &root, const CoupledRunOpt
                         " % of the energy released at t = " + numberText(sim.time()) + " s (unstable run)");
     }
     history.record();
+    sim.restartGasMethod();
   };
-  record();
-  snapshots.write(sim.solid(), sim.crackFacePressures());
-  const double start = sim.time();
-  long nextRecord = 1, nextSnapshot = 1;
+  const auto checkpoint = [&] {
+    io::RestartWriter entries;
+    sim.saveState(entries, "coupled");
+    entries.putInteger("coupled.next_record", nextRecord);
+    entries.putInteger("coupled.next_snapshot", nextSnapshot);
+    entries.put("coupled.snapshot_times", snapshots.times());
+    checkpoints.write(entries, "coupled", root,
+                      {sim.time(), history.records(), static_cast<std::size_t>(snapshots.snapshots()),
+                       model.outputInterval, model.snapshotInterval});
+  };
+  // Records and snapshots on the grids start + k interval; an end time within round-off of a grid
+  // point counts as on it (so that a run to T/2 stops where a run to T records).
   const auto at = [&](long k, double interval) {
-    return std::min(model.endTime, start + static_cast<double>(k) * interval);
+    const double grid = start + static_cast<double>(k) * interval;
+    return grid <= model.endTime + 1e-9 * interval ? grid : model.endTime;
   };
-  while (sim.time() < model.endTime * (1.0 - 1e-12)) {
+  const auto atEnd = [&](long k, double interval) {
+    return start + static_cast<double>(k) * interval >= model.endTime - 1e-9 * interval;
+  };
+  if (restart) {
+    history.continueFrom(previous->path(), restart->position.records);
+    previous->copied();
+    const auto times = restart->reader->reals("coupled.snapshot_times");
+    restart->reader->expectCount("coupled.snapshot_times", restart->position.snapshots, times.size());
+    snapshots.resume(times, options.checkpoint.restartFrom.parent_path().string());
+  } else {
+    record();
+    snapshots.write(sim.solid(), sim.crackFacePressures());
+    if (checkpoints.due(false)) {
+      checkpoint();
+    }
+  }
+  bool finished = atEnd(nextRecord - 1, model.outputInterval) && restart.has_value();
+  while (!finished) {
     const double target =
         std::min(at(nextRecord, model.outputInterval), at(nextSnapshot, model.snapshotInterval));
     while (sim.time() < target * (1.0 - 1e-12)) {
       (void)sim.macroStep(target);
       progress.update(sim.time(), sim.solid().steps());
     }
+    bool recorded = false;
+    bool last = false;
     if (sim.time() >= at(nextRecord, model.outputInterval) * (1.0 - 1e-12)) {
+      last = atEnd(nextRecord, model.outputInterval);
       record();
+      recorded = true;
       ++nextRecord;
     }
     if (sim.time() >= at(nextSnapshot, model.snapshotInterval) * (1.0 - 1e-12)) {
       snapshots.write(sim.solid(), sim.crackFacePressures());
       ++nextSnapshot;
     }
+    if (recorded && checkpoints.due(last)) {
+      checkpoint();
+    }
+    finished = last;
   }
   progress.finish(sim.time(), sim.solid().steps());
 
@@ -126,6 +178,9 @@ CoupledRunSummary runCoupledModel(const io::InputNode &root, const CoupledRunOpt
         interface.largestStepMismatch);
     std::printf("  history: %s (%zu records), snapshots: %s\n", (out / "history.nc").string().c_str(),
                 summary.records, snapshots.pvdPath().c_str());
+    if (checkpoints.enabled()) {
+      std::printf("  restart file: %s\n", checkpoints.path().string().c_str());
+    }
   }
   return summary;
 }

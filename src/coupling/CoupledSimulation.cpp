@@ -2,6 +2,7 @@
 
 #include "blast/core/Error.h"
 #include "blast/core/NumberText.h"
+#include "blast/gas/GasCheckpoint.h"
 
 #include <algorithm>
 #include <chrono>
@@ -166,6 +167,7 @@ CoupledSimulation::CoupledSimulation(std::unique_ptr<solid::SolidModel> solid,
     heldVolumes_ = volumes_;
   }
   wallWork_ = wallWork();
+  integratorOptions_ = integrator;
   integrator_ = std::make_unique<gas::NetworkIntegrator>(*network_, integrator);
   time_ = integrator_->time();
   loadSolid();
@@ -264,7 +266,7 @@ void CoupledSimulation::updateCracks(double t) {
     const auto gas = crackGas(*solid_, cracks, enclosures_[c].group(), coupling.part, coupling.zone);
     // A face the gas reaches now joins with the space between its sides (a free expansion); a face
     // it reached before keeps the volume its walls' work gave it.
-    std::unordered_map<int, double> reached;
+    std::map<int, double> reached;
     double joined = 0.0;
     for (std::size_t i = 0; i < gas.reached.size(); ++i) {
       if (gas.reached[i] == 0 || loads_->faceChamber[i] >= 0) {
@@ -640,6 +642,98 @@ void CoupledSimulation::adaptMacroStep(std::span<const double> pressuresBefore, 
 void CoupledSimulation::advanceTo(double time) {
   while (time_ < time * (1.0 - 1e-14)) {
     (void)macroStep(time);
+  }
+}
+
+namespace {
+struct FaceVolume {
+  int face = -1;
+  double volume = 0.0;
+};
+} // namespace
+
+void CoupledSimulation::restartGasMethod() {
+  integrator_->restartMethod();
+}
+
+void CoupledSimulation::saveState(io::RestartWriter &out, const std::string &prefix) const {
+  solid_->saveState(out, prefix + ".solid");
+  gas::saveGasState(out, prefix + ".gas", *network_, *integrator_);
+  out.put(prefix + ".times", std::vector<double>{time_, heldUntil_});
+  out.putIntegers(prefix + ".counters", std::vector<std::int64_t>{macroSteps_, stepsPerMacroStep_,
+                                                                  loads_->held ? 1 : 0});
+  out.putRecords(prefix + ".states", states_);
+  out.putRecords(prefix + ".balance", std::vector<InterfaceBalance>{balance_});
+  out.put(prefix + ".load_chamber", loads_->chamber);
+  out.putRecords(prefix + ".load_face_chamber", loads_->faceChamber);
+  out.put(prefix + ".load_face", loads_->face);
+  out.putRecords(prefix + ".driven", driven_);
+  out.put(prefix + ".volumes", volumes_);
+  out.put(prefix + ".pressures", pressures_);
+  out.putRecords(prefix + ".wall_work_chamber", wallWork_.chamber);
+  out.putRecords(prefix + ".wall_work_crack_face", wallWork_.crackFace);
+  std::vector<std::vector<FaceVolume>> lumped;
+  for (const auto &faces : lumpedFaces_) {
+    auto &list = lumped.emplace_back();
+    for (const auto &[face, volume] : faces) {
+      list.push_back({face, volume});
+    }
+  }
+  out.putNested(prefix + ".lumped_faces", lumped);
+  out.put(prefix + ".lumped_joined", lumpedJoined_);
+  out.put(prefix + ".held_volumes", heldVolumes_);
+  for (std::size_t c = 0; c < crackChambers_.size(); ++c) {
+    if (crackChambers_[c]) {
+      crackChambers_[c]->saveState(out, prefix + ".cracks" + std::to_string(c));
+    }
+  }
+}
+
+void CoupledSimulation::restoreState(const io::RestartReader &in, const std::string &prefix) {
+  const std::size_t n = couplings_.size();
+  const auto times = in.reals(prefix + ".times");
+  in.expectCount(prefix + ".times", 2, times.size());
+  const auto counters = in.integers(prefix + ".counters");
+  in.expectCount(prefix + ".counters", 3, counters.size());
+  auto states = in.records<CoupledChamberState>(prefix + ".states");
+  in.expectCount(prefix + ".states", n, states.size());
+  const auto balance = in.records<InterfaceBalance>(prefix + ".balance");
+  in.expectCount(prefix + ".balance", 1, balance.size());
+  auto lumped = in.nested<FaceVolume>(prefix + ".lumped_faces");
+  in.expectCount(prefix + ".lumped_faces", n, lumped.size());
+
+  solid_->restoreState(in, prefix + ".solid");
+  integrator_ = gas::resumeGasState(in, prefix + ".gas", *network_, integratorOptions_);
+  time_ = times[0];
+  heldUntil_ = times[1];
+  macroSteps_ = counters[0];
+  stepsPerMacroStep_ = static_cast<int>(counters[1]);
+  loads_->held = counters[2] != 0;
+  states_ = std::move(states);
+  balance_ = balance.front();
+  loads_->chamber = in.reals(prefix + ".load_chamber");
+  loads_->faceChamber = in.records<int>(prefix + ".load_face_chamber");
+  loads_->face = in.reals(prefix + ".load_face");
+  driven_ = in.records<int>(prefix + ".driven");
+  volumes_ = in.reals(prefix + ".volumes");
+  pressures_ = in.reals(prefix + ".pressures");
+  wallWork_.chamber = in.records<solid::PressureWork>(prefix + ".wall_work_chamber");
+  wallWork_.crackFace = in.records<solid::PressureWork>(prefix + ".wall_work_crack_face");
+  for (std::size_t c = 0; c < n; ++c) {
+    lumpedFaces_[c].clear();
+    for (const auto &[face, volume] : lumped[c]) {
+      lumpedFaces_[c].emplace(face, volume);
+    }
+  }
+  lumpedJoined_ = in.reals(prefix + ".lumped_joined");
+  heldVolumes_ = in.reals(prefix + ".held_volumes");
+  in.expectCount(prefix + ".load_chamber", n, loads_->chamber.size());
+  in.expectCount(prefix + ".volumes", driven_.size(), volumes_.size());
+  in.expectCount(prefix + ".wall_work_chamber", n, wallWork_.chamber.size());
+  for (std::size_t c = 0; c < n; ++c) {
+    if (crackChambers_[c]) {
+      crackChambers_[c]->restoreState(in, prefix + ".cracks" + std::to_string(c));
+    }
   }
 }
 

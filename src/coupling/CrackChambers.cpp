@@ -374,4 +374,35 @@ void CrackChambers::update(const solid::SolidModel &solid, const solid::CrackNet
   }
 }
 
+namespace {
+struct LinkRecord {
+  std::array<int, 3> key{}; // the two crack chambers and the conduit joining them
+  int open = 0;
+  gas::ConduitGeometry geometry;
+};
+} // namespace
+
+void CrackChambers::saveState(io::RestartWriter &out, const std::string &prefix) const {
+  out.putRecords(prefix + ".chambers", chambers_);
+  out.putRecords(prefix + ".owner", owner_);
+  out.putRecords(prefix + ".counted", counted_);
+  out.putRecords(prefix + ".counted_edges", countedEdges_);
+  std::vector<LinkRecord> links;
+  for (const auto &[key, link] : links_) {
+    links.push_back({{key.first, key.second, link.conduit}, link.open ? 1 : 0, link.geometry});
+  }
+  out.putRecords(prefix + ".links", links);
+}
+
+void CrackChambers::restoreState(const io::RestartReader &in, const std::string &prefix) {
+  chambers_ = in.records<CrackChamber>(prefix + ".chambers");
+  owner_ = in.records<int>(prefix + ".owner");
+  counted_ = in.records<Counted>(prefix + ".counted");
+  countedEdges_ = in.records<int>(prefix + ".counted_edges");
+  links_.clear();
+  for (const auto &record : in.records<LinkRecord>(prefix + ".links")) {
+    links_[{record.key[0], record.key[1]}] = Link{record.key[2], record.open != 0, record.geometry};
+  }
+}
+
 } // namespace blast::coupling

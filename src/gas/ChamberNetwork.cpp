@@ -92,6 +92,13 @@ double roundedKey(double value) {
   return std::ldexp(std::round(std::ldexp(mantissa, 30)), exponent - 30);
 }
 
+// The duct a shared table is built for: the dimensionless one of its key (A_in = 1, L = D = 1,
+// f = fL/D), so that a table is the same whichever of the conduits sharing it asked first (a run
+// resumed from a restart file builds its tables in another order).
+ConduitGeometry keyDuct(double areaRatio, double frictionParameter) {
+  return {1.0, areaRatio, 1.0, 1.0, frictionParameter};
+}
+
 ConduitSolution regularised(const ConduitCharacteristic &characteristic, double ratio, double band) {
   const double deficit = 1.0 - ratio;
   if (deficit >= band) {
@@ -217,12 +224,13 @@ ChamberNetwork::perfectGasTable(const ConduitGeometry &geometry) const {
   (void)detail::makeDuct(geometry, eos_->gamma(), mode_); // this conduit's own checks of its geometry
   // The key to 30 significant bits, as the real-gas tables': crack conduits whose f L / D sits on
   // the coupling's grid differ in their last bits, and an exact key would keep a table per update.
-  auto &table = perfectGasTables_[{roundedKey(geometry.outletArea / geometry.inletArea),
-                                   roundedKey(geometry.frictionParameter())}];
+  const double ratio = roundedKey(geometry.outletArea / geometry.inletArea);
+  const double friction = roundedKey(geometry.frictionParameter());
+  auto &table = perfectGasTables_[{ratio, friction}];
   if (!table) {
-    table = atlas_ && atlas_->serves(geometry)
-                ? atlas_->characteristic(geometry)
-                : std::make_unique<ConduitCharacteristic>(geometry, eos_->gamma(), mode_);
+    const ConduitGeometry key = keyDuct(ratio, friction);
+    table = atlas_ && atlas_->serves(key) ? atlas_->characteristic(key)
+                                          : std::make_unique<ConduitCharacteristic>(key, eos_->gamma(), mode_);
   }
   return table;
 }
@@ -951,9 +959,11 @@ NetworkDynamicState ChamberNetwork::dynamicState() const {
   NetworkDynamicState saved;
   for (const auto &entry : chambers_) {
     saved.chambers.push_back({entry.chargeVolume, entry.externalVolume, entry.externalRate, entry.externalTime});
+    saved.chambersAdded.push_back(static_cast<char>(entry.addedDuringRun));
   }
   for (const auto &entry : conduits_) {
     saved.conduitsOpen.push_back(static_cast<char>(entry.open));
+    saved.conduitGeometry.push_back(entry.spec.geometry);
   }
   for (const auto &entry : bodies_) {
     saved.bodiesExited.push_back(static_cast<char>(entry.exited));
@@ -964,7 +974,8 @@ NetworkDynamicState ChamberNetwork::dynamicState() const {
 
 void ChamberNetwork::restoreDynamicState(const NetworkDynamicState &saved) {
   if (saved.chambers.size() != chambers_.size() || saved.conduitsOpen.size() != conduits_.size() ||
-      saved.bodiesExited.size() != bodies_.size()) {
+      saved.bodiesExited.size() != bodies_.size() || saved.chambersAdded.size() != chambers_.size() ||
+      saved.conduitGeometry.size() != conduits_.size()) {
     throw Error("gas network state: " + std::to_string(saved.chambers.size()) + " chambers, " +
                 std::to_string(saved.conduitsOpen.size()) + " conduits and " +
                 std::to_string(saved.bodiesExited.size()) + " bodies saved, the network has " +
@@ -977,9 +988,16 @@ void ChamberNetwork::restoreDynamicState(const NetworkDynamicState &saved) {
     entry.externalVolume = saved.chambers[i][1];
     entry.externalRate = saved.chambers[i][2];
     entry.externalTime = saved.chambers[i][3];
+    entry.addedDuringRun = saved.chambersAdded[i] != 0;
   }
   for (std::size_t k = 0; k < conduits_.size(); ++k) {
     conduits_[k].open = saved.conduitsOpen[k] != 0;
+    const ConduitGeometry &g = saved.conduitGeometry[k];
+    const ConduitGeometry &now = conduits_[k].spec.geometry;
+    if (g.inletArea != now.inletArea || g.outletArea != now.outletArea || g.length != now.length ||
+        g.hydraulicDiameter != now.hydraulicDiameter || g.darcyFriction != now.darcyFriction) {
+      setConduitGeometry(static_cast<int>(k), g);
+    }
   }
   for (std::size_t b = 0; b < bodies_.size(); ++b) {
     bodies_[b].exited = saved.bodiesExited[b] != 0;
@@ -1054,14 +1072,15 @@ ChamberNetwork::realGasTable(const ConduitGeometry &geometry,
                              const CharacteristicResolution &resolution) const {
   // The key to 30 significant bits: equal geometries computed along different paths (a coupling's
   // crack lengths rounded to shared values of f L / D) differ in their last bits.
-  const std::tuple<double, double, double, int> key{roundedKey(geometry.outletArea / geometry.inletArea),
-                                                    roundedKey(geometry.frictionParameter()),
-                                                    resolution.nonIdealitySpacing, resolution.intervals};
+  const double ratio = roundedKey(geometry.outletArea / geometry.inletArea);
+  const double friction = roundedKey(geometry.frictionParameter());
+  const std::tuple<double, double, double, int> key{ratio, friction, resolution.nonIdealitySpacing,
+                                                    resolution.intervals};
   // Tables are kept for the whole run (a crack that returns to a shape finds its table again).
   auto &table = realGasTables_[key];
   if (!table) {
-    table = std::make_shared<const RealGasCharacteristic>(
-        geometry, eos_, mode_, resolution.nonIdealitySpacing, resolution.intervals);
+    table = std::make_shared<const RealGasCharacteristic>(keyDuct(ratio, friction), eos_, mode_,
+                                                          resolution.nonIdealitySpacing, resolution.intervals);
   }
   return table;
 }

@@ -312,13 +312,21 @@ struct NetworkIntegrator::Impl {
     y = state;
     tolerances = tol;
     structureVersion = network.structureVersion();
+    ++resizes;
+    if (arkodeStatistics().steps == 0) {
+      // A method that has not stepped yet (just started after a record) starts again at the new
+      // size: ARKODE allocates its stage vectors at the first step, and resizing before it leaves
+      // them missing.
+      startMethod(startStep);
+      ++restarts;
+      return;
+    }
     check(ARKStepResize(arkode, y, 1.0, t, nullptr, nullptr), "ARKStepResize");
     setTolerances();
     attachLinearSolver();
     if (network.rootCount() != rootCount) {
       initRoots();
     }
-    ++resizes;
     ++restarts;
   }
 

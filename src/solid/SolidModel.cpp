@@ -1649,8 +1649,14 @@ void SolidModel::restoreState(const io::RestartReader &in, const std::string &pr
   }
   std::vector<std::array<double, 2>> resultants = in.records<std::array<double, 2>>(prefix + ".load_resultants");
   in.expectCount(prefix + ".load_resultants", loads_.size(), resultants.size());
+  // Nodes duplicated on a constrained boundary brought constraints of their own.
   std::vector<Constraint> constraints = in.records<Constraint>(prefix + ".constraints");
-  in.expectCount(prefix + ".constraints", constraints_.size(), constraints.size());
+  for (const auto &c : constraints) {
+    if (c.function < -1 || c.function >= static_cast<int>(velocityFunctions_.size())) {
+      in.fail(prefix + ".constraints", "a constraint names velocity condition " + std::to_string(c.function) +
+                                           " of " + std::to_string(velocityFunctions_.size()));
+    }
+  }
   std::vector<LoadFace> loadFaces = in.records<LoadFace>(prefix + ".load_faces");
   in.expectCount(prefix + ".load_faces", loadFaces_.size(), loadFaces.size());
   std::vector<std::array<int, 3>> triangles = in.records<std::array<int, 3>>(prefix + ".triangles");

@@ -44,7 +44,7 @@
 #include <memory>
 #include <span>
 #include <string>
-#include <unordered_map>
+#include <map>
 #include <vector>
 
 namespace blast::coupling {
@@ -138,6 +138,15 @@ public:
   [[nodiscard]] double gasSeconds() const { return gasSeconds_; }
   [[nodiscard]] double couplingSeconds() const { return couplingSeconds_; }
 
+  // After a record: the gas method starts afresh (gas::NetworkIntegrator::restartMethod), so that
+  // a restart file written here continues as this run does.
+  void restartGasMethod();
+  // The whole state after restartGasMethod() (solid, gas network as it has grown, integrator,
+  // cracks, loads and interface books) under entries "<prefix>.*" of a restart file, and the way
+  // back into a simulation built from the same model.
+  void saveState(io::RestartWriter &out, const std::string &prefix) const;
+  void restoreState(const io::RestartReader &in, const std::string &prefix);
+
 private:
   struct Loads; // the pressures the solid's load callbacks read
 
@@ -184,6 +193,7 @@ private:
   std::unique_ptr<solid::SolidModel> solid_;
   std::unique_ptr<gas::ChamberNetwork> network_;
   std::unique_ptr<gas::NetworkIntegrator> integrator_;
+  gas::IntegratorOptions integratorOptions_;
   std::vector<ChamberCoupling> couplings_;
   std::vector<ChamberEnclosure> enclosures_;
   std::vector<CoupledChamberState> states_;
@@ -202,7 +212,8 @@ private:
   WallWork wallWork_;                        // the faces' accounts at the end of the last advance
   // Lumped cracks, per coupling: the volume of each reached face (by failed-edge id), and what
   // the last update joined (+) or lost (-) at once.
-  std::vector<std::unordered_map<int, double>> lumpedFaces_;
+  // Ordered: sums over a face map go in one order, in a run and in one resumed from its restart file.
+  std::vector<std::map<int, double>> lumpedFaces_;
   std::vector<double> lumpedJoined_;
   std::vector<double> heldVolumes_; // Loading::held: the volume the gas keeps until coupling
   double solidSeconds_ = 0.0, gasSeconds_ = 0.0, couplingSeconds_ = 0.0;

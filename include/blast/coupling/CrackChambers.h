@@ -14,6 +14,7 @@
 #include "blast/coupling/BoundaryPart.h"
 #include "blast/coupling/EffectiveZone.h"
 #include "blast/gas/ChamberNetwork.h"
+#include "blast/io/RestartFile.h"
 #include "blast/solid/CrackNetwork.h"
 #include "blast/solid/SolidModel.h"
 
@@ -90,6 +91,10 @@ public:
   [[nodiscard]] double reachedLength() const;
   [[nodiscard]] int openCracks() const;
   [[nodiscard]] double ventArea() const;
+
+  // What update() keeps from one call to the next, for a restart file (entries "<prefix>.*").
+  void saveState(io::RestartWriter &out, const std::string &prefix) const;
+  void restoreState(const io::RestartReader &in, const std::string &prefix);
 
 private:
   [[nodiscard]] double gasVolume(double faceVolume) const;

@@ -57,7 +57,9 @@ struct SparsePattern {
 // sources. Saved in a restart file; restored into a network built the same way.
 struct NetworkDynamicState {
   std::vector<std::array<double, 4>> chambers; // charge volume, external volume, rate, time
+  std::vector<char> chambersAdded;             // added during the run (its gas booked as added)
   std::vector<char> conduitsOpen;
+  std::vector<ConduitGeometry> conduitGeometry; // as a coupling last set it
   std::vector<char> bodiesExited;
   std::array<double, 4> sources{}; // detonated mass and energy, added mass and energy
 };
@@ -101,6 +103,7 @@ public:
   [[nodiscard]] int conduitCount() const { return static_cast<int>(conduits_.size()); }
   [[nodiscard]] int bodyCount() const { return static_cast<int>(bodies_.size()); }
   [[nodiscard]] const ChamberSpec &chamber(int i) const { return chambers_.at(i).spec; }
+  [[nodiscard]] VolumeLaw volumeLaw(int i) const { return chambers_.at(i).law; }
   [[nodiscard]] const ConduitSpec &conduit(int k) const { return conduits_.at(k).spec; }
   [[nodiscard]] const BodySpec &body(int b) const { return bodies_.at(b).spec; }
   [[nodiscard]] int findChamber(const std::string &name) const; // -1 if none; O(1)
