@@ -1,13 +1,13 @@
 #pragma once
 // Each subcommand of the `blastfdem` program registers itself on the app. Its callback
 // returns the exit status: 0 success, 1 a failed run, 2 bad input or usage.
+#include "blast/io/RunCheckpoint.h"
+
 #include <CLI/CLI.hpp>
 
 #include <functional>
 #include <string>
 #include <vector>
-
-#include "blast/io/RunCheckpoint.h"
 
 namespace blast::cli {
 

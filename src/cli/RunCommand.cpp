@@ -96,7 +96,8 @@ int checkModelFile(const std::string &model, const std::vector<std::string> &ove
 } // namespace
 
 int runModelFile(const std::string &model, const std::string &outputDirectory,
-                 const std::vector<std::string> &overrides, bool quiet, const io::CheckpointOptions &checkpoint) {
+                 const std::vector<std::string> &overrides, bool quiet,
+                 const io::CheckpointOptions &checkpoint) {
   // Bad usage, refused before anything runs (exit 2).
   if (outputDirectory.empty()) {
     throw InputError("-o: the output directory must not be empty");

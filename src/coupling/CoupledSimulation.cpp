@@ -660,8 +660,8 @@ void CoupledSimulation::saveState(io::RestartWriter &out, const std::string &pre
   solid_->saveState(out, prefix + ".solid");
   gas::saveGasState(out, prefix + ".gas", *network_, *integrator_);
   out.put(prefix + ".times", std::vector<double>{time_, heldUntil_});
-  out.putIntegers(prefix + ".counters", std::vector<std::int64_t>{macroSteps_, stepsPerMacroStep_,
-                                                                  loads_->held ? 1 : 0});
+  out.putIntegers(prefix + ".counters",
+                  std::vector<std::int64_t>{macroSteps_, stepsPerMacroStep_, loads_->held ? 1 : 0});
   out.putRecords(prefix + ".states", states_);
   out.putRecords(prefix + ".balance", std::vector<InterfaceBalance>{balance_});
   out.put(prefix + ".load_chamber", loads_->chamber);

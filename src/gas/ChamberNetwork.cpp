@@ -229,8 +229,9 @@ ChamberNetwork::perfectGasTable(const ConduitGeometry &geometry) const {
   auto &table = perfectGasTables_[{ratio, friction}];
   if (!table) {
     const ConduitGeometry key = keyDuct(ratio, friction);
-    table = atlas_ && atlas_->serves(key) ? atlas_->characteristic(key)
-                                          : std::make_unique<ConduitCharacteristic>(key, eos_->gamma(), mode_);
+    table = atlas_ && atlas_->serves(key)
+                ? atlas_->characteristic(key)
+                : std::make_unique<ConduitCharacteristic>(key, eos_->gamma(), mode_);
   }
   return table;
 }
@@ -958,7 +959,8 @@ void ChamberNetwork::fireEvent(const std::string &event) {
 NetworkDynamicState ChamberNetwork::dynamicState() const {
   NetworkDynamicState saved;
   for (const auto &entry : chambers_) {
-    saved.chambers.push_back({entry.chargeVolume, entry.externalVolume, entry.externalRate, entry.externalTime});
+    saved.chambers.push_back(
+        {entry.chargeVolume, entry.externalVolume, entry.externalRate, entry.externalTime});
     saved.chambersAdded.push_back(static_cast<char>(entry.addedDuringRun));
   }
   for (const auto &entry : conduits_) {
@@ -1079,8 +1081,8 @@ ChamberNetwork::realGasTable(const ConduitGeometry &geometry,
   // Tables are kept for the whole run (a crack that returns to a shape finds its table again).
   auto &table = realGasTables_[key];
   if (!table) {
-    table = std::make_shared<const RealGasCharacteristic>(keyDuct(ratio, friction), eos_, mode_,
-                                                          resolution.nonIdealitySpacing, resolution.intervals);
+    table = std::make_shared<const RealGasCharacteristic>(
+        keyDuct(ratio, friction), eos_, mode_, resolution.nonIdealitySpacing, resolution.intervals);
   }
   return table;
 }

@@ -9,8 +9,14 @@
 namespace blast::gas {
 namespace {
 std::vector<std::int64_t> statisticsOf(const IntegratorStatistics &s) {
-  return {s.steps,           s.failedSteps,         s.explicitRhsEvaluations, s.implicitRhsEvaluations,
-          s.newtonIterations, s.linearSetups,        s.jacobianEvaluations,    s.restarts,
+  return {s.steps,
+          s.failedSteps,
+          s.explicitRhsEvaluations,
+          s.implicitRhsEvaluations,
+          s.newtonIterations,
+          s.linearSetups,
+          s.jacobianEvaluations,
+          s.restarts,
           s.resizes};
 }
 std::vector<char> textOf(const std::string &text) {
@@ -52,11 +58,11 @@ void saveLayout(io::RestartWriter &out, const std::string &prefix, const Chamber
     const ConduitSpec &spec = network.conduit(k);
     conduitNames.push_back(textOf(spec.name));
     opensOn.push_back(textOf(spec.opensOn));
-    conduits.push_back({{spec.from, spec.to, static_cast<int>(spec.friction.model)},
-                        spec.geometry,
-                        {spec.friction.roughness, spec.friction.laminarConstant,
-                         spec.resolution.nonIdealitySpacing, spec.linearFlowDeficit,
-                         static_cast<double>(spec.resolution.intervals)}});
+    conduits.push_back(
+        {{spec.from, spec.to, static_cast<int>(spec.friction.model)},
+         spec.geometry,
+         {spec.friction.roughness, spec.friction.laminarConstant, spec.resolution.nonIdealitySpacing,
+          spec.linearFlowDeficit, static_cast<double>(spec.resolution.intervals)}});
   }
   out.putNested(prefix + ".conduit_names", conduitNames);
   out.putNested(prefix + ".conduit_opens_on", opensOn);
@@ -70,7 +76,8 @@ void growLayout(const io::RestartReader &in, const std::string &prefix, ChamberN
   const auto times = in.nested<double>(prefix + ".chamber_table_times");
   const auto values = in.nested<double>(prefix + ".chamber_table_volumes");
   const auto chambers = in.records<ChamberRecord>(prefix + ".chamber_specs");
-  if (names.size() != chambers.size() || times.size() != chambers.size() || values.size() != chambers.size() ||
+  if (names.size() != chambers.size() || times.size() != chambers.size() ||
+      values.size() != chambers.size() ||
       chambers.size() < static_cast<std::size_t>(network.chamberCount())) {
     in.fail(prefix + ".chamber_specs", "has fewer chambers than the model builds");
   }
@@ -78,7 +85,8 @@ void growLayout(const io::RestartReader &in, const std::string &prefix, ChamberN
     const std::string name(names[i].begin(), names[i].end());
     if (i < static_cast<std::size_t>(network.chamberCount())) {
       if (network.chamber(static_cast<int>(i)).name != name) {
-        in.fail(prefix + ".chamber_names", "chamber " + std::to_string(i) + " is '" + name + "', the model's '" +
+        in.fail(prefix + ".chamber_names", "chamber " + std::to_string(i) + " is '" + name +
+                                               "', the model's '" +
                                                network.chamber(static_cast<int>(i)).name + "'");
       }
       continue;
@@ -104,7 +112,8 @@ void growLayout(const io::RestartReader &in, const std::string &prefix, ChamberN
     const std::string name(conduitNames[k].begin(), conduitNames[k].end());
     if (k < static_cast<std::size_t>(network.conduitCount())) {
       if (network.conduit(static_cast<int>(k)).name != name) {
-        in.fail(prefix + ".conduit_names", "conduit " + std::to_string(k) + " is '" + name + "', the model's '" +
+        in.fail(prefix + ".conduit_names", "conduit " + std::to_string(k) + " is '" + name +
+                                               "', the model's '" +
                                                network.conduit(static_cast<int>(k)).name + "'");
       }
       continue;
@@ -157,7 +166,8 @@ std::unique_ptr<NetworkIntegrator> resumeGasState(const io::RestartReader &in, c
   in.expectCount(prefix + ".chambers", static_cast<std::size_t>(network.chamberCount()), d.chambers.size());
   in.expectCount(prefix + ".conduits_open", static_cast<std::size_t>(network.conduitCount()),
                  d.conduitsOpen.size());
-  in.expectCount(prefix + ".bodies_exited", static_cast<std::size_t>(network.bodyCount()), d.bodiesExited.size());
+  in.expectCount(prefix + ".bodies_exited", static_cast<std::size_t>(network.bodyCount()),
+                 d.bodiesExited.size());
   const auto sources = in.reals(prefix + ".sources");
   in.expectCount(prefix + ".sources", d.sources.size(), sources.size());
   std::copy(sources.begin(), sources.end(), d.sources.begin());

@@ -54,7 +54,8 @@ GasRunSummary runGasModel(const io::InputNode &root, const GasRunOptions &option
       io::RestartWriter entries;
       saveGasState(entries, "gas", *model.network, integrator);
       entries.putInteger("gas.next_record", index + 1);
-      checkpoints.write(entries, "gas", root, {integrator.time(), writer.records(), 0, model.outputInterval, 0.0});
+      checkpoints.write(entries, "gas", root,
+                        {integrator.time(), writer.records(), 0, model.outputInterval, 0.0});
     }
   };
   Progress progress("gas", model.integrator.startTime, model.endTime, options.quiet ? nullptr : stderr);
@@ -107,8 +108,7 @@ GasRunSummary runGasModel(const io::InputNode &root, const GasRunOptions &option
                 "%.6e J; relative error %.2e\n",
                 b.initialEnergy, b.detonatedEnergy, b.ventedEnergy, b.work, b.expectedEnergy(), b.gasEnergy,
                 b.energyError());
-    std::printf("  history: %s (%zu records)\n",
-                (out / "history.nc").string().c_str(), summary.records);
+    std::printf("  history: %s (%zu records)\n", (out / "history.nc").string().c_str(), summary.records);
     if (checkpoints.enabled()) {
       std::printf("  restart file: %s\n", checkpoints.path().string().c_str());
     }

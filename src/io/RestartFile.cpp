@@ -2,9 +2,8 @@
 
 #include "blast/core/Error.h"
 
-#include <netcdf.h>
-
 #include <fcntl.h>
+#include <netcdf.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -77,11 +76,14 @@ void RestartWriter::commit(const std::string &path) const {
       // A zero-length dimension would be the unlimited one: empty entries get one unused slot.
       check(nc_def_dim(ncid, (entry.name + ".n").c_str(), std::max<std::size_t>(count, 1), &dim), temporary,
             "defining " + entry.name);
-      const nc_type type = entry.kind == Kind::Real ? NC_DOUBLE : entry.kind == Kind::Integer ? NC_INT64 : NC_UBYTE;
+      const nc_type type = entry.kind == Kind::Real      ? NC_DOUBLE
+                           : entry.kind == Kind::Integer ? NC_INT64
+                                                         : NC_UBYTE;
       int var = -1;
       check(nc_def_var(ncid, entry.name.c_str(), type, 1, &dim, &var), temporary, "defining " + entry.name);
       const auto length = static_cast<long long>(count);
-      check(nc_put_att_longlong(ncid, var, "count", NC_INT64, 1, &length), temporary, "defining " + entry.name);
+      check(nc_put_att_longlong(ncid, var, "count", NC_INT64, 1, &length), temporary,
+            "defining " + entry.name);
       if (entry.kind == Kind::Bytes) {
         const auto size = static_cast<long long>(entry.elementSize);
         check(nc_put_att_longlong(ncid, var, kElementSize, NC_INT64, 1, &size), temporary,
@@ -174,7 +176,8 @@ double RestartReader::real(const std::string &name) const {
 std::vector<std::int64_t> RestartReader::integers(const std::string &name) const {
   const int var = variable(name, NC_INT64);
   std::vector<std::int64_t> values(std::max<std::size_t>(length(var), 1));
-  check(nc_get_var_longlong(ncid_, var, reinterpret_cast<long long *>(values.data())), path_, "reading " + name);
+  check(nc_get_var_longlong(ncid_, var, reinterpret_cast<long long *>(values.data())), path_,
+        "reading " + name);
   values.resize(length(var));
   return values;
 }
@@ -190,14 +193,16 @@ std::vector<char> RestartReader::bytes(const std::string &name, std::size_t elem
   long long size = 0;
   if (nc_get_att_longlong(ncid_, var, kElementSize, &size) != NC_NOERR ||
       static_cast<std::size_t>(size) != elementSize) {
-    fail(name, "its records are " + std::to_string(size) + " bytes, this build's " + std::to_string(elementSize));
+    fail(name,
+         "its records are " + std::to_string(size) + " bytes, this build's " + std::to_string(elementSize));
   }
   const std::size_t count = length(var);
   if (count % elementSize != 0) {
     fail(name, "its size is not a whole number of records");
   }
   std::vector<char> values(std::max<std::size_t>(count, 1));
-  check(nc_get_var_uchar(ncid_, var, reinterpret_cast<unsigned char *>(values.data())), path_, "reading " + name);
+  check(nc_get_var_uchar(ncid_, var, reinterpret_cast<unsigned char *>(values.data())), path_,
+        "reading " + name);
   values.resize(count);
   return values;
 }

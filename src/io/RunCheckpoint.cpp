@@ -75,8 +75,10 @@ std::string firstDifference(const std::string &saved, const std::string &now) {
 }
 } // namespace
 
-CheckpointSchedule::CheckpointSchedule(const CheckpointOptions &options, std::filesystem::path outputDirectory)
-    : options_(options), outputDirectory_(std::move(outputDirectory)), last_(std::chrono::steady_clock::now()) {}
+CheckpointSchedule::CheckpointSchedule(const CheckpointOptions &options,
+                                       std::filesystem::path outputDirectory)
+    : options_(options), outputDirectory_(std::move(outputDirectory)),
+      last_(std::chrono::steady_clock::now()) {}
 
 bool CheckpointSchedule::due(bool lastRecord) const {
   if (!enabled()) {
@@ -127,8 +129,8 @@ OpenedRestart openRestart(const std::filesystem::path &file, const std::string &
   const auto differs = [](double a, double b) { return a != b; };
   if (differs(p.recordInterval, recordInterval) || differs(p.snapshotInterval, snapshotInterval)) {
     throw InputError(prefix + "records every " + numberText(recordInterval) + " s and snapshots every " +
-                     numberText(snapshotInterval) + " s, the checkpointed run " + numberText(p.recordInterval) +
-                     " and " + numberText(p.snapshotInterval) +
+                     numberText(snapshotInterval) + " s, the checkpointed run " +
+                     numberText(p.recordInterval) + " and " + numberText(p.snapshotInterval) +
                      " s (a default interval follows solver.end_time: write output.interval and "
                      "output.snapshot_interval into the model to restart with another end time)");
   }

@@ -975,11 +975,10 @@ void ContactModel::saveState(io::RestartWriter &out, const std::string &prefix) 
   out.put(prefix + ".shortest_face", shortestFace_);
   out.putRecords(prefix + ".group_start", groupStart_);
   out.putIntegers(prefix + ".counts",
-                  std::vector<std::int64_t>{static_cast<std::int64_t>(nodeCount_), called_ ? 1 : 0,
-                                            searchNeeded_ ? 1 : 0, incrementalPending_ ? 1 : 0,
-                                            static_cast<std::int64_t>(activeContacts_),
-                                            static_cast<std::int64_t>(searches_),
-                                            static_cast<std::int64_t>(partialSearches_)});
+                  std::vector<std::int64_t>{
+                      static_cast<std::int64_t>(nodeCount_), called_ ? 1 : 0, searchNeeded_ ? 1 : 0,
+                      incrementalPending_ ? 1 : 0, static_cast<std::int64_t>(activeContacts_),
+                      static_cast<std::int64_t>(searches_), static_cast<std::int64_t>(partialSearches_)});
   out.put(prefix + ".totals", std::vector<double>{frictionDissipated_, penaltyEnergy_, maxNodalStiffness_});
 }
 

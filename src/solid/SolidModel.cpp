@@ -1647,7 +1647,8 @@ void SolidModel::restoreState(const io::RestartReader &in, const std::string &pr
   if ((in.integer(prefix + ".has_contact") != 0) != static_cast<bool>(contact_)) {
     in.fail(prefix + ".has_contact", "contact is on in one of the two runs only");
   }
-  std::vector<std::array<double, 2>> resultants = in.records<std::array<double, 2>>(prefix + ".load_resultants");
+  std::vector<std::array<double, 2>> resultants =
+      in.records<std::array<double, 2>>(prefix + ".load_resultants");
   in.expectCount(prefix + ".load_resultants", loads_.size(), resultants.size());
   // Nodes duplicated on a constrained boundary brought constraints of their own.
   std::vector<Constraint> constraints = in.records<Constraint>(prefix + ".constraints");

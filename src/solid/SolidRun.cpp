@@ -285,7 +285,8 @@ int runSolidModel(const io::InputNode &root, const SolidRunOptions &options) {
   std::optional<io::OpenedRestart> restart;
   std::optional<io::PreviousHistory> previous;
   if (!options.checkpoint.restartFrom.empty()) {
-    restart = io::openRestart(options.checkpoint.restartFrom, "solid", root, historyInterval, snapshotInterval);
+    restart =
+        io::openRestart(options.checkpoint.restartFrom, "solid", root, historyInterval, snapshotInterval);
     model->restoreState(*restart->reader, "solid");
     nextHistory = restart->reader->real("solid.next_record");
     nextSnapshot = restart->reader->real("solid.next_snapshot");

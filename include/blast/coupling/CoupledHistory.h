@@ -17,8 +17,11 @@ class CoupledHistory {
 public:
   CoupledHistory(const std::string &path, const CoupledSimulation &simulation, const std::string &title);
   void record();
-  // A restarted run's first records: the checkpointed run's, from its history (io::HistoryWriter::copyRecords).
-  void continueFrom(const std::string &previous, std::size_t records) { writer_.copyRecords(previous, records); }
+  // A restarted run's first records: the checkpointed run's, from its history
+  // (io::HistoryWriter::copyRecords).
+  void continueFrom(const std::string &previous, std::size_t records) {
+    writer_.copyRecords(previous, records);
+  }
   // |solid energy residual| / max(the solid's energy scale, initial gas energy + energy detonated).
   [[nodiscard]] double solidEnergyError() const;
   [[nodiscard]] std::size_t records() const { return writer_.records(); }

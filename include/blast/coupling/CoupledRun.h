@@ -12,8 +12,8 @@ namespace blast::coupling {
 
 struct CoupledRunOptions {
   std::string outputDirectory = "out";
-  bool quiet = false;     // no progress and no summary
-  bool checkOnly = false; // read, build and check the model; run nothing, write nothing
+  bool quiet = false;               // no progress and no summary
+  bool checkOnly = false;           // read, build and check the model; run nothing, write nothing
   io::CheckpointOptions checkpoint; // restart files (--checkpoint-every, --restart)
 };
 

@@ -41,10 +41,10 @@
 #include "blast/gas/NetworkIntegrator.h"
 #include "blast/solid/SolidModel.h"
 
+#include <map>
 #include <memory>
 #include <span>
 #include <string>
-#include <map>
 #include <vector>
 
 namespace blast::coupling {

@@ -69,7 +69,8 @@ class NetworkIntegrator {
 public:
   NetworkIntegrator(ChamberNetwork &network, const IntegratorOptions &options);
   // Resumes a checkpoint of a network built the same way, its dynamic state restored.
-  NetworkIntegrator(ChamberNetwork &network, const IntegratorOptions &options, const IntegratorCheckpoint &from);
+  NetworkIntegrator(ChamberNetwork &network, const IntegratorOptions &options,
+                    const IntegratorCheckpoint &from);
   ~NetworkIntegrator();
   NetworkIntegrator(const NetworkIntegrator &) = delete;
   NetworkIntegrator &operator=(const NetworkIntegrator &) = delete;

@@ -94,7 +94,8 @@ public:
     const std::vector<std::int64_t> starts = integers(name + ".starts");
     std::vector<std::vector<T>> lists;
     for (std::size_t i = 0; i + 1 < starts.size(); ++i) {
-      if (starts[i] < 0 || starts[i] > starts[i + 1] || static_cast<std::size_t>(starts[i + 1]) > flat.size()) {
+      if (starts[i] < 0 || starts[i] > starts[i + 1] ||
+          static_cast<std::size_t>(starts[i + 1]) > flat.size()) {
         fail(name, "its list offsets do not fit its data");
       }
       lists.emplace_back(flat.begin() + starts[i], flat.begin() + starts[i + 1]);

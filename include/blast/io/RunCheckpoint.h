@@ -20,7 +20,7 @@
 namespace blast::io {
 
 struct CheckpointOptions {
-  double every = -1.0;             // s of wall time between restart files; 0: every record; < 0: none
+  double every = -1.0;               // s of wall time between restart files; 0: every record; < 0: none
   std::filesystem::path restartFrom; // empty: a new run
 };
 
@@ -60,7 +60,8 @@ struct OpenedRestart {
   RecordPosition position;
 };
 [[nodiscard]] OpenedRestart openRestart(const std::filesystem::path &file, const std::string &kind,
-                                        const InputNode &root, double recordInterval, double snapshotInterval);
+                                        const InputNode &root, double recordInterval,
+                                        double snapshotInterval);
 
 // The history a restarted run continues is the one beside its restart file; when the run writes
 // into that same folder it is moved aside first (this object), and removed once its records are

@@ -22,9 +22,8 @@
 // stick springs' energy (in steady sliding: friction * N * slip distance). The stick force is
 // handed over when a node passes onto the adjacent face; when a contact opens, its stick energy
 // counts as dissipated. Node groups are resolved in parallel (OpenMP) on large surfaces.
-#include "blast/solid/SpatialGrid.h"
-
 #include "blast/io/RestartFile.h"
+#include "blast/solid/SpatialGrid.h"
 
 #include <array>
 #include <cstddef>

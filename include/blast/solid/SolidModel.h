@@ -13,12 +13,12 @@
 //   model.advanceTo(1e-3);
 //   auto energy = model.energies();
 // Node ids grow when cracks duplicate nodes; triangles keep their ids (those of the mesh).
+#include "blast/io/RestartFile.h"
 #include "blast/solid/BoundaryConditions.h"
 #include "blast/solid/CrackNetwork.h"
 #include "blast/solid/EnergyBalance.h"
 #include "blast/solid/Mesh.h"
 #include "blast/solid/SolidSettings.h"
-#include "blast/io/RestartFile.h"
 
 #include <array>
 #include <cstddef>

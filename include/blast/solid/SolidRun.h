@@ -14,8 +14,8 @@ namespace blast::solid {
 
 struct SolidRunOptions {
   std::string outputDirectory;
-  bool quiet = false;     // no progress on stderr
-  bool checkOnly = false; // read, build and check the model; run nothing, write nothing
+  bool quiet = false;               // no progress on stderr
+  bool checkOnly = false;           // read, build and check the model; run nothing, write nothing
   io::CheckpointOptions checkpoint; // restart files (--checkpoint-every, --restart)
 };
 
