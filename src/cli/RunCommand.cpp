@@ -81,12 +81,13 @@ int checkModelFile(const std::string &model, const std::vector<std::string> &ove
   const io::InputNode root = io::InputNode::loadFile(model, overrides);
   (void)dispatch(root, "", true, true);
   if (keys) {
-    std::printf("%-48s %-16s %-14s %-28s %s\n", "key", "value", "default", "allowed", "unit");
+    std::printf("%-48s  %-16s  %-14s  %-28s  %s\n", "key", "value", "default", "allowed", "unit");
     for (const auto &key : root.keysRead()) {
       // As --set takes it: a list entry by its index ("chambers.0.pressure").
       const std::string path = std::regex_replace(key.path, std::regex(R"(\[(\d+)\])"), ".$1");
-      std::printf("%-48s %-16s %-14s %-28s %s\n", path.c_str(), key.value.empty() ? "-" : key.value.c_str(),
-                  key.fallback.c_str(), key.allowed.c_str(), key.unit.c_str());
+      std::printf("%-48s  %-16s  %-14s  %-28s  %s\n", path.c_str(),
+                  key.value.empty() ? "-" : key.value.c_str(), key.fallback.c_str(), key.allowed.c_str(),
+                  key.unit.c_str());
     }
   } else {
     std::printf("%s: the model reads and builds; every key is known and in range\n", model.c_str());

@@ -47,6 +47,7 @@ CoupledRunSummary runCoupledModel(const io::InputNode &root, const CoupledRunOpt
     nextSnapshot = static_cast<long>(restart->reader->integer("coupled.next_snapshot"));
   }
   Progress progress("coupled", sim.time(), model.endTime, options.quiet ? nullptr : stderr);
+  const bool resumable = checkpoints.enabled() || restart.has_value();
 
   const auto record = [&] {
     // The solid's residual against the energy the explosion has put in so far: the solid's own
@@ -59,7 +60,11 @@ CoupledRunSummary runCoupledModel(const io::InputNode &root, const CoupledRunOpt
                         " % of the energy released at t = " + numberText(sim.time()) + " s (unstable run)");
     }
     history.record();
-    sim.restartGasMethod();
+    // A run that writes restart files, or continues one, starts the gas method afresh after each
+    // record, so that a restart file written there continues as this run does.
+    if (resumable) {
+      sim.restartGasMethod();
+    }
   };
   const auto checkpoint = [&] {
     io::RestartWriter entries;

@@ -43,13 +43,17 @@ GasRunSummary runGasModel(const io::InputNode &root, const GasRunOptions &option
   GasHistory history(writer, *model.network);
   writer.endDefinition();
   io::CheckpointSchedule checkpoints(options.checkpoint, out);
-  // After each record the method starts afresh (NetworkIntegrator::restartMethod), so that a
-  // restart file written there continues as this run does.
+  // A run that writes restart files, or continues one, starts the method afresh after each record
+  // (NetworkIntegrator::restartMethod), so that a restart file written there continues as this run
+  // does; other runs keep the method's history (a Jacobian and a KLU analysis less per record).
+  const bool resumable = checkpoints.enabled() || restart.has_value();
   const auto record = [&](long index, bool last) {
     writer.beginRecord(integrator.time());
     history.write(integrator.time(), integrator.state());
     writer.flush();
-    integrator.restartMethod();
+    if (resumable) {
+      integrator.restartMethod();
+    }
     if (checkpoints.due(last)) {
       io::RestartWriter entries;
       saveGasState(entries, "gas", *model.network, integrator);

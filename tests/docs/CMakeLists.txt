@@ -1,11 +1,12 @@
 # The README against the code: every key the readers of the models in models/ ask for (their own
-# catalogue, `blastfdem run MODEL --keys`) is named in README.md. And `run --check` / `--keys`
+# catalogue, `blastfdem run MODEL --keys`) is named in README.md, and a table row for it states the
+# readers' unit, default and range. And `run --check` / `--keys`
 # themselves.
 if(TARGET blastfdem)
-  add_test(NAME "docs: every key the models take is named in the README"
+  add_test(NAME "docs: every key the models take is in the README, its table row agreeing on unit, default and range"
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/readme_keys.py $<TARGET_FILE:blastfdem>
                    ${PROJECT_SOURCE_DIR})
-  set_tests_properties("docs: every key the models take is named in the README" PROPERTIES LABELS docs)
+  set_tests_properties("docs: every key the models take is in the README, its table row agreeing on unit, default and range" PROPERTIES LABELS docs)
 endif()
 blast_add_command_test(core "run --keys lists the keys a model leaves at their defaults, with default and range" 0
                        "solver\\.max_step +- +0 +\\[0, inf\\) +s"

@@ -1,9 +1,9 @@
 #!/usr/bin/env python3
 """Checkpoint and restart of `blastfdem run`, by the real program.
 
-For a gas, a solid and a coupled model: a run to T, and a run to T/2 that writes a restart file
-and is then continued to T from it, must leave the same history.nc, every number of every series
-bit for bit (same build, same thread count), and the same mesh snapshots. Also:
+For a gas, a solid and a coupled model: a run to T that writes restart files, and a run to T/2
+that writes one and is then continued to T from it, must leave the same history.nc, every number
+of every series bit for bit (same build, same thread count), and the same mesh snapshots. Also:
   - a restart into another folder, which takes the first records and snapshots from the first;
   - a run killed (SIGKILL) while it writes a restart file after every record, then continued from
     the file it left: the same history as the run that was never stopped;
@@ -87,7 +87,8 @@ def check_case(program, source, kind, work):
         name = os.path.splitext(os.path.basename(model))[0]
         full, half, other = (os.path.join(work, f"{name}-{s}") for s in ("full", "half", "other"))
         common = ["-q", *sets(extra)]
-        run(program, [path, "-o", full, *common, *sets([f"solver.end_time={end}"])])
+        # A run that writes restart files (here only at its end) is the one a restart continues.
+        run(program, [path, "-o", full, *common, *sets([f"solver.end_time={end}"]), "--checkpoint-every", "3600"])
         run(program, [path, "-o", half, *common, *sets([f"solver.end_time={end / 2}"]), "--checkpoint-every", "3600"])
         # Continued in another folder first (the first run's folder stays as it was), then in place.
         run(program, [path, "-o", other, *common, *sets([f"solver.end_time={end}"]),
@@ -107,7 +108,7 @@ def check_killed(program, source, work):
     path = os.path.join(source, "models/solid/example3-block.yaml")
     end = ["--set", "solver.end_time=4e-4"]
     full, killed = os.path.join(work, "kill-full"), os.path.join(work, "kill-run")
-    run(program, [path, "-o", full, "-q", *end])
+    run(program, [path, "-o", full, "-q", *end, "--checkpoint-every", "3600"])
     process = subprocess.Popen([program, "run", path, "-o", killed, "-q", *end, "--checkpoint-every", "0"],
                                stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     restart = os.path.join(killed, "restart.nc")
