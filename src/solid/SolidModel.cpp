@@ -4,6 +4,7 @@
 #include "blast/core/NumberText.h"
 #include "blast/solid/CohesiveLaw.h"
 #include "blast/solid/ContactModel.h"
+#include "blast/solid/CorotationalTriangle.h"
 #include "blast/solid/Fragments.h"
 #include "blast/solid/RankineCriterion.h"
 
@@ -462,40 +463,25 @@ SolidModel::Inversion SolidModel::elementForces(std::size_t begin, std::size_t e
       continue;
     }
     const int i = tris[t][0], j = tris[t][1], k = tris[t][2];
-    const double a = shape[t][0], b = shape[t][1], c = shape[t][2], d = shape[t][3];
     const double x0 = x[2 * i], y0 = x[2 * i + 1];
-    const double e1x = x[2 * j] - x0, e1y = x[2 * j + 1] - y0;
-    const double e2x = x[2 * k] - x0, e2y = x[2 * k + 1] - y0;
-    const double F11 = e1x * a + e2x * c, F12 = e1x * b + e2x * d;
-    const double F21 = e1y * a + e2y * c, F22 = e1y * b + e2y * d;
-    const double planeJ = F11 * F22 - F12 * F21;
+    double hoop = 1.0;
+    if constexpr (Axisymmetric) {
+      hoop = (x0 + x[2 * j] + x[2 * k]) * inverseRadius3_[t];
+    }
+    const auto g = CorotationalTriangle::of(x[2 * j] - x0, x[2 * j + 1] - y0, x[2 * k] - x0,
+                                            x[2 * k + 1] - y0, shape[t], hoop);
+    const double planeJ = g.planeJacobian();
     if (planeJ < worst.jacobian) {
       worst = {planeJ, t};
     }
-    // Closest rotation of F (2D polar decomposition) and the stretch U = R^T F.
-    const double cs = F11 + F22, sn = F21 - F12;
-    const double inv = 1.0 / std::sqrt(cs * cs + sn * sn);
-    const double co = cs * inv, si = sn * inv;
-    const double eps11 = co * F11 + si * F21 - 1.0;
-    const double eps22 = -si * F12 + co * F22 - 1.0;
-    const double eps12 = co * F12 + si * F22; // equals -si F11 + co F21 by the choice of R
-    double epszz = 0.0;
-    double Fzz = 1.0;
-    if constexpr (Axisymmetric) {
-      Fzz = (x0 + x[2 * j] + x[2 * k]) * inverseRadius3_[t];
-      epszz = Fzz - 1.0;
-    }
-    const double lambda = lame[material[t]][0], mu2 = 2.0 * lame[material[t]][1];
-    const double volumetric = lambda * (eps11 + eps22 + epszz);
-    const double T11 = volumetric + mu2 * eps11, T22 = volumetric + mu2 * eps22, T12 = mu2 * eps12;
-    const double P11 = co * T11 - si * T12, P12 = co * T12 - si * T22;
-    const double P21 = si * T11 + co * T12, P22 = si * T12 + co * T22;
+    const auto s = g.stress(lame[material[t]][0], 2.0 * lame[material[t]][1]);
+    const double a = shape[t][0], b = shape[t][1], c = shape[t][2], d = shape[t][3];
     const double V = volume[t];
-    const double f1x = -V * (P11 * a + P12 * b), f1y = -V * (P21 * a + P22 * b);
-    const double f2x = -V * (P11 * c + P12 * d), f2y = -V * (P21 * c + P22 * d);
+    const double f1x = -V * (s.P11 * a + s.P12 * b), f1y = -V * (s.P21 * a + s.P22 * b);
+    const double f2x = -V * (s.P11 * c + s.P12 * d), f2y = -V * (s.P21 * c + s.P22 * d);
     double radial = 0.0;
     if constexpr (Axisymmetric) {
-      radial = -V * (volumetric + mu2 * epszz) * inverseRadius3_[t];
+      radial = -V * s.Tzz * inverseRadius3_[t];
     }
     force[2 * i] += radial - f1x - f2x;
     force[2 * i + 1] -= f1y + f2y;
@@ -504,9 +490,8 @@ SolidModel::Inversion SolidModel::elementForces(std::size_t begin, std::size_t e
     force[2 * k] += f2x + radial;
     force[2 * k + 1] += f2y;
     if constexpr (StoreStress) {
-      const double invJ = 1.0 / (planeJ * Fzz);
-      stress[t] = {(P11 * F11 + P12 * F12) * invJ, (P21 * F21 + P22 * F22) * invJ,
-                   (P11 * F21 + P12 * F22) * invJ};
+      const auto sigma = g.cauchy(s);
+      stress[t] = {sigma[0], sigma[1], sigma[2]};
     }
   }
   return worst;
@@ -1142,8 +1127,7 @@ std::string SolidModel::invertedMessage(std::size_t t, double jacobian, const st
 }
 
 double SolidModel::planeJacobian(std::size_t t) const {
-  const CorotationalStrain c = corotationalStrain(t);
-  return c.F11 * c.F22 - c.F12 * c.F21;
+  return corotational(t).planeJacobian();
 }
 
 bool SolidModel::isFreeDebris(std::size_t t) const {
@@ -1215,39 +1199,19 @@ void SolidModel::freezeErodedNodes() {
 // ----------------------------------------------------------------------------------------------
 // queries
 
-SolidModel::CorotationalStrain SolidModel::corotationalStrain(std::size_t t) const {
-  // F = [x1-x0, x2-x0] [X1-X0, X2-X0]^-1 (Munjiza's FDEM kinematics); the rotation R of the
-  // polar decomposition F = R U in 2D has cos/sin proportional to (F11 + F22, F21 - F12), and the
-  // co-rotational (Biot) strain is R^T F - I. Axisymmetric: hoop stretch at the centroid.
+CorotationalTriangle SolidModel::corotational(std::size_t t) const {
   const auto &tri = triangles_[t];
-  const auto &sh = inverseShape_[t];
   const double x0 = x_[2 * tri[0]], y0 = x_[2 * tri[0] + 1];
-  const double e1x = x_[2 * tri[1]] - x0, e1y = x_[2 * tri[1] + 1] - y0;
-  const double e2x = x_[2 * tri[2]] - x0, e2y = x_[2 * tri[2] + 1] - y0;
-  CorotationalStrain c;
-  c.F11 = e1x * sh[0] + e2x * sh[2];
-  c.F12 = e1x * sh[1] + e2x * sh[3];
-  c.F21 = e1y * sh[0] + e2y * sh[2];
-  c.F22 = e1y * sh[1] + e2y * sh[3];
-  const double cs = c.F11 + c.F22, sn = c.F21 - c.F12, inv = 1.0 / std::hypot(cs, sn);
-  c.cos = cs * inv;
-  c.sin = sn * inv;
-  c.e11 = c.cos * c.F11 + c.sin * c.F21 - 1.0;
-  c.e22 = -c.sin * c.F12 + c.cos * c.F22 - 1.0;
-  c.e12 = c.cos * c.F12 + c.sin * c.F22;
-  c.Fzz = settings_.analysis == Analysis::Axisymmetric
-              ? (x_[2 * tri[0]] + x_[2 * tri[1]] + x_[2 * tri[2]]) * inverseRadius3_[t]
-              : 1.0;
-  c.ezz = c.Fzz - 1.0;
-  return c;
+  const double hoop = settings_.analysis == Analysis::Axisymmetric
+                          ? (x0 + x_[2 * tri[1]] + x_[2 * tri[2]]) * inverseRadius3_[t]
+                          : 1.0;
+  return CorotationalTriangle::of(x_[2 * tri[1]] - x0, x_[2 * tri[1] + 1] - y0, x_[2 * tri[2]] - x0,
+                                  x_[2 * tri[2] + 1] - y0, inverseShape_[t], hoop);
 }
 
 double SolidModel::elementStrainEnergy(std::size_t t) const {
-  const CorotationalStrain c = corotationalStrain(t);
   const auto &m = lame_[material_[t]];
-  const double tr = c.e11 + c.e22 + c.ezz;
-  return volume_[t] * (0.5 * m[0] * tr * tr +
-                       m[1] * (c.e11 * c.e11 + c.e22 * c.e22 + 2.0 * c.e12 * c.e12 + c.ezz * c.ezz));
+  return corotational(t).strainEnergy(m[0], m[1], volume_[t]);
 }
 
 std::vector<std::array<double, 4>> SolidModel::stresses() const {
@@ -1256,17 +1220,9 @@ std::vector<std::array<double, 4>> SolidModel::stresses() const {
     if (eroded_[t] != 0) {
       continue;
     }
-    const CorotationalStrain c = corotationalStrain(t);
+    const auto g = corotational(t);
     const auto &m = lame_[material_[t]];
-    // Hooke's law on the co-rotational strain (Biot stress T), then Cauchy sigma = R T F^T / J.
-    const double vol = m[0] * (c.e11 + c.e22 + c.ezz);
-    const double T11 = vol + 2.0 * m[1] * c.e11, T22 = vol + 2.0 * m[1] * c.e22, T12 = 2.0 * m[1] * c.e12;
-    const double Tzz = vol + 2.0 * m[1] * c.ezz;
-    const double P11 = c.cos * T11 - c.sin * T12, P12 = c.cos * T12 - c.sin * T22;
-    const double P21 = c.sin * T11 + c.cos * T12, P22 = c.sin * T12 + c.cos * T22;
-    const double invJ = 1.0 / ((c.F11 * c.F22 - c.F12 * c.F21) * c.Fzz);
-    out[t] = {(P11 * c.F11 + P12 * c.F12) * invJ, (P21 * c.F21 + P22 * c.F22) * invJ,
-              (P11 * c.F21 + P12 * c.F22) * invJ, Tzz * c.Fzz * invJ};
+    out[t] = g.cauchy(g.stress(m[0], 2.0 * m[1]));
   }
   return out;
 }

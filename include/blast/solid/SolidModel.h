@@ -15,6 +15,7 @@
 // Node ids grow when cracks duplicate nodes; triangles keep their ids (those of the mesh).
 #include "blast/io/RestartFile.h"
 #include "blast/solid/BoundaryConditions.h"
+#include "blast/solid/CorotationalTriangle.h"
 #include "blast/solid/CrackNetwork.h"
 #include "blast/solid/EnergyBalance.h"
 #include "blast/solid/Mesh.h"
@@ -224,12 +225,7 @@ private:
   void freezeErodedNodes();
   // Deformation gradient, rotation and co-rotational strain of triangle t (the queries' shared
   // kinematics; the force kernel keeps its own inlined copy for speed).
-  struct CorotationalStrain {
-    double F11 = 1.0, F12 = 0.0, F21 = 0.0, F22 = 1.0, Fzz = 1.0;
-    double cos = 1.0, sin = 0.0;
-    double e11 = 0.0, e22 = 0.0, e12 = 0.0, ezz = 0.0;
-  };
-  [[nodiscard]] CorotationalStrain corotationalStrain(std::size_t t) const;
+  [[nodiscard]] CorotationalTriangle corotational(std::size_t t) const; // of triangle t now
   [[nodiscard]] double elementStrainEnergy(std::size_t t) const;
   [[nodiscard]] std::array<int, 2> edgeNodes(int triangle, int local) const;
   [[nodiscard]] double faceWeight(int a, int b) const;
