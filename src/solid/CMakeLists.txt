@@ -1,7 +1,7 @@
 # FEM/DEM solid library. Contact and fragment sources are listed in contact.cmake.
 include(${CMAKE_CURRENT_SOURCE_DIR}/contact.cmake)
 set(BLAST_SOLID_SOURCES
-    Mesh.cpp MeshGenerator.cpp GmshApi.cpp ElasticMaterial.cpp CohesiveLaw.cpp RankineCriterion.cpp TimeTable.cpp
+    Mesh.cpp MeshGenerator.cpp GmshApi.cpp ElasticMaterial.cpp CohesiveLaw.cpp RankineCriterion.cpp CrackInitiation.cpp TimeTable.cpp
     BoundaryConditions.cpp EnergyBalance.cpp CrackNetwork.cpp SolidModel.cpp SolidHistory.cpp VtuWriter.cpp SolidRun.cpp)
 # Gmsh is opened with dlopen on the first mesh job (GmshApi), not linked: loading it and its ~90
 # libraries costs every process ~0.19 s of CPU, also those that mesh nothing.

@@ -5,8 +5,8 @@
 #include "blast/solid/CohesiveLaw.h"
 #include "blast/solid/ContactModel.h"
 #include "blast/solid/CorotationalTriangle.h"
+#include "blast/solid/CrackInitiation.h"
 #include "blast/solid/Fragments.h"
-#include "blast/solid/RankineCriterion.h"
 
 #include <algorithm>
 #include <cmath>
@@ -863,82 +863,10 @@ void SolidModel::advanceTo(double t) {
 
 bool SolidModel::insertCracks() {
   const auto &fr = settings_.fracture;
-  const RankineCriterion criterion(fr.tensileStrength, fr.shearStrength);
-  const bool mixed = fr.shearStrength > 0.0;
-  const auto nt = static_cast<long>(triangles_.size());
-  // An edge's averaged traction cannot exceed the larger principal stress of its two triangles,
-  // nor its shear the larger maximum shear: triangles below both bounds cannot fail an edge.
-  auto &flagged = flagged_;
-  flagged.assign(triangles_.size(), 0);
-  long count = 0;
-#pragma omp parallel for reduction(+ : count) schedule(static) num_threads(threads_) if (threads_ > 1 && nt > 20000)
-  for (long t = 0; t < nt; ++t) {
-    const auto &s = stress_[t];
-    const double mean = 0.5 * (s[0] + s[1]);
-    const double radius = std::hypot(0.5 * (s[0] - s[1]), s[2]);
-    const double tension = (mean + radius) / fr.tensileStrength;
-    bool candidate = tension >= 1.0;
-    if (mixed) {
-      const double shear = radius / fr.shearStrength;
-      candidate = std::max(tension, shear) >= std::sqrt(0.5);
-    }
-    if (candidate) {
-      flagged[t] = 1;
-      ++count;
-    }
-  }
-  if (count == 0) {
-    return false;
-  }
-  std::vector<int> failing;
-  const bool principal = fr.initiation == Initiation::PrincipalStress && !mixed;
-  for (long t = 0; t < nt; ++t) {
-    if (flagged[t] == 0) {
-      continue;
-    }
-    int best = -1;
-    double bestAlignment = -1.0;
-    for (int k = 0; k < 3; ++k) {
-      const int e = triangleEdge_[t][k];
-      const auto &pair = edgeTriangle_[e];
-      if (pair[1] < 0 || (!principal && edgeInterface_[e] >= 0)) {
-        continue;
-      }
-      // Edge traction: evaluate each edge once, from its first flagged triangle.
-      if (!principal && pair[0] != t && flagged[pair[0]] != 0) {
-        continue;
-      }
-      const auto [a, b] = edgeNodes(pair[0], edgeLocal_[e][0]);
-      double tx = x_[2 * b] - x_[2 * a], ty = x_[2 * b + 1] - x_[2 * a + 1];
-      const double length = std::hypot(tx, ty);
-      tx /= length;
-      ty /= length;
-      const double nx = ty, ny = -tx;
-      const auto &s0 = stress_[pair[0]];
-      const auto &s1 = stress_[pair[1]];
-      const double sxx = 0.5 * (s0[0] + s1[0]), syy = 0.5 * (s0[1] + s1[1]), sxy = 0.5 * (s0[2] + s1[2]);
-      const double tractionX = sxx * nx + sxy * ny, tractionY = sxy * nx + syy * ny;
-      const double normal = tractionX * nx + tractionY * ny;
-      const double shear = tractionX * tx + tractionY * ty;
-      if (!principal) {
-        if (criterion.fails(normal, shear)) {
-          failing.push_back(e);
-        }
-        continue;
-      }
-      const double largest = 0.5 * (sxx + syy) + std::hypot(0.5 * (sxx - syy), sxy);
-      // The best-aligned edge of the triangle, failed or not: when it has failed already, that
-      // crack relieves sigma_1 and no second edge of the triangle is opened for it.
-      if (largest >= fr.tensileStrength && normal / largest > bestAlignment) {
-        bestAlignment = normal / largest;
-        best = e;
-      }
-    }
-    if (best >= 0 && edgeInterface_[best] < 0 &&
-        std::find(failing.begin(), failing.end(), best) == failing.end()) {
-      failing.push_back(best);
-    }
-  }
+  const CrackInitiation initiation(fr);
+  const std::vector<int> failing =
+      initiation.failingEdges({triangles_, triangleEdge_, edgeTriangle_, edgeLocal_, edgeInterface_}, stress_,
+                              x_, threads_, flagged_);
   if (failing.empty()) {
     return false;
   }

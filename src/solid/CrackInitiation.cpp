@@ -1,0 +1,96 @@
+#include "blast/solid/CrackInitiation.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace blast::solid {
+
+CrackInitiation::CrackInitiation(const FractureSettings &settings)
+    : tensileStrength_(settings.tensileStrength), shearStrength_(settings.shearStrength),
+      principal_(settings.initiation == Initiation::PrincipalStress && settings.shearStrength <= 0.0),
+      criterion_(settings.tensileStrength, settings.shearStrength) {}
+
+std::vector<int> CrackInitiation::failingEdges(const MeshEdges &edges,
+                                               std::span<const std::array<double, 3>> stress,
+                                               std::span<const double> positions, int threads,
+                                               std::vector<char> &flagged) const {
+  const bool mixed = shearStrength_ > 0.0;
+  const auto nt = static_cast<long>(edges.triangles.size());
+  // An edge's averaged traction cannot exceed the larger principal stress of its two triangles,
+  // nor its shear the larger maximum shear: triangles below both bounds cannot fail an edge.
+  flagged.assign(edges.triangles.size(), 0);
+  long count = 0;
+#pragma omp parallel for reduction(+ : count) schedule(static) num_threads(threads) if (threads > 1 && nt > 20000)
+  for (long t = 0; t < nt; ++t) {
+    const auto &s = stress[t];
+    const double mean = 0.5 * (s[0] + s[1]);
+    const double radius = std::hypot(0.5 * (s[0] - s[1]), s[2]);
+    const double tension = (mean + radius) / tensileStrength_;
+    bool candidate = tension >= 1.0;
+    if (mixed) {
+      const double shear = radius / shearStrength_;
+      candidate = std::max(tension, shear) >= std::sqrt(0.5);
+    }
+    if (candidate) {
+      flagged[t] = 1;
+      ++count;
+    }
+  }
+  std::vector<int> failing;
+  if (count == 0) {
+    return failing;
+  }
+  const double *x = positions.data();
+  for (long t = 0; t < nt; ++t) {
+    if (flagged[t] == 0) {
+      continue;
+    }
+    int best = -1;
+    double bestAlignment = -1.0;
+    for (int k = 0; k < 3; ++k) {
+      const int e = edges.triangleEdge[t][k];
+      const auto &pair = edges.edgeTriangle[e];
+      if (pair[1] < 0 || (!principal_ && edges.edgeInterface[e] >= 0)) {
+        continue;
+      }
+      // Edge traction: evaluate each edge once, from its first flagged triangle.
+      if (!principal_ && pair[0] != t && flagged[pair[0]] != 0) {
+        continue;
+      }
+      const int local = edges.edgeLocal[e][0];
+      const int a = edges.triangles[pair[0]][local], b = edges.triangles[pair[0]][(local + 1) % 3];
+      double tx = x[2 * b] - x[2 * a], ty = x[2 * b + 1] - x[2 * a + 1];
+      const double length = std::hypot(tx, ty);
+      tx /= length;
+      ty /= length;
+      const double nx = ty, ny = -tx;
+      const auto &s0 = stress[pair[0]];
+      const auto &s1 = stress[pair[1]];
+      const double sxx = 0.5 * (s0[0] + s1[0]), syy = 0.5 * (s0[1] + s1[1]), sxy = 0.5 * (s0[2] + s1[2]);
+      const double tractionX = sxx * nx + sxy * ny, tractionY = sxy * nx + syy * ny;
+      const double normal = tractionX * nx + tractionY * ny;
+      const double shear = tractionX * tx + tractionY * ty;
+      if (!principal_) {
+        if (criterion_.fails(normal, shear)) {
+          failing.push_back(e);
+        }
+        continue;
+      }
+      // Rankine on the principal stress of the averaged state (no shear term in this path).
+      const double largest = 0.5 * (sxx + syy) + std::hypot(0.5 * (sxx - syy), sxy);
+      // The best-aligned edge of the triangle, failed or not: when it has failed already, that
+      // crack relieves sigma_1 and no second edge of the triangle is opened for it.
+      if (criterion_.fails(largest, 0.0) && normal / largest > bestAlignment) {
+        bestAlignment = normal / largest;
+        best = e;
+      }
+    }
+    if (best >= 0 && edges.edgeInterface[best] < 0 &&
+        std::find(failing.begin(), failing.end(), best) == failing.end()) {
+      failing.push_back(best);
+    }
+  }
+  return failing;
+}
+
+} // namespace blast::solid
