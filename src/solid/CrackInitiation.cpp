@@ -57,8 +57,7 @@ std::vector<int> CrackInitiation::failingEdges(const MeshEdges &edges,
       if (!principal_ && pair[0] != t && flagged[pair[0]] != 0) {
         continue;
       }
-      const int local = edges.edgeLocal[e][0];
-      const int a = edges.triangles[pair[0]][local], b = edges.triangles[pair[0]][(local + 1) % 3];
+      const auto [a, b] = edges.nodes(pair[0], edges.edgeLocal[e][0]);
       double tx = x[2 * b] - x[2 * a], ty = x[2 * b + 1] - x[2 * a + 1];
       const double length = std::hypot(tx, ty);
       tx /= length;

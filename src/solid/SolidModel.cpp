@@ -1,5 +1,6 @@
 #include "blast/solid/SolidModel.h"
 
+#include "UnionFind.h"
 #include "blast/core/Error.h"
 #include "blast/core/NumberText.h"
 #include "blast/solid/CohesiveLaw.h"
@@ -23,22 +24,6 @@ namespace blast::solid {
 namespace {
 
 constexpr double pi = 3.14159265358979323846;
-
-int findRoot(std::vector<int> &parent, int i) {
-  while (parent[i] != i) {
-    parent[i] = parent[parent[i]];
-    i = parent[i];
-  }
-  return i;
-}
-
-void unite(std::vector<int> &parent, int a, int b) {
-  a = findRoot(parent, a);
-  b = findRoot(parent, b);
-  if (a != b) {
-    parent[std::max(a, b)] = std::min(a, b);
-  }
-}
 
 } // namespace
 
@@ -929,14 +914,14 @@ void SolidModel::duplicateNode(int node) {
       const int other = edgeTriangle_[e][0] == t ? edgeTriangle_[e][1] : edgeTriangle_[e][0];
       const auto it = std::find(fan.begin(), fan.end(), other);
       if (it != fan.end()) {
-        unite(parent, static_cast<int>(f), static_cast<int>(it - fan.begin()));
+        detail::unite(parent, static_cast<int>(f), static_cast<int>(it - fan.begin()));
       }
     }
   }
   std::vector<std::vector<int>> groups;
   std::vector<int> groupOfRoot(fan.size(), -1);
   for (std::size_t f = 0; f < fan.size(); ++f) {
-    const int root = findRoot(parent, static_cast<int>(f));
+    const int root = detail::findRoot(parent, static_cast<int>(f));
     if (groupOfRoot[root] < 0) {
       groupOfRoot[root] = static_cast<int>(groups.size());
       groups.emplace_back();
@@ -1312,83 +1297,6 @@ double SolidModel::sweptRate(const LoadAccount &account, int a, int b) const {
          account.previousArea[1] * (v_[2 * a + 1] + v_[2 * b + 1]);
 }
 
-void SolidModel::buildCrackTopology() const {
-  CrackNetwork &network = crackTopology_;
-  network = CrackNetwork{};
-  crackTopologyVersion_ = topologyVersion_;
-  std::vector<int> parent(interfaces_.size());
-  std::iota(parent.begin(), parent.end(), 0);
-  std::vector<std::vector<int>> facesAtMeshNode(mesh_.nodeCount());
-  for (std::size_t i = 0; i < interfaces_.size(); ++i) {
-    const auto &face = interfaces_[i];
-    const auto &tri = edgeTriangle_[face.edge];
-    CrackFace out;
-    out.edge = static_cast<int>(i);
-    out.sideA = edgeNodes(tri[0], edgeLocal_[face.edge][0]);
-    const auto b = edgeNodes(tri[1], edgeLocal_[face.edge][1]);
-    out.sideB = {b[1], b[0]};
-    network.faces.push_back(out);
-    for (int node : out.sideA) {
-      facesAtMeshNode[meshNode_[node]].push_back(static_cast<int>(i));
-    }
-  }
-  for (const auto &list : facesAtMeshNode) {
-    for (std::size_t k = 1; k < list.size(); ++k) {
-      unite(parent, list[0], list[k]);
-    }
-  }
-  std::vector<int> crackOf(interfaces_.size(), -1);
-  for (std::size_t i = 0; i < interfaces_.size(); ++i) {
-    const int root = findRoot(parent, static_cast<int>(i));
-    if (crackOf[root] < 0) {
-      crackOf[root] = static_cast<int>(network.cracks.size());
-      network.cracks.emplace_back();
-    }
-    crackOf[i] = crackOf[root];
-    auto &crack = network.cracks[crackOf[i]];
-    crack.faces.push_back(static_cast<int>(i));
-    for (int node : network.faces[i].sideA) {
-      for (int g : meshNodeGroups_[meshNode_[node]]) {
-        if (!crack.touches(g)) {
-          crack.boundaries.push_back(g);
-        }
-      }
-    }
-  }
-  std::vector<int> distance(interfaces_.size(), -1);
-  for (auto &crack : network.cracks) {
-    if (crack.boundaries.empty()) {
-      crack.orderedFaces = crack.faces;
-      continue;
-    }
-    // Breadth-first from the faces on the first touched boundary, over shared mesh nodes.
-    const int group = crack.boundaries.front();
-    std::queue<int> frontier;
-    for (int i : crack.faces) {
-      for (int node : network.faces[i].sideA) {
-        const auto &groups = meshNodeGroups_[meshNode_[node]];
-        if (distance[i] < 0 && std::find(groups.begin(), groups.end(), group) != groups.end()) {
-          distance[i] = 0;
-          frontier.push(i);
-        }
-      }
-    }
-    while (!frontier.empty()) {
-      const int i = frontier.front();
-      frontier.pop();
-      crack.orderedFaces.push_back(i);
-      for (int node : network.faces[i].sideA) {
-        for (int j : facesAtMeshNode[meshNode_[node]]) {
-          if (distance[j] < 0) {
-            distance[j] = distance[i] + 1;
-            frontier.push(j);
-          }
-        }
-      }
-    }
-  }
-}
-
 CrackNetwork SolidModel::crackNetwork() const {
   if (interfaces_.empty()) {
     return {};
@@ -1396,44 +1304,31 @@ CrackNetwork SolidModel::crackNetwork() const {
   // Which faces form which crack changes only when an edge fails or a node splits: the rest is
   // the faces' state, read afresh each time.
   if (crackTopologyVersion_ != topologyVersion_ || crackTopology_.faces.size() != interfaces_.size()) {
-    buildCrackTopology();
+    std::vector<int> failed;
+    failed.reserve(interfaces_.size());
+    for (const auto &face : interfaces_) {
+      failed.push_back(face.edge);
+    }
+    crackTopology_ =
+        crackTopology(failed, {triangles_, triangleEdge_, edgeTriangle_, edgeLocal_, edgeInterface_},
+                      meshNode_, meshNodeGroups_);
+    crackTopologyVersion_ = topologyVersion_;
   }
   CrackNetwork network = crackTopology_;
   const auto &fr = settings_.fracture;
   const double critical = CohesiveLaw(fr.tensileStrength, fr.fractureEnergy, fr.softening).criticalOpening();
+  std::vector<CrackFaceState> state(interfaces_.size());
   for (std::size_t i = 0; i < interfaces_.size(); ++i) {
     const auto &face = interfaces_[i];
     const auto &tri = edgeTriangle_[face.edge];
-    CrackFace &out = network.faces[i];
-    double tx = (x_[2 * out.sideA[1]] - x_[2 * out.sideA[0]]) + (x_[2 * out.sideB[1]] - x_[2 * out.sideB[0]]);
-    double ty = (x_[2 * out.sideA[1] + 1] - x_[2 * out.sideA[0] + 1]) +
-                (x_[2 * out.sideB[1] + 1] - x_[2 * out.sideB[0] + 1]);
-    const double twice = std::hypot(tx, ty);
-    out.length = 0.5 * twice;
-    tx /= twice;
-    ty /= twice;
+    state[i].separated = face.separated;
+    state[i].damage =
+        face.separated ? 1.0 : std::min(1.0, std::max(face.maxOpening[0], face.maxOpening[1]) / critical);
     // A face of eroded debris holds no gap: it is reported closed (the frozen debris would
     // otherwise open a gap as its neighbour moves on).
-    const bool gone = eroded_[tri[0]] != 0 || eroded_[tri[1]] != 0;
-    for (int k = 0; k < 2 && !gone; ++k) {
-      const int p = out.sideA[k], q = out.sideB[k];
-      const double gx = x_[2 * q] - x_[2 * p], gy = x_[2 * q + 1] - x_[2 * p + 1];
-      out.opening[k] = gx * ty - gy * tx;
-      out.sliding[k] = gx * tx + gy * ty;
-    }
-    out.separated = face.separated;
-    out.damage =
-        face.separated ? 1.0 : std::min(1.0, std::max(face.maxOpening[0], face.maxOpening[1]) / critical);
+    state[i].shut = eroded_[tri[0]] != 0 || eroded_[tri[1]] != 0;
   }
-  for (auto &crack : network.cracks) {
-    for (int i : crack.faces) {
-      const auto &f = network.faces[static_cast<std::size_t>(i)];
-      crack.length += f.length;
-      crack.area += f.length * 0.5 * (std::max(f.opening[0], 0.0) + std::max(f.opening[1], 0.0));
-      crack.meanOpening += f.length * 0.5 * (f.opening[0] + f.opening[1]);
-    }
-    crack.meanOpening = crack.length > 0.0 ? crack.meanOpening / crack.length : 0.0;
-  }
+  measureCracks(network, x_, state);
   return network;
 }
 

@@ -9,6 +9,7 @@
 //     fails RankineCriterion, (t_n / f_t)^2 + (t_s / s)^2 >= 1 (Camacho & Ortiz 1996).
 // Triangles below both bounds (sigma_1 < f_t, and max shear < s / sqrt 2 in mixed mode) cannot
 // fail an edge and are skipped.
+#include "blast/solid/MeshEdges.h"
 #include "blast/solid/RankineCriterion.h"
 #include "blast/solid/SolidSettings.h"
 
@@ -17,15 +18,6 @@
 #include <vector>
 
 namespace blast::solid {
-
-// The edges of a triangle mesh as SolidModel keeps them.
-struct MeshEdges {
-  std::span<const std::array<int, 3>> triangles;    // node ids per triangle
-  std::span<const std::array<int, 3>> triangleEdge; // edge ids per triangle (local edge k: nodes k, k+1)
-  std::span<const std::array<int, 2>> edgeTriangle; // the one or two triangles of an edge (-1: boundary)
-  std::span<const std::array<int, 2>> edgeLocal;    // the edge's local index in each
-  std::span<const int> edgeInterface;               // -1 while intact
-};
 
 class CrackInitiation {
 public:

@@ -1,6 +1,9 @@
 #pragma once
 // The cracks of a SolidModel as data for a coupling: connected chains of failed edges.
+#include "blast/solid/MeshEdges.h"
+
 #include <array>
+#include <span>
 #include <vector>
 
 namespace blast::solid {
@@ -34,5 +37,27 @@ struct CrackNetwork {
   std::vector<Crack> cracks;
   [[nodiscard]] double totalLength() const;
 };
+
+// Which failed edges form which crack: faces (the node pairs of both sides of each failed edge)
+// that share a mesh node belong to one crack; each crack lists the boundary groups its faces
+// touch and its faces ordered outwards from the first of them (breadth-first over shared mesh
+// nodes). `failedEdges[i]` is the mesh edge of failed edge i; the geometry is left at zero
+// (measureCracks). Changes only when an edge fails or a node splits.
+[[nodiscard]] CrackNetwork crackTopology(std::span<const int> failedEdges, const MeshEdges &edges,
+                                         std::span<const int> meshNode,
+                                         std::span<const std::vector<int>> meshNodeGroups);
+
+// The state of failed edge i beside the geometry: whether it has separated, its damage, and
+// whether it holds no gap (a face of eroded debris is reported closed).
+struct CrackFaceState {
+  bool separated = false;
+  double damage = 0.0;
+  bool shut = false;
+};
+
+// Fills the faces' current length, end openings and sliding from the node positions, and each
+// crack's length, mean opening and area (the integral of the opening, closed ends counting 0).
+void measureCracks(CrackNetwork &network, std::span<const double> positions,
+                   std::span<const CrackFaceState> state);
 
 } // namespace blast::solid

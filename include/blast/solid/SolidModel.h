@@ -271,7 +271,6 @@ private:
   std::unique_ptr<ContactModel> contact_;
   // Which faces form which crack (crackNetwork's topology), rebuilt when an edge fails or a node
   // splits (topologyVersion_ counts both).
-  void buildCrackTopology() const;
   std::uint64_t topologyVersion_ = 0;
   mutable std::uint64_t crackTopologyVersion_ = ~std::uint64_t{0};
   mutable CrackNetwork crackTopology_;
