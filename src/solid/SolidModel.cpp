@@ -8,6 +8,7 @@
 #include "blast/solid/CorotationalTriangle.h"
 #include "blast/solid/CrackInitiation.h"
 #include "blast/solid/Fragments.h"
+#include "blast/solid/StableTimeStep.h"
 
 #include <algorithm>
 #include <cmath>
@@ -151,8 +152,7 @@ void SolidModel::computeReferenceGeometry() {
       longest = std::max(longest, std::hypot(X_[2 * q] - X_[2 * p], X_[2 * q + 1] - X_[2 * p + 1]));
     }
     const auto &m = lame_[material_[t]];
-    const double wave = std::sqrt((m[0] + 2.0 * m[1]) / m[2]);
-    elementTimeStep_ = std::min(elementTimeStep_, 2.0 * area / longest / wave);
+    elementTimeStep_ = std::min(elementTimeStep_, triangleTimeStep(area, longest, m[0], m[1], m[2]));
   }
 }
 
@@ -388,9 +388,7 @@ double SolidModel::criticalTimeStep() const {
 }
 
 void SolidModel::updateTimeStep(bool contactChanged) {
-  // Cohesive springs: Gershgorin bound per node, omega^2 <= sum over its springs of 2 K / m (each
-  // spring joins two nodes of similar mass moving against each other); springs and elements add
-  // stiffness, so their bounds combine as 1/dt^2 = 1/dt_e^2 + 1/dt_s^2.
+  // The cohesive springs' stiffness at each node (StableTimeStep.h).
   std::vector<double> springStiffness(mass_.size(), 0.0);
   bool anySpring = false;
   for (const auto &face : interfaces_) {
@@ -412,21 +410,12 @@ void SolidModel::updateTimeStep(bool contactChanged) {
       anySpring = true;
     }
   }
-  double inverseSquare = 1.0 / (elementTimeStep_ * elementTimeStep_);
-  if (anySpring) {
-    double omega2 = 0.0;
-    for (std::size_t i = 0; i < mass_.size(); ++i) {
-      omega2 = std::max(omega2, 2.0 * springStiffness[i] / mass_[i]);
-    }
-    inverseSquare += omega2 / 4.0;
-  }
   if (contact_ && contactChanged) {
     contactTimeStep_ = contact_->stableTimeStep(x_, mass_);
   }
-  if (std::isfinite(contactTimeStep_)) {
-    inverseSquare += 1.0 / (contactTimeStep_ * contactTimeStep_);
-  }
-  stableTimeStep_ = settings_.timeStepSafety / std::sqrt(inverseSquare);
+  stableTimeStep_ =
+      combinedTimeStep(settings_.timeStepSafety, elementTimeStep_,
+                       anySpring ? springFrequencySquared(springStiffness, mass_) : 0.0, contactTimeStep_);
 }
 
 // ----------------------------------------------------------------------------------------------
