@@ -120,10 +120,13 @@ int runModelFile(const std::string &model, const std::string &outputDirectory,
       !checkpoint.restartFrom.empty() &&
       std::filesystem::equivalent(restartFolder.empty() ? std::filesystem::path(".") : restartFolder,
                                   outputDirectory, error);
-  if (!continuesInPlace) {
+  io::CheckpointOptions resume = checkpoint;
+  if (checkpoint.restartFrom.empty()) {
     io::clearRunOutputs(outputDirectory);
+  } else {
+    resume.clearOutputs = !continuesInPlace; // once the restart file is found to fit the model
   }
-  return dispatch(root, outputDirectory, quiet, false, checkpoint);
+  return dispatch(root, outputDirectory, quiet, false, resume);
 }
 
 void addRunCommand(CLI::App &app, CommandAction &chosen) {

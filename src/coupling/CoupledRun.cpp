@@ -5,6 +5,7 @@
 #include "blast/core/Progress.h"
 #include "blast/coupling/CoupledHistory.h"
 #include "blast/coupling/CoupledModel.h"
+#include "blast/io/OutputLock.h"
 #include "blast/solid/ContactModel.h"
 #include "blast/solid/VtuWriter.h"
 
@@ -32,7 +33,10 @@ CoupledRunSummary runCoupledModel(const io::InputNode &root, const CoupledRunOpt
   std::optional<io::PreviousHistory> previous;
   if (!options.checkpoint.restartFrom.empty()) {
     restart = io::openRestart(options.checkpoint.restartFrom, "coupled", root, model.outputInterval,
-                              model.snapshotInterval);
+                              model.snapshotInterval, model.endTime);
+    if (options.checkpoint.clearOutputs) {
+      io::clearRunOutputs(out); // the restart file fits: what an earlier run left here goes
+    }
     previous.emplace(options.checkpoint.restartFrom, out);
   }
   // Defined by the network as the model builds it (the crack chambers a run adds are not series).
@@ -98,7 +102,12 @@ CoupledRunSummary runCoupledModel(const io::InputNode &root, const CoupledRunOpt
       checkpoint();
     }
   }
-  bool finished = atEnd(nextRecord - 1, model.outputInterval) && restart.has_value();
+  // A last record or snapshot before its time on the grid is the end's: a run continued past it
+  // still takes the one on the grid.
+  const auto onGrid = [&](long k, double interval) {
+    return start + static_cast<double>(k) * interval <= model.endTime + 1e-9 * interval;
+  };
+  bool finished = restart.has_value() && sim.time() >= model.endTime * (1.0 - 1e-12);
   while (!finished) {
     const double target =
         std::min(at(nextRecord, model.outputInterval), at(nextSnapshot, model.snapshotInterval));
@@ -112,11 +121,11 @@ CoupledRunSummary runCoupledModel(const io::InputNode &root, const CoupledRunOpt
       last = atEnd(nextRecord, model.outputInterval);
       record();
       recorded = true;
-      ++nextRecord;
+      nextRecord += onGrid(nextRecord, model.outputInterval) ? 1 : 0;
     }
     if (sim.time() >= at(nextSnapshot, model.snapshotInterval) * (1.0 - 1e-12)) {
       snapshots.write(sim.solid(), sim.crackFacePressures());
-      ++nextSnapshot;
+      nextSnapshot += onGrid(nextSnapshot, model.snapshotInterval) ? 1 : 0;
     }
     if (recorded && checkpoints.due(last)) {
       checkpoint();

@@ -735,6 +735,25 @@ void CoupledSimulation::restoreState(const io::RestartReader &in, const std::str
       crackChambers_[c]->restoreState(in, prefix + ".cracks" + std::to_string(c));
     }
   }
+  in.expectCount(prefix + ".lumped_joined", n, lumpedJoined_.size());
+  in.expectCount(prefix + ".pressures", static_cast<std::size_t>(network_->chamberCount()),
+                 pressures_.size());
+  in.expectCount(prefix + ".load_face", loads_->faceChamber.size(), loads_->face.size());
+  if (!heldVolumes_.empty()) {
+    in.expectCount(prefix + ".held_volumes", driven_.size(), heldVolumes_.size());
+  }
+  for (const int chamber : driven_) {
+    if (chamber < 0 || chamber >= network_->chamberCount()) {
+      in.fail(prefix + ".driven",
+              "names chamber " + std::to_string(chamber) + " of " + std::to_string(network_->chamberCount()));
+    }
+  }
+  for (const int chamber : loads_->faceChamber) {
+    if (chamber < -1 || chamber >= network_->chamberCount()) {
+      in.fail(prefix + ".load_face_chamber",
+              "names chamber " + std::to_string(chamber) + " of " + std::to_string(network_->chamberCount()));
+    }
+  }
 }
 
 } // namespace blast::coupling

@@ -399,6 +399,20 @@ void CrackChambers::restoreState(const io::RestartReader &in, const std::string 
   owner_ = in.records<int>(prefix + ".owner");
   counted_ = in.records<Counted>(prefix + ".counted");
   countedEdges_ = in.records<int>(prefix + ".counted_edges");
+  const auto owned = [&](int owner) { return owner >= -1 && owner < static_cast<int>(chambers_.size()); };
+  bool fits = counted_.size() >= countedEdges_.size();
+  for (const int owner : owner_) {
+    fits = fits && owned(owner);
+  }
+  for (const auto &c : counted_) {
+    fits = fits && owned(c.owner);
+  }
+  for (const int edge : countedEdges_) {
+    fits = fits && edge >= 0 && static_cast<std::size_t>(edge) < counted_.size();
+  }
+  if (!fits) {
+    in.fail(prefix, "its crack chambers do not fit together (a damaged file)");
+  }
   links_.clear();
   for (const auto &record : in.records<LinkRecord>(prefix + ".links")) {
     links_[{record.key[0], record.key[1]}] = Link{record.key[2], record.open != 0, record.geometry};

@@ -154,8 +154,26 @@ void saveGasState(io::RestartWriter &out, const std::string &prefix, const Chamb
   out.put(prefix + ".sources", d.sources);
 }
 
+namespace {
+std::unique_ptr<NetworkIntegrator> resume(const io::RestartReader &in, const std::string &prefix,
+                                          ChamberNetwork &network, const IntegratorOptions &options);
+} // namespace
+
 std::unique_ptr<NetworkIntegrator> resumeGasState(const io::RestartReader &in, const std::string &prefix,
                                                   ChamberNetwork &network, const IntegratorOptions &options) {
+  try {
+    return resume(in, prefix, network, options);
+  } catch (const InputError &) {
+    throw;
+  } catch (const Error &e) {
+    // A network that does not take the saved state: the file is not this model's (bad input).
+    throw InputError(in.path() + ": the gas state does not fit this model: " + e.what());
+  }
+}
+
+namespace {
+std::unique_ptr<NetworkIntegrator> resume(const io::RestartReader &in, const std::string &prefix,
+                                          ChamberNetwork &network, const IntegratorOptions &options) {
   growLayout(in, prefix, network);
   NetworkDynamicState d;
   d.chambers = in.records<std::array<double, 4>>(prefix + ".chambers");
@@ -184,5 +202,7 @@ std::unique_ptr<NetworkIntegrator> resumeGasState(const io::RestartReader &in, c
   c.statistics = {s[0], s[1], s[2], s[3], s[4], s[5], s[6], s[7], s[8]};
   return std::make_unique<NetworkIntegrator>(network, options, c);
 }
+
+} // namespace
 
 } // namespace blast::gas

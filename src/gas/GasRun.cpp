@@ -4,6 +4,7 @@
 #include "blast/gas/GasCheckpoint.h"
 #include "blast/gas/GasHistory.h"
 #include "blast/gas/GasModel.h"
+#include "blast/io/OutputLock.h"
 
 #include <algorithm>
 #include <chrono>
@@ -30,8 +31,12 @@ GasRunSummary runGasModel(const io::InputNode &root, const GasRunOptions &option
   std::optional<io::OpenedRestart> restart;
   std::optional<io::PreviousHistory> previous;
   if (!options.checkpoint.restartFrom.empty()) {
-    restart = io::openRestart(options.checkpoint.restartFrom, "gas", root, model.outputInterval, 0.0);
+    restart = io::openRestart(options.checkpoint.restartFrom, "gas", root, model.outputInterval, 0.0,
+                              model.endTime);
     resumed = resumeGasState(*restart->reader, "gas", *model.network, model.integrator);
+    if (options.checkpoint.clearOutputs) {
+      io::clearRunOutputs(out); // the restart file fits: what an earlier run left here goes
+    }
     previous.emplace(options.checkpoint.restartFrom, out);
   } else {
     resumed = std::make_unique<NetworkIntegrator>(*model.network, model.integrator);
@@ -71,6 +76,15 @@ GasRunSummary runGasModel(const io::InputNode &root, const GasRunOptions &option
     writer.copyRecords(previous->path(), restart->position.records);
     previous->copied();
     first = static_cast<long>(restart->reader->integer("gas.next_record"));
+    const auto written = static_cast<long>(restart->position.records);
+    if ((first != written && first != written - 1) || integrator.time() != restart->position.time) {
+      restart->reader->fail("gas.next_record", "does not fit the records written (" +
+                                                   std::to_string(written) +
+                                                   ") or the checkpoint's time (a damaged file)");
+    }
+    if (integrator.time() >= model.endTime * (1.0 - 1e-12)) {
+      first = records + 1; // checkpointed at the end: nothing left to run
+    }
   } else {
     record(0, records == 0);
   }

@@ -81,6 +81,7 @@ void clearRunOutputs(const std::filesystem::path &directory) {
   std::filesystem::remove(directory / "mesh.pvd.tmp", ignored);
   std::filesystem::remove(directory / "restart.nc", ignored);
   std::filesystem::remove(directory / "restart.nc.tmp", ignored);
+  std::filesystem::remove(directory / "history.nc.before-restart", ignored);
   const auto mesh = directory / "mesh";
   if (!std::filesystem::is_directory(mesh, ignored)) {
     return;

@@ -156,6 +156,19 @@ std::size_t RestartReader::length(int var) const {
   if (nc_get_att_longlong(ncid_, var, "count", &count) != NC_NOERR || count < 0) {
     throw InputError(path_ + ": a restart entry has no element count");
   }
+  // The variable holds max(count, 1) values (an empty entry keeps one unused slot): anything else
+  // is a damaged file, and reading it into a buffer of `count` would overrun it.
+  int rank = 0;
+  int dimension = -1;
+  std::size_t extent = 0;
+  if (nc_inq_varndims(ncid_, var, &rank) != NC_NOERR || rank != 1 ||
+      nc_inq_vardimid(ncid_, var, &dimension) != NC_NOERR ||
+      nc_inq_dimlen(ncid_, dimension, &extent) != NC_NOERR ||
+      extent != std::max<std::size_t>(static_cast<std::size_t>(count), 1)) {
+    char name[NC_MAX_NAME + 1] = "?";
+    nc_inq_varname(ncid_, var, name);
+    fail(name, "its element count does not match its size (a damaged file)");
+  }
   return static_cast<std::size_t>(count);
 }
 

@@ -103,7 +103,7 @@ void CheckpointSchedule::write(RestartWriter &entries, const std::string &kind, 
 }
 
 OpenedRestart openRestart(const std::filesystem::path &file, const std::string &kind, const InputNode &root,
-                          double recordInterval, double snapshotInterval) {
+                          double recordInterval, double snapshotInterval, double endTime) {
   OpenedRestart opened;
   opened.reader = std::make_unique<RestartReader>(file.string());
   const RestartReader &r = *opened.reader;
@@ -134,21 +134,37 @@ OpenedRestart openRestart(const std::filesystem::path &file, const std::string &
                      " s (a default interval follows solver.end_time: write output.interval and "
                      "output.snapshot_interval into the model to restart with another end time)");
   }
+  if (p.time > endTime * (1.0 + 1e-12)) {
+    throw InputError(prefix + "the checkpoint is at t = " + numberText(p.time) +
+                     " s, past solver.end_time = " + numberText(endTime) +
+                     " s: a restart continues a run, it cannot shorten it");
+  }
   return opened;
 }
 
 PreviousHistory::PreviousHistory(const std::filesystem::path &restartFile,
                                  const std::filesystem::path &outputDirectory) {
-  const auto source = restartFile.parent_path() / "history.nc";
-  path_ = source;
+  const auto folder =
+      restartFile.parent_path().empty() ? std::filesystem::path(".") : restartFile.parent_path();
+  const auto source = folder / "history.nc";
+  // A restart in place that was killed before it had copied the records left the history it
+  // continues moved aside: that one is still the history of the restart file.
+  const auto aside = folder / "history.nc.before-restart";
   std::error_code error;
+  const bool inPlace = std::filesystem::equivalent(folder, outputDirectory, error);
+  path_ = source;
+  if (inPlace && std::filesystem::exists(aside, error)) {
+    original_ = source;
+    path_ = aside;
+    movedAside_ = true;
+    return;
+  }
   if (!std::filesystem::exists(source, error)) {
     throw InputError("--restart " + restartFile.string() + ": no history.nc beside it to continue");
   }
-  if (std::filesystem::equivalent(source.parent_path().empty() ? "." : source.parent_path(), outputDirectory,
-                                  error)) {
+  if (inPlace) {
     original_ = source;
-    path_ = outputDirectory / "history.nc.before-restart";
+    path_ = aside;
     std::filesystem::rename(source, path_);
     movedAside_ = true;
   }

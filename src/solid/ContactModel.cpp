@@ -1019,9 +1019,50 @@ void ContactModel::restoreState(const io::RestartReader &in, const std::string &
   frictionDissipated_ = totals[0];
   penaltyEnergy_ = totals[1];
   maxNodalStiffness_ = totals[2];
-  if (faceFragment_.size() != faces_.size() || nodeSlot_.size() != nodeCount_ ||
-      groupStart_.size() > candidates_.size() + 1 + surfaceNodes_.size()) {
-    in.fail(prefix, "its contact surface does not fit together");
+  // Sizes and indices must fit together: the contact loops index by them without checks.
+  const std::size_t slots = surfaceNodes_.size();
+  bool fits = faceFragment_.size() == faces_.size() && nodeSlot_.size() == nodeCount_ &&
+              nodeFaceStart_.size() == slots + 1 && searchPositions_.size() == 2 * slots &&
+              previousPositions_.size() == 2 * slots && hasPrevious_.size() == slots &&
+              searched_.size() == slots && tributary_.size() == slots && shortestFace_.size() == slots &&
+              (originalNode_.empty() || originalNode_.size() == nodeCount_);
+  const auto within = [](long long value, std::size_t size) {
+    return value >= 0 && static_cast<std::size_t>(value) < size;
+  };
+  for (const auto &face : faces_) {
+    fits = fits && within(face[0], nodeCount_) && within(face[1], nodeCount_);
+  }
+  for (const auto &[a, b, f] : facesByNodes_) {
+    fits = fits && within(f, faces_.size());
+  }
+  for (const int node : surfaceNodes_) {
+    fits = fits && within(node, nodeCount_);
+  }
+  for (const int slot : nodeSlot_) {
+    fits = fits && slot >= -1 && slot < static_cast<int>(slots);
+  }
+  for (std::size_t i = 0; fits && i < nodeFaceStart_.size(); ++i) {
+    fits = nodeFaceStart_[i] >= 0 && static_cast<std::size_t>(nodeFaceStart_[i]) <= nodeFaces_.size() &&
+           (i == 0 || nodeFaceStart_[i] >= nodeFaceStart_[i - 1]);
+  }
+  for (const int f : nodeFaces_) {
+    fits = fits && within(f, faces_.size());
+  }
+  for (const int f : pendingFaces_) {
+    fits = fits && within(f, faces_.size());
+  }
+  for (const int slot : pendingSlots_) {
+    fits = fits && within(slot, slots);
+  }
+  for (const auto &c : candidates_) {
+    fits = fits && within(c.node, nodeCount_) && within(c.face, faces_.size()) && within(c.slot, slots) &&
+           c.ownFace >= excluded && c.ownFace < static_cast<int>(faces_.size());
+  }
+  for (const std::size_t start : groupStart_) {
+    fits = fits && start <= candidates_.size();
+  }
+  if (!fits) {
+    in.fail(prefix, "its contact surface and candidate pairs do not fit together (a damaged file)");
   }
 }
 

@@ -15,6 +15,7 @@
 #include <limits>
 #include <numeric>
 #include <queue>
+#include <type_traits>
 #include <utility>
 
 #ifdef _OPENMP
@@ -1463,35 +1464,91 @@ void SolidModel::restoreState(const io::RestartReader &in, const std::string &pr
   in.expectCount(prefix + ".reference_positions", dofs, X_.size());
   in.expectCount(prefix + ".forces", dofs, force_.size());
   in.expectCount(prefix + ".inverse_masses", dofs, invMass_.size());
+  // What the mesh fixes keeps its size over a run: read back, it must have the built model's.
+  const auto same = [&](const std::string &name, auto &member) {
+    using Element = typename std::decay_t<decltype(member)>::value_type;
+    std::vector<Element> loaded;
+    if constexpr (std::is_same_v<Element, double>) {
+      loaded = in.reals(prefix + "." + name);
+    } else {
+      loaded = in.records<Element>(prefix + "." + name);
+    }
+    in.expectCount(prefix + "." + name, member.size(), loaded.size());
+    member = std::move(loaded);
+  };
+  const auto sameNested = [&](const std::string &name, auto &member) {
+    using Element = typename std::decay_t<decltype(member)>::value_type::value_type;
+    auto loaded = in.nested<Element>(prefix + "." + name);
+    in.expectCount(prefix + "." + name, member.size(), loaded.size());
+    member = std::move(loaded);
+  };
+  same("inverse_shape", inverseShape_);
+  same("volume", volume_);
+  same("inverse_radius3", inverseRadius3_);
+  same("material", material_);
+  same("lame", lame_);
+  same("stress", stress_);
+  same("edge_triangle", edgeTriangle_);
+  same("edge_local", edgeLocal_);
+  same("triangle_edge", triangleEdge_);
+  same("edge_interface", edgeInterface_);
+  same("boundary_edge_group", boundaryEdgeGroup_);
+  same("triangle_fragment", triangleFragment_);
+  same("eroded", eroded_);
+  sameNested("group_faces", groupFaces_);
+  sameNested("mesh_node_groups", meshNodeGroups_);
   meshNode_ = in.records<int>(prefix + ".mesh_node");
   constrainedDof_ = in.records<char>(prefix + ".constrained_dof");
   triangles_ = std::move(triangles);
-  inverseShape_ = in.records<std::array<double, 4>>(prefix + ".inverse_shape");
-  volume_ = in.reals(prefix + ".volume");
-  inverseRadius3_ = in.reals(prefix + ".inverse_radius3");
-  material_ = in.records<int>(prefix + ".material");
-  lame_ = in.records<std::array<double, 3>>(prefix + ".lame");
-  stress_ = in.records<std::array<double, 3>>(prefix + ".stress");
-  edgeTriangle_ = in.records<std::array<int, 2>>(prefix + ".edge_triangle");
-  edgeLocal_ = in.records<std::array<int, 2>>(prefix + ".edge_local");
-  triangleEdge_ = in.records<std::array<int, 3>>(prefix + ".triangle_edge");
-  edgeInterface_ = in.records<int>(prefix + ".edge_interface");
   nodeTriangles_ = in.nested<int>(prefix + ".node_triangles");
-  boundaryEdgeGroup_ = in.records<int>(prefix + ".boundary_edge_group");
   interfaces_ = in.records<Interface>(prefix + ".interfaces");
-  triangleFragment_ = in.records<int>(prefix + ".triangle_fragment");
+  erodedNodes_ = in.records<int>(prefix + ".eroded_nodes");
   for (std::size_t i = 0; i < loads_.size(); ++i) {
     loads_[i].resultant = resultants[i];
   }
   loadFaces_ = std::move(loadFaces);
   constraints_ = std::move(constraints);
-  groupFaces_ = in.nested<std::array<int, 2>>(prefix + ".group_faces");
-  meshNodeGroups_ = in.nested<int>(prefix + ".mesh_node_groups");
-  eroded_ = in.records<char>(prefix + ".eroded");
-  erodedNodes_ = in.records<int>(prefix + ".eroded_nodes");
-  in.expectCount(prefix + ".mesh_node", mass_.size(), meshNode_.size());
-  in.expectCount(prefix + ".eroded", triangles_.size(), eroded_.size());
-  in.expectCount(prefix + ".node_triangles", mass_.size(), nodeTriangles_.size());
+  const std::size_t nodes = mass_.size();
+  in.expectCount(prefix + ".mesh_node", nodes, meshNode_.size());
+  in.expectCount(prefix + ".constrained_dof", dofs, constrainedDof_.size());
+  in.expectCount(prefix + ".node_triangles", nodes, nodeTriangles_.size());
+  // Indices that the steps follow must point inside the arrays they index.
+  const auto inside = [&](const std::string &name, long long value, std::size_t size) {
+    if (value < 0 || static_cast<std::size_t>(value) >= size) {
+      in.fail(prefix + "." + name,
+              "an index " + std::to_string(value) + " outside [0, " + std::to_string(size) + ")");
+    }
+  };
+  for (const auto &tri : triangles_) {
+    for (const int n : tri) {
+      inside("triangles", n, nodes);
+    }
+  }
+  for (const int m : meshNode_) {
+    inside("mesh_node", m, meshNodeGroups_.size());
+  }
+  for (const auto &fan : nodeTriangles_) {
+    for (const int t : fan) {
+      inside("node_triangles", t, triangles_.size());
+    }
+  }
+  for (const auto &face : interfaces_) {
+    inside("interfaces", face.edge, edgeTriangle_.size());
+  }
+  for (const int i : edgeInterface_) {
+    if (i >= 0) {
+      inside("edge_interface", i, interfaces_.size());
+    }
+  }
+  for (const int n : erodedNodes_) {
+    inside("eroded_nodes", n, nodes);
+  }
+  for (const auto &c : constraints_) {
+    inside("constraints", c.dof, dofs);
+  }
+  for (const auto &face : loadFaces_) {
+    inside("load_faces", face.triangle, triangles_.size());
+  }
   for (auto &buffer : threadForces_) {
     buffer.assign(x_.size(), 0.0);
   }

@@ -4,6 +4,7 @@
 #include "blast/core/NumberText.h"
 #include "blast/core/Progress.h"
 #include "blast/io/HistoryFile.h"
+#include "blast/io/OutputLock.h"
 #include "blast/io/RunLimits.h"
 #include "blast/solid/MeshGenerator.h"
 #include "blast/solid/SolidHistory.h"
@@ -285,11 +286,14 @@ int runSolidModel(const io::InputNode &root, const SolidRunOptions &options) {
   std::optional<io::OpenedRestart> restart;
   std::optional<io::PreviousHistory> previous;
   if (!options.checkpoint.restartFrom.empty()) {
-    restart =
-        io::openRestart(options.checkpoint.restartFrom, "solid", root, historyInterval, snapshotInterval);
+    restart = io::openRestart(options.checkpoint.restartFrom, "solid", root, historyInterval,
+                              snapshotInterval, endTime);
     model->restoreState(*restart->reader, "solid");
     nextHistory = restart->reader->real("solid.next_record");
     nextSnapshot = restart->reader->real("solid.next_snapshot");
+    if (options.checkpoint.clearOutputs) {
+      io::clearRunOutputs(out); // the restart file fits: what an earlier run left here goes
+    }
     previous.emplace(options.checkpoint.restartFrom, out);
   }
   io::HistoryWriter history((out / "history.nc").string());
@@ -354,13 +358,19 @@ int runSolidModel(const io::InputNode &root, const SolidRunOptions &options) {
     }
     const bool last = model->time() >= end * (1.0 - 1e-12);
     const bool recorded = model->time() >= nextHistory * (1.0 - 1e-12) || last;
+    // A last record or snapshot before its time on the grid is the end's: a run continued past it
+    // still takes the one on the grid.
     if (recorded) {
       record();
-      nextHistory += historyInterval;
+      if (model->time() >= nextHistory * (1.0 - 1e-12)) {
+        nextHistory += historyInterval;
+      }
     }
     if (model->time() >= nextSnapshot * (1.0 - 1e-12) || last) {
       snapshots.write(*model);
-      nextSnapshot += snapshotInterval;
+      if (model->time() >= nextSnapshot * (1.0 - 1e-12)) {
+        nextSnapshot += snapshotInterval;
+      }
     }
     if (recorded && checkpoints.due(last)) {
       checkpoint();

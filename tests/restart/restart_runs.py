@@ -149,7 +149,34 @@ def check_refusals(program, source, work):
     bad = run(program, [gas, "-o", os.path.join(work, "refuse4"), "-q", "--restart", garbage], check=False)
     if bad.returncode != 2 or "garbage.nc" not in bad.stderr:
         sys.exit(f"FAIL: a file that is not a restart file: exit {bad.returncode}: {bad.stderr}")
-    print("ok: a changed key (named), a restart file of another kind and a file that is none are refused (exit 2)")
+    past = run(program, [gas, "-o", os.path.join(work, "refuse5"), "-q", "--set", "solver.end_time=0.05",
+                         "--restart", restart], check=False)
+    if past.returncode != 2 or "past solver.end_time" not in past.stderr:
+        sys.exit(f"FAIL: a restart past the new end time: exit {past.returncode}: {past.stderr}")
+    # A refused restart into another folder leaves that folder's files alone.
+    kept = os.path.join(work, "kept")
+    run(program, [gas, "-o", kept, "-q"])
+    run(program, [gas, "-o", kept, "-q", "--set", "eos.gamma=1.3", "--restart", restart], check=False)
+    if not os.path.exists(os.path.join(kept, "history.nc")):
+        sys.exit("FAIL: a refused restart removed the history of the folder it was to write into")
+    print("ok: a changed key (named), a restart file of another kind, a file that is none and a checkpoint past "
+          "the end time are refused (exit 2); a refused restart leaves its output folder as it was")
+
+
+def check_off_grid(program, source, work):
+    """A solid run ended between two records, continued: the records on the grid are all there."""
+    path = os.path.join(source, "models/solid/example3-block.yaml")
+    grid = ["--set", "output.interval=1e-5", "--set", "output.snapshot_interval=2e-5"]
+    folder = os.path.join(work, "off-grid")
+    run(program, [path, "-o", folder, "-q", *grid, "--set", "solver.end_time=1.15e-4", "--checkpoint-every", "3600"])
+    run(program, [path, "-o", folder, "-q", *grid, "--set", "solver.end_time=1.6e-4",
+                  "--restart", os.path.join(folder, "restart.nc")])
+    with netCDF4.Dataset(os.path.join(folder, "history.nc")) as h:
+        times = [round(t * 1e6, 6) for t in h.variables["time"][:]]
+    expected = [float(k * 10) for k in range(12)] + [115.0] + [float(k * 10) for k in range(12, 17)]
+    if times != expected:
+        sys.exit(f"FAIL: records of a run ended off the grid and continued, in microseconds: {times}")
+    print("ok: a solid run ended off the record grid and continued keeps every record on the grid")
 
 
 def main():
@@ -166,6 +193,8 @@ def main():
             check_killed(args.program, args.source, work)
         else:
             check_case(args.program, args.source, args.case, work)
+            if args.case == "solid":
+                check_off_grid(args.program, args.source, work)
     finally:
         shutil.rmtree(work, ignore_errors=True)
 

@@ -22,6 +22,9 @@ namespace blast::io {
 struct CheckpointOptions {
   double every = -1.0;               // s of wall time between restart files; 0: every record; < 0: none
   std::filesystem::path restartFrom; // empty: a new run
+  // A restart into another folder than its restart file's: what an earlier run left there is
+  // removed once the restart file has been checked (io::clearRunOutputs), not before.
+  bool clearOutputs = false;
 };
 
 // Where a run's records stand at a checkpoint.
@@ -53,15 +56,16 @@ private:
 };
 
 // Opens a restart file for a run of `kind` ("gas", "solid", "coupled") of the model read into
-// `root` (after its readers ran): refuses (InputError, exit 2) a file of another kind or model, or
-// record intervals that differ, naming what differs. Returns the reader and the position.
+// `root` (after its readers ran): refuses (InputError, exit 2) a file of another kind or model,
+// record intervals that differ, or a checkpoint past `endTime`, naming what differs. Returns the
+// reader and the position.
 struct OpenedRestart {
   std::unique_ptr<RestartReader> reader;
   RecordPosition position;
 };
 [[nodiscard]] OpenedRestart openRestart(const std::filesystem::path &file, const std::string &kind,
-                                        const InputNode &root, double recordInterval,
-                                        double snapshotInterval);
+                                        const InputNode &root, double recordInterval, double snapshotInterval,
+                                        double endTime);
 
 // The history a restarted run continues is the one beside its restart file; when the run writes
 // into that same folder it is moved aside first (this object), and removed once its records are
