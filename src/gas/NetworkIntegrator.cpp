@@ -24,6 +24,16 @@
 namespace blast::gas {
 namespace {
 constexpr long kChunkSteps = 2000; // ARKODE steps per ARKStepEvolve call
+
+// Adds the counters ARKODE keeps per method (the others are the integrator's own).
+void addMethodCounts(IntegratorStatistics &to, const IntegratorStatistics &from) {
+  to.steps += from.steps;
+  to.failedSteps += from.failedSteps;
+  to.explicitRhsEvaluations += from.explicitRhsEvaluations;
+  to.implicitRhsEvaluations += from.implicitRhsEvaluations;
+  to.newtonIterations += from.newtonIterations;
+  to.linearSetups += from.linearSetups;
+}
 } // namespace
 
 struct NetworkIntegrator::Impl {
@@ -183,13 +193,7 @@ struct NetworkIntegrator::Impl {
   // carries over, so the same (t, y, step) always continues alike.
   void startMethod(double step) {
     if (arkode != nullptr) {
-      IntegratorStatistics sofar = arkodeStatistics();
-      base.steps += sofar.steps;
-      base.failedSteps += sofar.failedSteps;
-      base.explicitRhsEvaluations += sofar.explicitRhsEvaluations;
-      base.implicitRhsEvaluations += sofar.implicitRhsEvaluations;
-      base.newtonIterations += sofar.newtonIterations;
-      base.linearSetups += sofar.linearSetups;
+      addMethodCounts(base, arkodeStatistics());
       ARKStepFree(&arkode);
     }
     startStep = step;
@@ -510,13 +514,7 @@ void NetworkIntegrator::setProgressObserver(std::function<void(double, long)> ob
 
 IntegratorStatistics NetworkIntegrator::statistics() const {
   IntegratorStatistics s = impl_->arkodeStatistics();
-  const IntegratorStatistics &base = impl_->base;
-  s.steps += base.steps;
-  s.failedSteps += base.failedSteps;
-  s.explicitRhsEvaluations += base.explicitRhsEvaluations;
-  s.implicitRhsEvaluations += base.implicitRhsEvaluations;
-  s.newtonIterations += base.newtonIterations;
-  s.linearSetups += base.linearSetups;
+  addMethodCounts(s, impl_->base);
   s.jacobianEvaluations = impl_->jacobianCalls;
   s.restarts = impl_->restarts;
   s.resizes = impl_->resizes;

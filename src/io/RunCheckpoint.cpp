@@ -126,8 +126,7 @@ OpenedRestart openRestart(const std::filesystem::path &file, const std::string &
   p.snapshots = static_cast<std::size_t>(r.integer("run.snapshots"));
   p.recordInterval = r.real("run.record_interval");
   p.snapshotInterval = r.real("run.snapshot_interval");
-  const auto differs = [](double a, double b) { return a != b; };
-  if (differs(p.recordInterval, recordInterval) || differs(p.snapshotInterval, snapshotInterval)) {
+  if (p.recordInterval != recordInterval || p.snapshotInterval != snapshotInterval) {
     throw InputError(prefix + "records every " + numberText(recordInterval) + " s and snapshots every " +
                      numberText(snapshotInterval) + " s, the checkpointed run " +
                      numberText(p.recordInterval) + " and " + numberText(p.snapshotInterval) +
