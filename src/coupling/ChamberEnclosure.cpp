@@ -3,29 +3,32 @@
 #include "blast/core/Error.h"
 
 #include <cmath>
+#include <limits>
 #include <numbers>
+#include <span>
 #include <unordered_map>
 
 namespace blast::coupling {
 
-ChamberEnclosure::ChamberEnclosure(const solid::SolidModel &solid, std::string boundary, BoundaryPart part)
-    : boundary_(std::move(boundary)), group_(solid.boundaryGroup(boundary_)), part_(part) {
-  const auto faces = solid.boundaryFaces(boundary_);
-  if (group_ < 0 || faces.empty()) {
-    throw Error("coupling: the solid has no boundary named '" + boundary_ + "'");
+namespace {
+
+// The faces of a boundary in chain order, chained by their mesh nodes (stable when cracks
+// duplicate nodes later); an open chain starts where no face ends.
+std::vector<int> chainOrder(const solid::SolidModel &solid, const std::string &boundary) {
+  const auto faces = solid.boundaryFaces(boundary);
+  if (solid.boundaryGroup(boundary) < 0 || faces.empty()) {
+    throw Error("coupling: the solid has no boundary named '" + boundary + "'");
   }
-  // Chain the faces by their mesh nodes (stable when cracks duplicate nodes later).
   const auto meshNode = solid.meshNodes();
   std::unordered_map<int, int> faceStartingAt;
   std::unordered_map<int, int> endsHere;
   for (std::size_t f = 0; f < faces.size(); ++f) {
     const int a = meshNode[faces[f][0]];
     if (!faceStartingAt.emplace(a, static_cast<int>(f)).second) {
-      throw Error("coupling: boundary '" + boundary_ + "' branches at a node (two faces start there)");
+      throw Error("coupling: boundary '" + boundary + "' branches at a node (two faces start there)");
     }
     endsHere[meshNode[faces[f][1]]] = static_cast<int>(f);
   }
-  // Start where no face ends (an open chain on the axis), else anywhere on the loop.
   int start = 0;
   for (std::size_t f = 0; f < faces.size(); ++f) {
     if (endsHere.find(meshNode[faces[f][0]]) == endsHere.end()) {
@@ -33,17 +36,34 @@ ChamberEnclosure::ChamberEnclosure(const solid::SolidModel &solid, std::string b
       break;
     }
   }
+  std::vector<int> order;
   std::vector<char> used(faces.size(), 0);
   for (int f = start; f >= 0 && used[f] == 0;) {
     used[f] = 1;
-    order_.push_back(f);
+    order.push_back(f);
     const auto next = faceStartingAt.find(meshNode[faces[f][1]]);
     f = next == faceStartingAt.end() ? -1 : next->second;
   }
-  if (order_.size() != faces.size()) {
-    throw Error("coupling: boundary '" + boundary_ + "' is not one chain of faces (" +
-                std::to_string(faces.size() - order_.size()) + " faces left over)");
+  if (order.size() != faces.size()) {
+    throw Error("coupling: boundary '" + boundary + "' is not one chain of faces (" +
+                std::to_string(faces.size() - order.size()) + " faces left over)");
   }
+  return order;
+}
+
+bool onAxis(std::span<const double> x, int node) {
+  return std::abs(x[2 * node]) <= 1e-9 * (1.0 + std::abs(x[2 * node + 1]));
+}
+
+} // namespace
+
+ChamberEnclosure::ChamberEnclosure(const solid::SolidModel &solid, std::string boundary, BoundaryPart part,
+                                   std::string piston)
+    : boundary_(std::move(boundary)), group_(solid.boundaryGroup(boundary_)), part_(part),
+      piston_(std::move(piston)) {
+  order_ = chainOrder(solid, boundary_);
+  const auto faces = solid.boundaryFaces(boundary_);
+  const auto meshNode = solid.meshNodes();
   const auto x = solid.positions();
   const auto reference = solid.referencePositions();
   owned_.resize(faces.size());
@@ -61,13 +81,31 @@ ChamberEnclosure::ChamberEnclosure(const solid::SolidModel &solid, std::string b
   }
   const int first = faces[order_.front()][0];
   const int last = faces[order_.back()][1];
+  if (!piston_.empty()) {
+    if (!part_.whole()) {
+      throw Error("coupling: a chamber closed by a piston takes its whole boundary (no `part`)");
+    }
+    pistonOrder_ = chainOrder(solid, piston_);
+    const auto pistonFaces = solid.boundaryFaces(piston_);
+    const int pistonStart = pistonFaces[pistonOrder_.front()][0];
+    const int corner = pistonFaces[pistonOrder_.back()][1];
+    if (onAxis(x, first) || !onAxis(x, last) || !onAxis(x, pistonStart) || onAxis(x, corner)) {
+      throw Error("coupling: with a piston, boundary '" + boundary_ +
+                  "' must run from its open end to the axis (x = 0) and piston '" + piston_ +
+                  "' from the axis to the boundary (each with its material on the left)");
+    }
+    if (!(x[2 * corner + 1] < x[2 * first + 1])) {
+      throw Error("coupling: piston '" + piston_ + "' must start inside boundary '" + boundary_ +
+                  "' (below its open end, y)");
+    }
+    return;
+  }
   const bool closed = meshNode[first] == meshNode[last];
   if (!closed) {
-    const bool onAxis = solid.settings().analysis == solid::Analysis::Axisymmetric;
-    const double tolerance = 1e-9 * (1.0 + std::abs(x[2 * first + 1]) + std::abs(x[2 * last + 1]));
-    if (!onAxis || std::abs(x[2 * first]) > tolerance || std::abs(x[2 * last]) > tolerance) {
+    const bool axisymmetric = solid.settings().analysis == solid::Analysis::Axisymmetric;
+    if (!axisymmetric || !onAxis(x, first) || !onAxis(x, last)) {
       throw Error("coupling: boundary '" + boundary_ + "' is not a closed chain of faces" +
-                  (onAxis ? " and its ends are not on the axis" : std::string()));
+                  (axisymmetric ? " and its ends are not on the axis" : std::string()));
     }
   }
 }
@@ -93,6 +131,39 @@ Enclosure ChamberEnclosure::measure(const solid::SolidModel &solid) const {
     if (next != face[1]) {
       polygon.push_back(vertex(face[1]));
     }
+  }
+  if (!piston_.empty()) {
+    // The boundary from its open end to the axis; ahead of the piston's corner it is cut away.
+    const auto pistonFaces = solid.boundaryFaces(piston_);
+    const Vertex corner = vertex(pistonFaces[pistonOrder_.back()][1]);
+    const Vertex open = polygon.front();
+    std::vector<Vertex> closed;
+    if (corner.y < open.y) {
+      for (std::size_t k = 0; k < pistonOrder_.size(); ++k) {
+        const auto &face = pistonFaces[pistonOrder_[k]];
+        closed.push_back(vertex(face[0]));
+        if (k + 1 == pistonOrder_.size() || pistonFaces[pistonOrder_[k + 1]][0] != face[1]) {
+          closed.push_back(vertex(face[1]));
+        }
+      }
+      std::size_t i = 0;
+      while (i < polygon.size() && polygon[i].y > corner.y) {
+        ++i;
+      }
+      if (i > 0 && i < polygon.size()) {
+        // The cut point slides along the wall with the corner.
+        const Vertex &p = polygon[i - 1];
+        const Vertex &q = polygon[i];
+        const double s = (corner.y - p.y) / (q.y - p.y);
+        closed.push_back({p.x + s * (q.x - p.x), corner.y, p.u + s * (q.u - p.u), corner.v});
+      }
+      closed.insert(closed.end(), polygon.begin() + static_cast<std::ptrdiff_t>(i), polygon.end());
+    } else {
+      // The piston has left: the boundary closed across its open end, down to the axis.
+      closed = polygon;
+      closed.push_back({0.0, open.y, 0.0, open.v});
+    }
+    polygon = std::move(closed);
   }
   if (!part_.whole()) {
     // Sutherland-Hodgman against the two planes of the part; a cut point moves with the face.
@@ -138,6 +209,18 @@ Enclosure ChamberEnclosure::measure(const solid::SolidModel &solid) const {
   }
   const double thickness = axisymmetric ? 1.0 : solid.settings().thickness;
   return {sum * thickness, sumRate * thickness};
+}
+
+double ChamberEnclosure::pistonCorner(const solid::SolidModel &solid) const {
+  if (piston_.empty()) {
+    return std::numeric_limits<double>::infinity();
+  }
+  const auto faces = solid.boundaryFaces(piston_);
+  return solid.positions()[2 * faces[pistonOrder_.back()][1] + 1];
+}
+
+double ChamberEnclosure::openEnd(const solid::SolidModel &solid) const {
+  return solid.positions()[2 * solid.boundaryFaces(boundary_)[order_.front()][0] + 1];
 }
 
 } // namespace blast::coupling

@@ -60,7 +60,16 @@ EffectiveZone readEffectiveZone(const io::InputNode &zone) {
 
 CoupledModel loadCoupledModel(const io::InputNode &root) {
   CoupledModel model;
-  gas::GasModel gas = gas::loadGasModel(root, gas::EosRegistry::withBuiltins());
+  // The pistons' events, which the gas's conduits may wait on.
+  std::vector<std::string> pistonEvents;
+  if (const auto coupling = root.optionalChild("coupling")) {
+    for (const auto &node : coupling->optionalList("chambers")) {
+      if (const auto piston = node.optionalChild("piston")) {
+        pistonEvents.push_back(piston->text("name") + "_exit");
+      }
+    }
+  }
+  gas::GasModel gas = gas::loadGasModel(root, gas::EosRegistry::withBuiltins(), pistonEvents);
   model.title = gas.title;
   model.endTime = gas.endTime;
   model.outputInterval = gas.outputInterval;
@@ -134,6 +143,16 @@ CoupledModel loadCoupledModel(const io::InputNode &root) {
       c.front.to = front->number("to", Range::any(), "m");
       c.front.velocity = front->number("velocity", Range::positive(), "m/s");
       c.front.time = front->number("time", 0.0, Range::nonNegative(), "s");
+    }
+    if (const auto piston = node.optionalChild("piston")) {
+      c.piston = piston->text("boundary");
+      if (solid->boundaryGroup(c.piston) < 0) {
+        piston->fail("boundary", "the solid has no boundary named '" + c.piston + "'");
+      }
+      c.pistonEvent = piston->text("name") + "_exit";
+      if (node.has("part") || node.has("front")) {
+        node.fail("piston", "a chamber closed by a piston takes its whole boundary (no `part` or `front`)");
+      }
     }
     if (const auto part = node.optionalChild("part")) {
       c.part.axis = part->choice("axis", {"x", "y"}) == "x" ? 0 : 1;

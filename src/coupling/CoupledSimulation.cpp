@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <unordered_map>
 
 namespace blast::coupling {
@@ -29,6 +30,9 @@ struct CoupledSimulation::Loads {
   std::vector<int> faceChamber; // per crack face: the network chamber whose gas fills it, or -1
   std::vector<double> face;     // Pa, per crack face
   bool held = false;            // ref. [15]'s held pressure: on the whole boundary, front or not
+  // Per coupled chamber: the height (y) its boundary is loaded up to (a piston's corner; +inf).
+  std::vector<double> loadedBelow;
+  std::vector<char> pistonLeft; // its piston no longer closes it
 };
 
 CoupledSimulation::CoupledSimulation(std::unique_ptr<solid::SolidModel> solid,
@@ -58,6 +62,8 @@ CoupledSimulation::CoupledSimulation(std::unique_ptr<solid::SolidModel> solid,
   lumpedJoined_.assign(n, 0.0);
   ownedFaces_.resize(n);
   loads_->chamber.assign(n, 0.0);
+  loads_->loadedBelow.assign(n, std::numeric_limits<double>::infinity());
+  loads_->pistonLeft.assign(n, 0);
   for (std::size_t c = 0; c < n; ++c) {
     auto &coupling = couplings_[c];
     if (coupling.chamber < 0 || coupling.chamber >= network_->chamberCount()) {
@@ -68,7 +74,7 @@ CoupledSimulation::CoupledSimulation(std::unique_ptr<solid::SolidModel> solid,
         throw Error("coupling: chamber '" + network_->chamber(coupling.chamber).name + "' is coupled twice");
       }
     }
-    enclosures_.emplace_back(*solid_, coupling.boundary, coupling.part);
+    enclosures_.emplace_back(*solid_, coupling.boundary, coupling.part, coupling.piston);
     const std::size_t faces = solid_->boundaryFaces(coupling.boundary).size();
     for (std::size_t k = 0; k < faces; ++k) {
       if (enclosures_.back().ownsFace(k)) {
@@ -102,7 +108,8 @@ CoupledSimulation::CoupledSimulation(std::unique_ptr<solid::SolidModel> solid,
     const auto faces = solid_->boundaryFaces(boundary);
     const auto reference = solid_->referencePositions();
     std::vector<int> owner(faces.size(), -1);
-    std::vector<double> along(faces.size(), 0.0); // reference midpoint on the front's axis
+    std::vector<double> along(faces.size(), 0.0);  // reference midpoint on the front's axis
+    std::vector<double> height(faces.size(), 0.0); // reference midpoint's y (behind a piston)
     for (std::size_t d = c; d < n; ++d) {
       if (couplings_[d].boundary != boundary) {
         continue;
@@ -113,6 +120,7 @@ CoupledSimulation::CoupledSimulation(std::unique_ptr<solid::SolidModel> solid,
             throw Error("coupling: the parts of boundary '" + boundary + "' overlap");
           }
           owner[k] = static_cast<int>(d);
+          height[k] = 0.5 * (reference[2 * faces[k][0] + 1] + reference[2 * faces[k][1] + 1]);
           const int axis = couplings_[d].front.axis;
           if (axis >= 0) {
             along[k] = 0.5 * (reference[2 * faces[k][0] + axis] + reference[2 * faces[k][1] + axis]);
@@ -126,15 +134,26 @@ CoupledSimulation::CoupledSimulation(std::unique_ptr<solid::SolidModel> solid,
     }
     solid_->addPressure(
         {boundary, [loads = loads_, owner = std::move(owner), along = std::move(along),
-                    fronts = std::move(fronts)](double t, int face) {
+                    height = std::move(height), fronts = std::move(fronts)](double t, int face) {
            const auto k = static_cast<std::size_t>(face);
            const int chamber = owner[k];
-           if (chamber < 0 ||
-               (!loads->held && !fronts[static_cast<std::size_t>(chamber)].reached(along[k], t))) {
+           if (chamber < 0) {
              return 0.0;
            }
-           return loads->chamber[static_cast<std::size_t>(chamber)];
+           const auto owning = static_cast<std::size_t>(chamber);
+           if ((!loads->held && !fronts[owning].reached(along[k], t)) ||
+               height[k] > loads->loadedBelow[owning]) {
+             return 0.0;
+           }
+           return loads->chamber[owning];
          }});
+  }
+  for (std::size_t c = 0; c < n; ++c) {
+    if (!couplings_[c].piston.empty()) {
+      solid_->addPressure({couplings_[c].piston, [loads = loads_, c](double /*t*/, int /*face*/) {
+                             return loads->pistonLeft[c] != 0 ? 0.0 : loads->chamber[c];
+                           }});
+    }
   }
   solid_->setCrackPressure([loads = loads_](double /*t*/, int face) {
     const auto i = static_cast<std::size_t>(face);
@@ -187,6 +206,24 @@ bool CoupledSimulation::holding(double t) const {
   return settings_.loading == Loading::held && t < heldUntil_ * (1.0 - 1e-12);
 }
 
+void CoupledSimulation::releasePistons() {
+  for (std::size_t c = 0; c < couplings_.size(); ++c) {
+    auto &state = states_[c];
+    if (couplings_[c].piston.empty() || state.pistonLeft) {
+      continue;
+    }
+    state.pistonCorner = enclosures_[c].pistonCorner(*solid_);
+    if (state.pistonCorner >= enclosures_[c].openEnd(*solid_)) {
+      state.pistonLeft = true;
+      loads_->pistonLeft[c] = 1;
+      loads_->loadedBelow[c] = std::numeric_limits<double>::infinity();
+      if (!couplings_[c].pistonEvent.empty()) {
+        network_->fireEvent(couplings_[c].pistonEvent);
+      }
+    }
+  }
+}
+
 void CoupledSimulation::readGas() {
   const auto chambers = network_->chamberStates(time_, integrator_->state());
   pressures_.resize(chambers.size());
@@ -212,6 +249,10 @@ void CoupledSimulation::loadSolid() {
   for (std::size_t c = 0; c < couplings_.size(); ++c) {
     loads_->chamber[c] = held ? settings_.heldPressure : states_[c].pressure;
     states_[c].load = loads_->chamber[c];
+    if (!couplings_[c].piston.empty() && !states_[c].pistonLeft) {
+      states_[c].pistonCorner = enclosures_[c].pistonCorner(*solid_);
+      loads_->loadedBelow[c] = states_[c].pistonCorner;
+    }
   }
   loads_->face.assign(loads_->faceChamber.size(), 0.0);
   for (std::size_t i = 0; i < loads_->faceChamber.size(); ++i) {
@@ -404,6 +445,13 @@ CoupledSimulation::WallWork CoupledSimulation::wallWork() const {
       work.chamber[c].sweptVolume += face.sweptVolume;
       work.chamber[c].sweptRate += face.sweptRate;
     }
+    if (!couplings_[c].piston.empty()) {
+      for (const auto &face : solid_->pressureWork(couplings_[c].piston)) {
+        work.chamber[c].work += face.work;
+        work.chamber[c].sweptVolume += face.sweptVolume;
+        work.chamber[c].sweptRate += face.sweptRate;
+      }
+    }
   }
   work.crackFace = solid_->crackPressureWork();
   return work;
@@ -588,6 +636,7 @@ double CoupledSimulation::macroStep(double limit) {
   }
   time_ = t1;
   ++macroSteps_;
+  releasePistons();
 
   // Work across the interface over this step: what the gas gave (its P dV) against what the solid
   // took from its pressure loads.
@@ -710,6 +759,12 @@ void CoupledSimulation::restoreState(const io::RestartReader &in, const std::str
   stepsPerMacroStep_ = static_cast<int>(counters[1]);
   loads_->held = counters[2] != 0;
   states_ = std::move(states);
+  for (std::size_t c = 0; c < n; ++c) {
+    // What the pistons' loads were over the last advance follows from their state.
+    const bool closing = !couplings_[c].piston.empty() && !states_[c].pistonLeft;
+    loads_->pistonLeft[c] = states_[c].pistonLeft ? 1 : 0;
+    loads_->loadedBelow[c] = closing ? states_[c].pistonCorner : std::numeric_limits<double>::infinity();
+  }
   balance_ = balance.front();
   loads_->chamber = in.reals(prefix + ".load_chamber");
   loads_->faceChamber = in.records<int>(prefix + ".load_face_chamber");

@@ -228,7 +228,8 @@ std::vector<std::string> eosSearchPath(const std::string &modelFile) {
   return path;
 }
 
-GasModel loadGasModel(const io::InputNode &root, const EosRegistry &registry) {
+GasModel loadGasModel(const io::InputNode &root, const EosRegistry &registry,
+                      const std::vector<std::string> &externalEvents) {
   GasModel model;
   model.title = root.text("title", "");
   model.eos = readEos(root, registry);
@@ -243,6 +244,7 @@ GasModel loadGasModel(const io::InputNode &root, const EosRegistry &registry) {
   readBodies(root, *model.network);
   const std::vector<std::string> chargeEvents = readCharges(root, *model.network);
   std::unordered_set<std::string> events(chargeEvents.begin(), chargeEvents.end());
+  events.insert(externalEvents.begin(), externalEvents.end());
   for (int b = 0; b < model.network->bodyCount(); ++b) {
     events.insert(model.network->body(b).exitEvent());
   }
@@ -250,7 +252,9 @@ GasModel loadGasModel(const io::InputNode &root, const EosRegistry &registry) {
     const std::string &event = model.network->conduit(k).opensOn;
     if (!event.empty() && !events.contains(event)) {
       root.list("conduits")[static_cast<std::size_t>(k)].fail(
-          "opens_on", "no event '" + event + "'; events are <body name>_exit and <charge name>_detonated");
+          "opens_on", "no event '" + event +
+                          "'; events are <body name>_exit, <charge name>_detonated and, in a coupled "
+                          "model, <piston name>_exit");
     }
   }
 

@@ -223,7 +223,14 @@ Mesh MeshGenerator::importFile(const std::string &path) {
   if (!std::filesystem::is_regular_file(path)) {
     throw Error("mesh: cannot read '" + path + "' (no such file)");
   }
-  return runGmsh("read '" + path + "'", [&](const GmshApi &gmsh) { gmsh.open(path); });
+  // A geometry (.geo) is meshed as Gmsh would mesh it; a mesh file is read as it is.
+  const bool geometry = std::filesystem::path(path).extension() == ".geo";
+  return runGmsh("read '" + path + "'", [&](const GmshApi &gmsh) {
+    gmsh.open(path);
+    if (geometry) {
+      gmsh.generate(2);
+    }
+  });
 }
 
 } // namespace blast::solid

@@ -1,9 +1,11 @@
 #include "blast/solid/SolidHistory.h"
 
+#include "blast/solid/RegionMotion.h"
+
 namespace blast::solid {
 
-SolidHistory::SolidHistory(io::HistoryWriter &writer, std::vector<std::string> volumeBoundaries,
-                           const std::string &prefix)
+SolidHistory::SolidHistory(io::HistoryWriter &writer, const SolidModel &model,
+                           std::vector<std::string> volumeBoundaries, const std::string &prefix)
     : writer_(writer), volumeBoundaries_(std::move(volumeBoundaries)) {
   kinetic_ = writer_.addSeries(prefix + "kinetic_energy", "J",
                                "kinetic energy (per m of thickness in plane strain)");
@@ -26,6 +28,21 @@ SolidHistory::SolidHistory(io::HistoryWriter &writer, std::vector<std::string> v
   fragments_ = writer_.addSeries(prefix + "fragments", "1", "number of fragments");
   erodedTriangles_ = writer_.addSeries(prefix + "eroded_triangles", "1", "number of eroded debris triangles");
   timeStep_ = writer_.addSeries(prefix + "time_step", "s", "time step");
+  // A body of several parts (a gun and its bullet): each part's motion.
+  const auto regions = regionMotions(model);
+  if (regions.size() > 1) {
+    for (const auto &region : regions) {
+      const std::string name = prefix + region.name;
+      regionSeries_.push_back(
+          {writer_.addSeries(name + "_kinetic_energy", "J", "kinetic energy of region " + region.name),
+           writer_.addSeries(name + "_velocity_x", "m/s", "mass-weighted mean x velocity of region " + region.name),
+           writer_.addSeries(name + "_velocity_y", "m/s", "mass-weighted mean y velocity of region " + region.name),
+           writer_.addSeries(name + "_displacement_x", "m",
+                             "mass-weighted mean x displacement of region " + region.name),
+           writer_.addSeries(name + "_displacement_y", "m",
+                             "mass-weighted mean y displacement of region " + region.name)});
+    }
+  }
   volumes_.reserve(volumeBoundaries_.size());
   for (const auto &name : volumeBoundaries_) {
     volumes_.push_back(
@@ -59,6 +76,17 @@ void SolidHistory::write(const SolidModel &model) {
   writer_.write(timeStep_, model.timeStep());
   for (std::size_t i = 0; i < volumeBoundaries_.size(); ++i) {
     writer_.write(volumes_[i], model.enclosedVolume(volumeBoundaries_[i]));
+  }
+  if (!regionSeries_.empty()) {
+    const auto regions = regionMotions(model);
+    for (std::size_t r = 0; r < regionSeries_.size() && r < regions.size(); ++r) {
+      const auto &series = regionSeries_[r];
+      writer_.write(series[0], regions[r].kineticEnergy);
+      writer_.write(series[1], regions[r].velocity[0]);
+      writer_.write(series[2], regions[r].velocity[1]);
+      writer_.write(series[3], regions[r].displacement[0]);
+      writer_.write(series[4], regions[r].displacement[1]);
+    }
   }
 }
 

@@ -56,7 +56,7 @@ Mesh readMesh(const io::InputNode &solid, std::vector<std::string> &closedBounda
       (mesh.has("file") ? 1 : 0) + (mesh.has("block") ? 1 : 0) + (mesh.has("rectangle") ? 1 : 0);
   if (kinds != 1) {
     mesh.fail("",
-              "give exactly one of `file` (a Gmsh .msh), `block` (generated) or `rectangle` (structured)");
+              "give exactly one of `file` (a Gmsh .msh or .geo), `block` (generated) or `rectangle` (structured)");
   }
   try {
     if (mesh.has("file")) {
@@ -298,7 +298,7 @@ int runSolidModel(const io::InputNode &root, const SolidRunOptions &options) {
   }
   io::HistoryWriter history((out / "history.nc").string());
   history.addGlobalAttribute("source", "blastfdem solid (FEM/DEM)");
-  SolidHistory series(history, closed);
+  SolidHistory series(history, *model, closed);
   history.endDefinition();
   VtuWriter snapshots(out.string());
   io::CheckpointSchedule checkpoints(options.checkpoint, out);

@@ -62,6 +62,12 @@ struct ChamberCoupling {
   CrackFlow cracks = CrackFlow::conduits; // how the gas enters the cracks opening on the boundary
   int atmosphere = -1;                    // reservoir that cracks leaving the zone vent to; -1: none
   double crackFriction = 0.0;             // Darcy f of the crack conduits and vents (Eq. 21)
+  // A moving wall of another body that closes the chamber (a bullet's base): its faces carry the
+  // chamber's pressure, and the boundary's faces only behind its corner, until the corner passes
+  // the boundary's open end (the muzzle); then `pistonEvent` fires (conduits waiting on it open)
+  // and the boundary alone, open at its end, holds the gas (ChamberEnclosure).
+  std::string piston;
+  std::string pistonEvent;
 };
 
 struct CouplingSettings {
@@ -101,6 +107,8 @@ struct CoupledChamberState {
   double crackGasMass = 0.0; // kg, in the crack chambers (conduits)
   CrackVent vent;            // lumped: the vent; conduits: vent.area sums the open crack vents
   int ventConduit = -1;      // lumped: conduit index in the network, or -1
+  double pistonCorner = 0.0; // m, height (y) of the piston's corner (with a piston)
+  bool pistonLeft = false;   // the piston's corner has passed the boundary's open end
 };
 
 class CoupledSimulation {
@@ -179,6 +187,8 @@ private:
   void takeCrackVolumes(std::vector<double> &volumes) const;
   // The geometric volume the coupled chambers' boundaries enclose now (CoupledChamberState).
   void measureEnclosures();
+  // Fires the event of each piston whose corner has passed its boundary's open end.
+  void releasePistons();
   // Reads the pressure of every network chamber now (pressures_, CoupledChamberState).
   void readGas();
   // Reads them and sets the loads the solid carries over its next advance.

@@ -28,7 +28,9 @@ std::vector<std::string> eosSearchPath(const std::string &modelFile);
 
 // Reads the gas part of a model (keys: title, eos, flow_mode, chambers, conduits, charges,
 // bodies, solver, output). Does not call checkUnknownKeys(): the caller does, once every part
-// of the file has been read.
-GasModel loadGasModel(const io::InputNode &root, const EosRegistry &registry);
+// of the file has been read. `externalEvents`: events that the caller fires (a coupled run's
+// pistons), which conduits may wait on (`opens_on`) beside the network's own.
+GasModel loadGasModel(const io::InputNode &root, const EosRegistry &registry,
+                      const std::vector<std::string> &externalEvents = {});
 
 } // namespace blast::gas

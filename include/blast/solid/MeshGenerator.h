@@ -36,8 +36,9 @@ public:
   static Mesh block(const BlockGeometry &geometry);
   // A disc of `radius` centred at (cx, cy), boundary group "boundary", region "solid".
   static Mesh disc(double centerX, double centerY, double radius, double size);
-  // Reads a .msh file: triangles of every 2D entity, boundary groups from 1D physical groups,
-  // regions from 2D physical groups. Throws blast::Error when the file cannot be read.
+  // Reads a .msh file, or meshes a Gmsh geometry (.geo) in 2D: triangles of every 2D entity,
+  // boundary groups from 1D physical groups, regions from 2D physical groups. Throws blast::Error
+  // when the file cannot be read.
   static Mesh importFile(const std::string &path);
 };
 

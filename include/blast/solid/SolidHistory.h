@@ -6,6 +6,7 @@
 #include "blast/io/HistoryFile.h"
 #include "blast/solid/SolidModel.h"
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -13,9 +14,11 @@ namespace blast::solid {
 
 class SolidHistory {
 public:
-  // `volumeBoundaries`: closed boundaries whose enclosed volume is recorded as <name>_volume.
+  // `volumeBoundaries`: closed boundaries whose enclosed volume is recorded as <name>_volume. A
+  // mesh of several named regions (a gun and its bullet) adds each region's motion (RegionMotion):
+  // <region>_kinetic_energy, _velocity_x, _velocity_y, _displacement_x, _displacement_y.
   // `prefix` goes before every series name (a coupled run's file says "solid_").
-  SolidHistory(io::HistoryWriter &writer, std::vector<std::string> volumeBoundaries,
+  SolidHistory(io::HistoryWriter &writer, const SolidModel &model, std::vector<std::string> volumeBoundaries,
                const std::string &prefix = "");
   void write(const SolidModel &model);
 
@@ -27,6 +30,7 @@ private:
   int erodedTriangles_;
   int failed_, separated_, crackLength_, fragments_, timeStep_;
   std::vector<int> volumes_;
+  std::vector<std::array<int, 5>> regionSeries_; // per region: kinetic energy, velocity, displacement
 };
 
 } // namespace blast::solid
