@@ -1,6 +1,7 @@
 # Coupling verification: chamber volumes from the solid (exact under uniform expansion, closed
 # across crack mouths), the effective zone, the splitting orders and the interface energy.
-blast_add_catch_test(test_coupling SOURCES ChamberEnclosureTest.cpp CrackChambersTest.cpp EffectiveZoneTest.cpp SplittingTest.cpp
+blast_add_catch_test(test_coupling SOURCES ChamberEnclosureTest.cpp CrackChambersTest.cpp EffectiveZoneTest.cpp PistonTest.cpp
+                     SplittingTest.cpp
                      LIBS blastfdem::coupling LABELS coupling)
 
 # Example 3 end to end over its first 0.2 ms, with cracks on both of the borehole's chambers: the
