@@ -81,13 +81,19 @@ CoupledRunSummary runCoupledModel(const io::InputNode &root, const CoupledRunOpt
                        model.outputInterval, model.snapshotInterval});
   };
   // Records and snapshots on the grids start + k interval; an end time within round-off of a grid
-  // point counts as on it (so that a run to T/2 stops where a run to T records).
+  // point counts as on it, and ends there (so that a run to T/2 stops where a run to T records,
+  // also when no snapshot is due there).
+  const double endTime = [&] {
+    const double k = std::round((model.endTime - start) / model.outputInterval);
+    const double grid = start + k * model.outputInterval;
+    return std::abs(grid - model.endTime) <= 1e-9 * model.outputInterval ? grid : model.endTime;
+  }();
   const auto at = [&](long k, double interval) {
     const double grid = start + static_cast<double>(k) * interval;
-    return grid <= model.endTime + 1e-9 * interval ? grid : model.endTime;
+    return grid <= endTime + 1e-9 * interval ? grid : endTime;
   };
   const auto atEnd = [&](long k, double interval) {
-    return start + static_cast<double>(k) * interval >= model.endTime - 1e-9 * interval;
+    return start + static_cast<double>(k) * interval >= endTime - 1e-9 * interval;
   };
   if (restart) {
     history.continueFrom(previous->path(), restart->position.records);
@@ -105,9 +111,9 @@ CoupledRunSummary runCoupledModel(const io::InputNode &root, const CoupledRunOpt
   // A last record or snapshot before its time on the grid is the end's: a run continued past it
   // still takes the one on the grid.
   const auto onGrid = [&](long k, double interval) {
-    return start + static_cast<double>(k) * interval <= model.endTime + 1e-9 * interval;
+    return start + static_cast<double>(k) * interval <= endTime + 1e-9 * interval;
   };
-  bool finished = restart.has_value() && sim.time() >= model.endTime * (1.0 - 1e-12);
+  bool finished = restart.has_value() && sim.time() >= endTime * (1.0 - 1e-12);
   while (!finished) {
     const double target =
         std::min(at(nextRecord, model.outputInterval), at(nextSnapshot, model.snapshotInterval));

@@ -16,6 +16,10 @@ if(TARGET blastfdem)
   blast_add_restart_test(
     "restart: a changed model, a restart file of another kind or no restart file is refused (exit 2)" checks)
   if(TARGET blast_coupling)
+    # ~25 s in Release: the FEM gun of Example 2, continued before and after its bullet leaves.
+    blast_add_restart_test(
+      "restart: a coupled gun run to T and to T/2 then restarted, before and after the bullet leaves, is bit for bit"
+      piston)
     # ~45 s in Release: Example 3 coupled to 0.2 ms and to 0.1 ms, continued in place and elsewhere.
     blast_add_restart_test(
       "slow: restart: Example 3 coupled run to T and to T/2 then restarted gives the same history bit for bit"

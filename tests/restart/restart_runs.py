@@ -30,6 +30,9 @@ CASES = {
     "gas": [("models/example2-projectile.yaml", 0.03, []), ("models/vessel-blowdown.yaml", 0.2, [])],
     "solid": [("models/solid/example3-block.yaml", 4e-4, [])],
     "coupled": [("models/example3-coupled.yaml", 2e-4, ["output.snapshot_interval=2e-5"])],
+    # The bullet leaves the muzzle at 7.3 ms: continued before (6 ms) and after (7.5 ms) its exit.
+    "piston": [("models/example2-fem.yaml", 0.012, ["output.snapshot_interval=1e-3"]),
+               ("models/example2-fem.yaml", 0.015, ["output.snapshot_interval=1.5e-3"])],
 }
 
 
