@@ -15,7 +15,7 @@ CoupledHistory::CoupledHistory(const std::string &path, const CoupledSimulation 
   writer_.addGlobalAttribute("loading", simulation.settings().loading == Loading::held ? "held" : "coupled");
   gas_ = std::make_unique<gas::GasHistory>(writer_, simulation.network());
   solid_ = std::make_unique<solid::SolidHistory>(writer_, simulation.solid(), std::vector<std::string>{},
-                                                  "solid_");
+                                                 "solid_");
   std::vector<std::string> names;
   for (const auto &c : simulation.couplings()) {
     names.push_back(simulation.network().chamber(c.chamber).name);

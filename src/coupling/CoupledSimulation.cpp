@@ -353,8 +353,7 @@ void CoupledSimulation::updateCracks(double t) {
                          std::abs(vent.length - state.vent.length) > tolerance * state.vent.length;
     if (changed) {
       const double diameter = gas::slitHydraulicDiameter(vent.aperture);
-      const double length =
-          sharedCrackLength(std::max(vent.length, vent.aperture), diameter, coupling.crackFriction);
+      const double length = std::max(vent.length, vent.aperture);
       network_->setConduitGeometry(state.ventConduit,
                                    {vent.area, vent.area, length, diameter, coupling.crackFriction});
       network_->setConduitOpen(state.ventConduit, true);

@@ -44,20 +44,6 @@ double CrackChambers::ventArea() const {
   return a;
 }
 
-// Crack conduits change their friction parameter f L / D continuously as the crack opens; the gas
-// library shares one flow characteristic between conduits of equal area ratio and f L / D (for a
-// real gas a table costs milliseconds). The length is rounded so that f L / D lies on a grid of
-// ratio 1.05: within 2.5 % of the crack's, which changes a long crack's flux (~ (f L / D)^-1/2) by
-// <= 1.3 %.
-double sharedCrackLength(double length, double diameter, double friction) {
-  if (!(friction > 0.0) || !(diameter > 0.0) || !(length > 0.0)) {
-    return length;
-  }
-  const double step = std::log(1.05);
-  const double parameter = friction * length / diameter;
-  return std::exp(std::round(std::log(parameter) / step) * step) * diameter / friction;
-}
-
 gas::ConduitSpec crackConduit(std::string name, int from, int to, const gas::ConduitGeometry &geometry) {
   gas::ConduitSpec conduit;
   conduit.name = std::move(name);
@@ -317,15 +303,13 @@ void CrackChambers::update(const solid::SolidModel &solid, const solid::CrackNet
     // A slit of the mouth's aperture (constant area: the Fanno relations, whose characteristic is
     // quick to rebuild as the crack opens), with the crack's mean hydraulic diameter.
     const double mouthDiameter = gas::slitHydraulicDiameter(meanAperture);
-    const gas::ConduitGeometry mouthGeometry{mouth * r.mouthWidth, mouth * r.mouthWidth,
-                                             sharedCrackLength(reachLength, mouthDiameter, friction_),
+    const gas::ConduitGeometry mouthGeometry{mouth * r.mouthWidth, mouth * r.mouthWidth, reachLength,
                                              mouthDiameter, friction_};
     setGeometry(network, c.conduit, mouthGeometry, c.geometry, c.open, mouth > 0.0);
     if (atmosphere_ >= 0 && c.ventAperture > 0.0) {
       const double ventDiameter = gas::slitHydraulicDiameter(c.ventAperture);
       const gas::ConduitGeometry ventGeometry{c.ventAperture * r.ventWidth, c.ventAperture * r.ventWidth,
-                                              sharedCrackLength(reachLength, ventDiameter, friction_),
-                                              ventDiameter, friction_};
+                                              reachLength, ventDiameter, friction_};
       if (c.vent < 0) {
         c.vent = network.addConduit(
             crackConduit(network.chamber(c.chamber).name + "_vent", c.chamber, atmosphere_, ventGeometry));
@@ -356,8 +340,7 @@ void CrackChambers::update(const solid::SolidModel &solid, const solid::CrackNet
     const double diameter = gas::slitHydraulicDiameter(std::max(0.5 * (a.aperture + b.aperture), w));
     const double length = std::max(0.5 * (a.length + b.length), 2.0 * w);
     const double area = w * width(middle(f)[0]);
-    const gas::ConduitGeometry geometry{area, area, sharedCrackLength(length, diameter, friction_), diameter,
-                                        friction_};
+    const gas::ConduitGeometry geometry{area, area, length, diameter, friction_};
     auto &link = links_[pair];
     if (link.conduit < 0) {
       if (!(w > 0.0)) {

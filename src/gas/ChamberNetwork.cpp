@@ -12,6 +12,7 @@
 #include <optional>
 #include <set>
 #include <utility>
+#include <vector>
 
 namespace blast::gas {
 namespace {
@@ -90,6 +91,19 @@ double roundedKey(double value) {
   int exponent = 0;
   const double mantissa = std::frexp(value, &exponent);
   return std::ldexp(std::round(std::ldexp(mantissa, 30)), exponent - 30);
+}
+
+// Where a friction parameter fL/D lies on a grid of `step` in ln fL/D: between the nodes `lower`
+// and `upper`, at `weight` from the lower (within round-off of a node: on it, weight 0).
+struct FrictionCell {
+  double lower = 0.0, upper = 0.0, weight = 0.0;
+};
+FrictionCell frictionCell(double frictionParameter, double step) {
+  const double position = std::log(frictionParameter) / step;
+  const double nearest = std::round(position);
+  const double cell = std::abs(position - nearest) <= 1e-9 ? nearest : std::floor(position);
+  const double weight = std::abs(position - nearest) <= 1e-9 ? 0.0 : position - cell;
+  return {roundedKey(std::exp(cell * step)), roundedKey(std::exp((cell + 1.0) * step)), weight};
 }
 
 // The duct a shared table is built for: the dimensionless one of its key (A_in = 1, L = D = 1,
@@ -206,7 +220,7 @@ void ChamberNetwork::buildCharacteristics(ConduitEntry &entry) const {
     entry.realReverse.reset();
     return;
   }
-  entry.forward = perfectGasTable(entry.spec.geometry);
+  entry.forward = perfectGasTable(entry.spec.geometry, entry.spec.resolution.gridStep);
   // Built on the first reversed flow: most conduits never reverse, and a table of a duct with
   // friction and area change costs ~17 ms.
   entry.reverse.reset();
@@ -214,26 +228,41 @@ void ChamberNetwork::buildCharacteristics(ConduitEntry &entry) const {
 
 const ConduitCharacteristic &ChamberNetwork::reverseCharacteristic(const ConduitEntry &entry) const {
   if (!entry.reverse) {
-    entry.reverse = perfectGasTable(entry.spec.geometry.reversed());
+    entry.reverse = perfectGasTable(entry.spec.geometry.reversed(), entry.spec.resolution.gridStep);
   }
   return *entry.reverse;
 }
 
-std::shared_ptr<const ConduitCharacteristic>
-ChamberNetwork::perfectGasTable(const ConduitGeometry &geometry) const {
+std::shared_ptr<const ConduitCharacteristic> ChamberNetwork::perfectGasTable(const ConduitGeometry &geometry,
+                                                                             double gridStep) const {
   (void)detail::makeDuct(geometry, eos_->gamma(), mode_); // this conduit's own checks of its geometry
-  // The key to 30 significant bits, as the real-gas tables': crack conduits whose f L / D sits on
-  // the coupling's grid differ in their last bits, and an exact key would keep a table per update.
+  // The key to 30 significant bits, as the real-gas tables': equal geometries computed along
+  // different paths differ in their last bits.
   const double ratio = roundedKey(geometry.outletArea / geometry.inletArea);
   const double friction = roundedKey(geometry.frictionParameter());
-  auto &table = perfectGasTables_[{ratio, friction}];
-  if (!table) {
-    const ConduitGeometry key = keyDuct(ratio, friction);
-    table = atlas_ && atlas_->serves(key)
-                ? atlas_->characteristic(key)
-                : std::make_unique<ConduitCharacteristic>(key, eos_->gamma(), mode_);
+  const auto shared = [&](double frictionParameter) {
+    auto &table = perfectGasTables_[{ratio, frictionParameter}];
+    if (!table) {
+      const ConduitGeometry key = keyDuct(ratio, frictionParameter);
+      table = atlas_ && atlas_->serves(key)
+                  ? atlas_->characteristic(key)
+                  : std::make_unique<ConduitCharacteristic>(key, eos_->gamma(), mode_);
+    }
+    return table;
+  };
+  if (!(gridStep > 0.0) || !(friction > 0.0)) {
+    return shared(friction);
   }
-  return table;
+  // A crack's: blended between the grid's nodes (as the real-gas tables), its own.
+  const FrictionCell cell = frictionCell(friction, gridStep);
+  const auto lower = shared(cell.lower);
+  if (cell.weight == 0.0) {
+    return lower;
+  }
+  const auto upper = shared(cell.upper);
+  return ConduitCharacteristic::blended(keyDuct(ratio, friction),
+                                        {lower.get(), upper.get(), lower.get(), upper.get()},
+                                        {1.0 - cell.weight, cell.weight, 0.0, 0.0});
 }
 
 int ChamberNetwork::addConduit(const ConduitSpec &spec) {
@@ -1076,15 +1105,29 @@ ChamberNetwork::realGasTable(const ConduitGeometry &geometry,
   // crack lengths rounded to shared values of f L / D) differ in their last bits.
   const double ratio = roundedKey(geometry.outletArea / geometry.inletArea);
   const double friction = roundedKey(geometry.frictionParameter());
-  const std::tuple<double, double, double, int> key{ratio, friction, resolution.nonIdealitySpacing,
-                                                    resolution.intervals};
-  // Tables are kept for the whole run (a crack that returns to a shape finds its table again).
-  auto &table = realGasTables_[key];
-  if (!table) {
-    table = std::make_shared<const RealGasCharacteristic>(
-        keyDuct(ratio, friction), eos_, mode_, resolution.nonIdealitySpacing, resolution.intervals);
+  const auto odeTable = [&](double frictionParameter) {
+    // Tables are kept for the whole run (a crack that returns to a shape finds its table again).
+    auto &table =
+        realGasTables_[{ratio, frictionParameter, resolution.nonIdealitySpacing, resolution.intervals}];
+    if (!table) {
+      table =
+          std::make_shared<const RealGasCharacteristic>(keyDuct(ratio, frictionParameter), eos_, mode_,
+                                                        resolution.nonIdealitySpacing, resolution.intervals);
+    }
+    return table;
+  };
+  if (!(resolution.gridStep > 0.0) || !(friction > 0.0)) {
+    return odeTable(friction);
   }
-  return table;
+  const FrictionCell cell = frictionCell(friction, resolution.gridStep);
+  if (cell.weight == 0.0) {
+    return odeTable(cell.lower);
+  }
+  std::vector<RealGasCharacteristic::Corner> corners;
+  corners.emplace_back(odeTable(cell.lower), 1.0 - cell.weight);
+  corners.emplace_back(odeTable(cell.upper), cell.weight);
+  // The conduit's own: a crack whose length changes keeps no table of each length.
+  return std::make_shared<const RealGasCharacteristic>(keyDuct(ratio, friction), std::move(corners));
 }
 
 // mdot = A rho0 sqrt(gamma R T0) Phi(Pb/P0, v0): with v = ln Z0 of the upstream chamber, Phi

@@ -118,14 +118,59 @@ public:
         machOut_[i] = solution.machOut;
       }
     }
-    for (std::size_t i = 0; i < count; ++i) {
-      const double delta = (nodes_[i + 1].flux - nodes_[i].flux) / spacing_;
-      double left = nodes_[i].fluxSlope;
-      double right = nodes_[i + 1].fluxSlope;
-      limitSlopes(delta, left, right);
-      nodes_[i].fluxSlope = std::min(nodes_[i].fluxSlope, left);
-      nodes_[i + 1].fluxSlope = std::min(nodes_[i + 1].fluxSlope, right);
+    limitAllSlopes();
+  }
+
+  // The weighted geometric mean of columns that share the u nodes: ln Phi blended and dPhi/du its
+  // exact derivative (at u = 0, where Phi = 0, ln dPhi/du blended: Phi ~ u dPhi/du there).
+  explicit Column(const std::vector<std::pair<const Column *, double>> &parts)
+      : choking_(parts.front().first->choking_), spacing_(parts.front().first->spacing_) {
+    const std::size_t count = parts.front().first->nodes_.size();
+    nodes_.assign(count, Node{});
+    machIn_.assign(count, 0.0);
+    machOut_.assign(count, 0.0);
+    const auto geometric = [&](const auto &value) {
+      double logSum = 0.0;
+      for (const auto &[column, weight] : parts) {
+        const double v = value(*column);
+        if (!(v > 0.0)) {
+          return 0.0;
+        }
+        logSum += weight * std::log(v);
+      }
+      return std::exp(logSum);
+    };
+    const auto linear = [&](const auto &value) {
+      double sum = 0.0;
+      for (const auto &[column, weight] : parts) {
+        sum += weight * value(*column);
+      }
+      return sum;
+    };
+    for (const auto &part : parts) {
+      if (part.first->nodes_.size() != count) {
+        throw Error("real-gas conduit characteristic: blended tables differ in their intervals");
+      }
     }
+    chokeRoot_ = linear([](const Column &c) { return c.chokeRoot_; });
+    chokeRootSlope_ = geometric([](const Column &c) { return c.chokeRootSlope_; });
+    choking_.massFlux = geometric([](const Column &c) { return c.choking_.massFlux; });
+    choking_.inletMach = linear([](const Column &c) { return c.choking_.inletMach; });
+    choking_.exitMach = linear([](const Column &c) { return c.choking_.exitMach; });
+    choking_.backPressureRatio = 1.0 - chokeRoot_ * chokeRoot_;
+    for (std::size_t i = 0; i < count; ++i) {
+      Node &node = nodes_[i];
+      machIn_[i] = linear([i](const Column &c) { return c.machIn_[i]; });
+      machOut_[i] = linear([i](const Column &c) { return c.machOut_[i]; });
+      if (i == 0) {
+        node.fluxSlope = geometric([](const Column &c) { return c.nodes_[0].fluxSlope; });
+        continue;
+      }
+      node.flux = geometric([i](const Column &c) { return c.nodes_[i].flux; });
+      node.fluxSlope =
+          node.flux * linear([i](const Column &c) { return c.nodes_[i].fluxSlope / c.nodes_[i].flux; });
+    }
+    limitAllSlopes();
   }
 
   [[nodiscard]] const ConduitChoking &choking() const { return choking_; }
@@ -181,6 +226,17 @@ public:
   }
 
 private:
+  // Fritsch-Carlson on every interval: the cubic Hermite table is monotone in u.
+  void limitAllSlopes() {
+    for (std::size_t i = 0; i + 1 < nodes_.size(); ++i) {
+      const double delta = (nodes_[i + 1].flux - nodes_[i].flux) / spacing_;
+      double left = nodes_[i].fluxSlope;
+      double right = nodes_[i + 1].fluxSlope;
+      limitSlopes(delta, left, right);
+      nodes_[i].fluxSlope = std::min(nodes_[i].fluxSlope, left);
+      nodes_[i + 1].fluxSlope = std::min(nodes_[i + 1].fluxSlope, right);
+    }
+  }
   [[nodiscard]] double rootAt(double u) const { return chokeRoot_ * u * (2.0 - u); }
   [[nodiscard]] double rootRate(double u) const { return 2.0 * chokeRoot_ * (1.0 - u); } // ds/du
 
@@ -209,7 +265,33 @@ RealGasCharacteristic::RealGasCharacteristic(const ConduitGeometry &geometry,
   }
 }
 
+RealGasCharacteristic::RealGasCharacteristic(const ConduitGeometry &geometry, std::vector<Corner> corners)
+    : geometry_(geometry), eos_(firstCorner(corners).eos_), mode_(firstCorner(corners).mode_),
+      closed_(geometry.closed()), intervals_(firstCorner(corners).intervals_),
+      spacing_(firstCorner(corners).spacing_), inverseSpacing_(firstCorner(corners).inverseSpacing_),
+      corners_(std::move(corners)) {
+  double sum = 0.0;
+  for (const auto &[table, weight] : corners_) {
+    if (!table || table->intervals_ != intervals_ || table->spacing_ != spacing_ || table->eos_ != eos_ ||
+        table->mode_ != mode_ || !table->corners_.empty() || !(weight >= 0.0)) {
+      throw Error("real-gas conduit characteristic: a blend takes tables built from the duct ODE that share "
+                  "EOS, mode, spacing and intervals, with weights >= 0");
+    }
+    sum += weight;
+  }
+  if (!(std::abs(sum - 1.0) <= 1e-12)) {
+    throw Error("real-gas conduit characteristic: the blend's weights must sum to 1");
+  }
+}
+
 RealGasCharacteristic::~RealGasCharacteristic() = default;
+
+const RealGasCharacteristic &RealGasCharacteristic::firstCorner(const std::vector<Corner> &corners) {
+  if (corners.empty() || !corners.front().first) {
+    throw Error("real-gas conduit characteristic: a blend needs at least one table");
+  }
+  return *corners.front().first;
+}
 
 int RealGasCharacteristic::builtColumns() const {
   return static_cast<int>(
@@ -252,6 +334,14 @@ RealGasCharacteristic::Column &RealGasCharacteristic::values(std::size_t j) cons
     columns_.resize(j + 1);
   }
   auto &slot = columns_[j];
+  if (!slot && !corners_.empty()) {
+    std::vector<std::pair<const Column *, double>> parts;
+    parts.reserve(corners_.size());
+    for (const auto &[table, weight] : corners_) {
+      parts.emplace_back(&table->values(j), weight);
+    }
+    slot = std::make_unique<Column>(parts);
+  }
   if (!slot) {
     if (j == 0) {
       // The perfect-gas limit: the closed forms of the EOS's gamma.

@@ -35,8 +35,10 @@ SolidHistory::SolidHistory(io::HistoryWriter &writer, const SolidModel &model,
       const std::string name = prefix + region.name;
       regionSeries_.push_back(
           {writer_.addSeries(name + "_kinetic_energy", "J", "kinetic energy of region " + region.name),
-           writer_.addSeries(name + "_velocity_x", "m/s", "mass-weighted mean x velocity of region " + region.name),
-           writer_.addSeries(name + "_velocity_y", "m/s", "mass-weighted mean y velocity of region " + region.name),
+           writer_.addSeries(name + "_velocity_x", "m/s",
+                             "mass-weighted mean x velocity of region " + region.name),
+           writer_.addSeries(name + "_velocity_y", "m/s",
+                             "mass-weighted mean y velocity of region " + region.name),
            writer_.addSeries(name + "_displacement_x", "m",
                              "mass-weighted mean x displacement of region " + region.name),
            writer_.addSeries(name + "_displacement_y", "m",

@@ -55,8 +55,9 @@ Mesh readMesh(const io::InputNode &solid, std::vector<std::string> &closedBounda
   const int kinds =
       (mesh.has("file") ? 1 : 0) + (mesh.has("block") ? 1 : 0) + (mesh.has("rectangle") ? 1 : 0);
   if (kinds != 1) {
-    mesh.fail("",
-              "give exactly one of `file` (a Gmsh .msh or .geo), `block` (generated) or `rectangle` (structured)");
+    mesh.fail(
+        "",
+        "give exactly one of `file` (a Gmsh .msh or .geo), `block` (generated) or `rectangle` (structured)");
   }
   try {
     if (mesh.has("file")) {

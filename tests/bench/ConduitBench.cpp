@@ -12,7 +12,9 @@
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstddef>
 #include <memory>
 #include <string>
@@ -225,6 +227,78 @@ void BM_CrackGeometryUpdateWarm(benchmark::State &state) {
   }
 }
 BENCHMARK(BM_CrackGeometryUpdateWarm)->Unit(benchmark::kMicrosecond);
+
+// The coupled run's case: detonation products (Eq. 13, nitroglycerin) in a borehole at a few hundred
+// kg/m^3 feeding 50 slit cracks (constant area, the coupling's coarse tables blended on a grid in
+// fL/D) whose lengths grow from 5 mm to 0.25 m and apertures from 0.05 to 0.2 mm over 1400 updates,
+// each crack at its own phase; after every update the network's right-hand side evaluates every
+// crack once, so that the table columns the flux needs are built as in a run. Per update,
+// amortised over the sweep: the node tables built from the duct ODE, the blends and the
+// evaluations. range(0): 1 the blended grid; 0 as before 2026-12-17, lengths rounded so that fL/D
+// lies on a grid of ratio 1.05 and a table built from the duct ODE per grid value.
+void BM_RealGasCrackGeometryUpdate(benchmark::State &state) {
+  constexpr int cracks = 50;
+  constexpr int steps = 1400;
+  const bool grid = state.range(0) == 1;
+  state.SetLabel(grid ? "blended from a grid in fL/D" : "lengths rounded, a table per value");
+  const double growth = std::pow(50.0, 1.0 / steps); // 5 mm -> 0.25 m
+  for (auto _ : state) {
+    state.PauseTiming();
+    auto eos = std::make_shared<blast::gas::DensityPowerEos>(1.15, 264.0, 10.99e-10, 4.0);
+    ChamberNetwork net(eos, FlowMode::consistent);
+    blast::gas::ChamberSpec hole;
+    hole.name = "hole";
+    hole.volume = 5e-3;
+    hole.pressure = 6.6e8; // Pa: ~600 kg/m^3 at 3000 K (Eq. 13: rho R T (1 + a rho^3))
+    hole.temperature = 3000.0;
+    net.addChamber(hole);
+    blast::gas::ChamberSpec outside;
+    outside.name = "outside";
+    outside.reservoir = true;
+    net.addChamber(outside);
+    auto resolution = blast::gas::CharacteristicResolution::coarse();
+    if (!grid) {
+      resolution.gridStep = 0.0;
+    }
+    const auto slit = [grid](double length, double aperture) {
+      const double diameter = 2.0 * aperture;
+      const double step = std::log(1.05);
+      const double rounded =
+          std::exp(std::round(std::log(0.02 * length / diameter) / step) * step) * diameter / 0.02;
+      return ConduitGeometry{aperture, aperture, grid ? length : rounded, diameter, 0.02};
+    };
+    std::vector<double> length(cracks), aperture(cracks);
+    for (int k = 0; k < cracks; ++k) {
+      const auto i = static_cast<std::size_t>(k);
+      length[i] = 5e-3 * std::pow(growth, 28.0 * k);
+      aperture[i] = 5e-5 * (1.0 + 3.0 * static_cast<double>(k) / cracks);
+      blast::gas::ConduitSpec spec;
+      spec.name = "crack" + std::to_string(k);
+      spec.from = 0;
+      spec.to = 1;
+      spec.geometry = slit(length[i], aperture[i]);
+      spec.resolution = resolution;
+      net.addConduit(spec);
+    }
+    const std::vector<double> y = net.initialState();
+    std::vector<double> ydot(y.size());
+    state.ResumeTiming();
+    for (int step = 0; step < steps; ++step) {
+      for (std::size_t k = 0; k < cracks; ++k) {
+        length[k] = length[k] * growth > 0.25 ? 5e-3 : length[k] * growth;
+        aperture[k] = std::min(aperture[k] * 1.001, 2e-4);
+        net.setConduitGeometry(static_cast<int>(k), slit(length[k], aperture[k]));
+      }
+      net.implicitRhs(0.0, y, ydot);
+      benchmark::DoNotOptimize(ydot.data());
+    }
+    state.counters["tables"] = static_cast<double>(net.realGasTableCount());
+  }
+  state.counters["per_update"] =
+      benchmark::Counter(static_cast<double>(cracks) * steps * static_cast<double>(state.iterations()),
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_RealGasCrackGeometryUpdate)->Arg(0)->Arg(1)->Iterations(1)->Unit(benchmark::kMillisecond);
 
 // One flux solve of the crack: the direct ODE-path solve, and the network's table evaluation
 // (the atlas blend evaluates like any table).

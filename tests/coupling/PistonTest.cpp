@@ -2,32 +2,32 @@
 // Gmsh geometry: the enclosure is the bore up to the piston's corner, exact for straight walls
 // (pi R^2 x the base's height) with its rate from the piston's velocity, and the whole bore once
 // the piston has left the muzzle.
-#include "blast/coupling/ChamberEnclosure.h"
-
 #include "blast/core/Error.h"
+#include "blast/coupling/ChamberEnclosure.h"
 #include "blast/solid/MeshGenerator.h"
 #include "blast/solid/SolidModel.h"
 
 #include <catch2/catch.hpp>
+#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <unistd.h>
 
 using namespace blast;
 using namespace blast::coupling;
 
 namespace {
 
-constexpr double kBore = 0.05;       // m, bore radius
-constexpr double kBullet = 0.049;    // m, the bullet's radius: a clearance, so that its nodes are its own
-constexpr double kBase = 0.04;       // m, breech to the bullet's base
-constexpr double kMuzzle = 0.25;     // m, breech to the muzzle
-constexpr double kBulletEnd = 0.30;  // m, breech to the bullet's front
+constexpr double kBore = 0.05;      // m, bore radius
+constexpr double kBullet = 0.049;   // m, the bullet's radius: a clearance, so that its nodes are its own
+constexpr double kBase = 0.04;      // m, breech to the bullet's base
+constexpr double kMuzzle = 0.25;    // m, breech to the muzzle
+constexpr double kBulletEnd = 0.30; // m, breech to the bullet's front
 
 solid::Mesh gunAndBullet() {
-  const auto path = std::filesystem::temp_directory_path() / ("blast-piston-" + std::to_string(getpid()) + ".geo");
+  const auto path =
+      std::filesystem::temp_directory_path() / ("blast-piston-" + std::to_string(getpid()) + ".geo");
   {
     std::ofstream geo(path);
     geo << "h = 0.01;\n"
@@ -38,13 +38,13 @@ solid::Mesh gunAndBullet() {
         << "Line(1) = {1, 2}; Line(2) = {2, 3}; Line(3) = {3, 4}; Line(4) = {4, 5}; Line(5) = {5, 6}; "
            "Line(6) = {6, 1};\n"
         << "Curve Loop(1) = {1, 2, 3, 4, 5, 6}; Plane Surface(1) = {1};\n"
-        << "Point(11) = {0, " << kBase << ", 0, h}; Point(12) = {" << kBullet << ", " << kBase
-        << ", 0, h};\n"
+        << "Point(11) = {0, " << kBase << ", 0, h}; Point(12) = {" << kBullet << ", " << kBase << ", 0, h};\n"
         << "Point(13) = {" << kBullet << ", " << kBulletEnd << ", 0, h}; Point(14) = {0, " << kBulletEnd
         << ", 0, h};\n"
         << "Line(11) = {11, 12}; Line(12) = {12, 13}; Line(13) = {13, 14}; Line(14) = {14, 11};\n"
         << "Curve Loop(2) = {11, 12, 13, 14}; Plane Surface(2) = {2};\n"
-        << "Physical Curve(\"bore\") = {4, 5}; Physical Curve(\"base\") = {11}; Physical Curve(\"side\") = {12};\n"
+        << "Physical Curve(\"bore\") = {4, 5}; Physical Curve(\"base\") = {11}; Physical Curve(\"side\") = "
+           "{12};\n"
         << "Physical Surface(\"gun\") = {1}; Physical Surface(\"bullet\") = {2};\n";
   }
   solid::Mesh mesh = solid::MeshGenerator::importFile(path.string());
@@ -62,8 +62,9 @@ solid::SolidSettings steel() {
 // Moves the bullet (every node inside its radius and above the breech) by dy at velocity vy.
 void moveBullet(solid::SolidModel &model, double dy, double vy) {
   const auto inBullet = [](double x, double y) { return x <= kBullet + 1e-9 && y >= kBase - 1e-9; };
-  model.setDisplacement(
-      [&](double x, double y) { return std::array<double, 2>{0.0, inBullet(x, y) ? dy : 0.0}; });
+  model.setDisplacement([&](double x, double y) {
+    return std::array<double, 2>{0.0, inBullet(x, y) ? dy : 0.0};
+  });
   const auto reference = model.referencePositions();
   for (std::size_t i = 0; i < model.nodeCount(); ++i) {
     model.setNodeVelocity(i, 0.0, inBullet(reference[2 * i], reference[2 * i + 1]) ? vy : 0.0);

@@ -319,7 +319,59 @@ TEST_CASE("real-gas characteristic: the coarse tables of crack conduits", "[gas]
     }
     INFO("fL/D " << frictionParameter << " worst " << worst);
     // Hermite in ln Z at dv = 1/8 (O(dv^3)) and 16 intervals in u: measured <= 1.6e-4 (at fL/D 0.5);
-    // the crack's own f L / D is rounded by up to 2.5 %, a flux change of ~1e-2.
+    // a crack's table is blended between two such (the next test case).
     CHECK(worst < 3e-4);
+  }
+}
+
+TEST_CASE("real-gas characteristic: a crack's table blended from a grid in ln fL/D",
+          "[gas][conduit][real-gas]") {
+  // Between two nodes of the crack grid (ChamberNetwork, CharacteristicResolution::gridStep), the
+  // geometric blend of their coarse tables against the duct ODE at the crack's own fL/D, across
+  // Example 3's friction parameters (short to long slits) and densities up to the explosion state.
+  const auto eos = nitroglycerin();
+  auto resolution = CharacteristicResolution::coarse();
+  const double step = resolution.gridStep;
+  REQUIRE(step > 0.0);
+  const double t0 = 3300.0;
+  const auto node = [&](double frictionParameter) {
+    const ConduitGeometry slit{1.0, 1.0, 1.0, 1.0, frictionParameter};
+    return std::make_shared<const RealGasCharacteristic>(slit, eos, FlowMode::consistent,
+                                                         resolution.nonIdealitySpacing, resolution.intervals);
+  };
+  for (const double cell : {-12.0, 0.0, 8.0, 20.0}) { // cells from fL/D 0.11 (short) to 38 (long)
+    const double lower = std::exp(cell * step);
+    const double upper = lower * std::exp(step);
+    const auto a = node(lower);
+    const auto b = node(upper);
+    for (const double weight : {0.25, 0.5, 0.75}) {
+      const double frictionParameter = lower * std::exp(weight * step);
+      const RealGasCharacteristic blend({1.0, 1.0, 1.0, 1.0, frictionParameter},
+                                        {{a, 1.0 - weight}, {b, weight}});
+      const ConduitGeometry slit{1.0, 1.0, 1.0, 1.0, frictionParameter};
+      double worst = 0.0;
+      for (const double rho0 : {1.0, 130.0, 700.0, 1500.0}) {
+        const double p0 = eos->pressure(rho0, t0);
+        const double v = RealGasCharacteristic::nonIdeality(rho0, t0, p0, eos->gasConstant());
+        const RealGasConduit exact(slit, *eos, rho0, t0, FlowMode::consistent);
+        double previous = -1.0;
+        for (int i = 0; i <= 40; ++i) {
+          const double r = 0.999 * i / 40.0;
+          const double blended = blend.evaluateFlux(r, v).massFlux;
+          const double direct = exact.solve(r).massFlux;
+          worst = std::max(worst, std::abs(blended - direct) / direct);
+          if (previous >= 0.0) {
+            CHECK(blended <= previous * (1.0 + 1e-12)); // monotone in Pb/P0, as each node table
+          }
+          previous = blended;
+        }
+      }
+      INFO("fL/D " << frictionParameter << " worst " << worst);
+      // The blend is exact for Phi ~ (fL/D)^n; its error is that of linear interpolation of ln Phi
+      // in x = ln fL/D, h^2/8 max|d^2 ln Phi/dx^2| <= 0.182^2/8 x 1/8 = 5.2e-4 (Phi ~ (1 + c e^x)^-1/2
+      // through the short-to-long transition), on the coarse tables' own <= 1.6e-4: measured
+      // <= 6.1e-4 (at fL/D ~ 1, half-way between nodes).
+      CHECK(worst < 1e-3);
+    }
   }
 }

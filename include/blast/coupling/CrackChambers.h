@@ -26,12 +26,9 @@
 
 namespace blast::coupling {
 
-// A crack conduit's length rounded so that its f L / D lies on a grid of ratio 1.05 (the conduits
-// then share real-gas flow tables).
-[[nodiscard]] double sharedCrackLength(double length, double diameter, double friction);
-
-// A conduit through a crack (a mouth, a vent, a link between crack chambers): its f L / D is
-// rounded (sharedCrackLength), so it takes the coarse real-gas table, and its flow is laminar near
+// A conduit through a crack (a mouth, a vent, a link between crack chambers): it takes the coarse
+// real-gas table, blended between the shared tables of a grid of ratio 1.2 in f L / D (its f L / D
+// changes at every update: gas::CharacteristicResolution::gridStep), and its flow is laminar near
 // equilibrium (gas::kCrackLinearFlowDeficit).
 [[nodiscard]] gas::ConduitSpec crackConduit(std::string name, int from, int to,
                                             const gas::ConduitGeometry &geometry);

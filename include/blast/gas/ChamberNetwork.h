@@ -95,7 +95,8 @@ public:
   // Applies to conduits added or updated afterwards.
   void shareCrackCharacteristics(double logStep = 0.025);
 
-  // Real-gas flow tables built so far (each costs milliseconds; conduits of equal shape share one).
+  // Real-gas flow tables built from the duct ODE so far (each costs milliseconds; conduits of equal
+  // shape share one; a conduit's blend of two of them, CharacteristicResolution::gridStep, is its own).
   [[nodiscard]] std::size_t realGasTableCount() const { return realGasTables_.size(); }
   [[nodiscard]] std::size_t stateSize() const;
   [[nodiscard]] std::vector<double> initialState() const;
@@ -233,8 +234,8 @@ private:
   [[nodiscard]] std::string nonFiniteFlow(int conduit, const char *what) const;
   void buildCharacteristics(ConduitEntry &entry) const;
   [[nodiscard]] const ConduitCharacteristic &reverseCharacteristic(const ConduitEntry &entry) const;
-  [[nodiscard]] std::shared_ptr<const ConduitCharacteristic>
-  perfectGasTable(const ConduitGeometry &geometry) const;
+  [[nodiscard]] std::shared_ptr<const ConduitCharacteristic> perfectGasTable(const ConduitGeometry &geometry,
+                                                                             double gridStep) const;
   void buildPattern() const;
   [[nodiscard]] int ventedMassSlot() const;
   void structureChanged();

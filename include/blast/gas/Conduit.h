@@ -15,9 +15,15 @@ namespace blast::gas {
 struct CharacteristicResolution {
   double nonIdealitySpacing = 1.0 / 32.0; // dv in ln Z
   int intervals = 128;                    // in Pb/P0
+  // > 0 (crack conduits, whose length changes every few steps): a real-gas duct with friction takes
+  // its table blended (RealGasCharacteristic's geometric blend) from the tables of the two nodes
+  // of a grid of this step in ln(fL/D) around it, built once and shared, instead of one from the
+  // duct ODE per length.
+  double gridStep = 0.0;
 
-  // dv = 1/8 and 16 intervals: <= 2e-4 of the flux (tests/gas/RealGasConduitTest.cpp), ~4x faster.
-  static CharacteristicResolution coarse() { return {1.0 / 8.0, 16}; }
+  // dv = 1/8 and 16 intervals: <= 2e-4 of the flux (tests/gas/RealGasConduitTest.cpp), ~4x faster;
+  // blended between the nodes of a grid of ratio 1.2 in fL/D (a crack's).
+  static CharacteristicResolution coarse() { return {1.0 / 8.0, 16, 0.18232155679395462}; }
 };
 
 struct ConduitSpec {

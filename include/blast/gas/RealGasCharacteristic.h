@@ -21,6 +21,7 @@
 #include "blast/gas/EquationOfState.h"
 
 #include <memory>
+#include <utility>
 #include <vector>
 
 namespace blast::gas {
@@ -30,6 +31,13 @@ public:
   // spacing dv in (0, 1], intervals >= 8 per column.
   RealGasCharacteristic(const ConduitGeometry &geometry, std::shared_ptr<const EquationOfState> eos,
                         FlowMode mode, double spacing = 1.0 / 32.0, int intervals = 128);
+  // A characteristic blended from the tables of neighbouring ducts (nodes of a grid in ln fL/D,
+  // ChamberNetwork): each column is the weighted geometric mean of theirs at equal u, ln Phi and
+  // its slope alike, so that all choke together (u = 1) and a power law Phi ~ (fL/D)^n, the long
+  // duct's n = -1/2, is blended exactly. Weights >= 0 summing to 1; the corners share one EOS,
+  // mode, spacing and interval count, and build their columns as the blend needs them.
+  using Corner = std::pair<std::shared_ptr<const RealGasCharacteristic>, double>;
+  RealGasCharacteristic(const ConduitGeometry &geometry, std::vector<Corner> corners);
   ~RealGasCharacteristic();
   RealGasCharacteristic(const RealGasCharacteristic &) = delete;
   RealGasCharacteristic &operator=(const RealGasCharacteristic &) = delete;
@@ -64,6 +72,7 @@ private:
     std::size_t node = 0; // in the u interval `node`, at `local` in [0, 1]
     double local = 0.0;
   };
+  [[nodiscard]] static const RealGasCharacteristic &firstCorner(const std::vector<Corner> &corners);
   [[nodiscard]] Column &values(std::size_t j) const;       // column j with its flux table
   [[nodiscard]] const Column &column(std::size_t j) const; // ... and its dPhi/dv
   [[nodiscard]] Evaluation locate(double r, double v) const;
@@ -75,6 +84,7 @@ private:
   int intervals_;
   double spacing_; // dv
   double inverseSpacing_;
+  std::vector<Corner> corners_; // a blend's tables (empty: columns built from the duct ODE)
   mutable std::vector<std::unique_ptr<Column>> columns_;
 };
 
