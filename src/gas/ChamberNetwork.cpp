@@ -255,7 +255,7 @@ std::shared_ptr<const ConduitCharacteristic> ChamberNetwork::perfectGasTable(con
   }
   // A crack's: blended between the grid's nodes (as the real-gas tables), its own.
   const FrictionCell cell = frictionCell(friction, gridStep);
-  const auto lower = shared(cell.lower);
+  auto lower = shared(cell.lower);
   if (cell.weight == 0.0) {
     return lower;
   }

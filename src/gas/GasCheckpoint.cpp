@@ -31,7 +31,7 @@ struct ChamberRecord {
 struct ConduitRecord {
   std::array<int, 3> ends{}; // from, to, friction model
   ConduitGeometry geometry;
-  std::array<double, 5> values{}; // roughness, laminar constant, dv, linear deficit, intervals
+  std::array<double, 6> values{}; // roughness, laminar constant, dv, linear deficit, intervals, grid step
 };
 
 // The network's layout: every chamber's and conduit's spec, so that chambers and conduits a run
@@ -62,7 +62,7 @@ void saveLayout(io::RestartWriter &out, const std::string &prefix, const Chamber
         {{spec.from, spec.to, static_cast<int>(spec.friction.model)},
          spec.geometry,
          {spec.friction.roughness, spec.friction.laminarConstant, spec.resolution.nonIdealitySpacing,
-          spec.linearFlowDeficit, static_cast<double>(spec.resolution.intervals)}});
+          spec.linearFlowDeficit, static_cast<double>(spec.resolution.intervals), spec.resolution.gridStep}});
   }
   out.putNested(prefix + ".conduit_names", conduitNames);
   out.putNested(prefix + ".conduit_opens_on", opensOn);
@@ -130,6 +130,7 @@ void growLayout(const io::RestartReader &in, const std::string &prefix, ChamberN
     spec.resolution.nonIdealitySpacing = r.values[2];
     spec.linearFlowDeficit = r.values[3];
     spec.resolution.intervals = static_cast<int>(r.values[4]);
+    spec.resolution.gridStep = r.values[5];
     spec.opensOn.assign(opensOn[k].begin(), opensOn[k].end());
     (void)network.addConduit(spec);
   }
