@@ -360,6 +360,9 @@ RealGasCharacteristic::Column &RealGasCharacteristic::values(std::size_t j) cons
 }
 
 const RealGasCharacteristic::Column &RealGasCharacteristic::column(std::size_t j) const {
+  if (j < ready_.size() && ready_[j] != nullptr) {
+    return *ready_[j]; // the hot path: built, with its slopes
+  }
   Column &c = values(j);
   if (!c.hasNonIdealitySlopes()) {
     if (j == 0) {
@@ -370,6 +373,10 @@ const RealGasCharacteristic::Column &RealGasCharacteristic::column(std::size_t j
       c.setNonIdealitySlopes(&lower, upper, upper, spacing_);
     }
   }
+  if (j >= ready_.size()) {
+    ready_.resize(j + 1, nullptr);
+  }
+  ready_[j] = &c;
   return c;
 }
 

@@ -86,6 +86,7 @@ private:
   double inverseSpacing_;
   std::vector<Corner> corners_; // a blend's tables (empty: columns built from the duct ODE)
   mutable std::vector<std::unique_ptr<Column>> columns_;
+  mutable std::vector<const Column *> ready_; // columns_ whose dPhi/dv is built, by index
 };
 
 } // namespace blast::gas
