@@ -2,6 +2,7 @@
 
 #include "blast/core/Error.h"
 
+#include <array>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -120,18 +121,22 @@ Enclosure ChamberEnclosure::measure(const solid::SolidModel &solid) const {
   struct Vertex {
     double x, y, u, v;
   };
-  std::vector<Vertex> polygon;
-  polygon.reserve(2 * order_.size());
   const auto vertex = [&](int n) { return Vertex{x[2 * n], x[2 * n + 1], v[2 * n], v[2 * n + 1]}; };
-  const std::size_t n = order_.size();
-  for (std::size_t k = 0; k < n; ++k) {
-    const auto &face = faces[order_[k]];
-    polygon.push_back(vertex(face[0]));
-    const int next = faces[order_[(k + 1) % n]][0];
-    if (next != face[1]) {
-      polygon.push_back(vertex(face[1]));
+  // A chain's vertices: each face's start, and its end where the next face does not start there
+  // (a crack mouth, the open end of a chain).
+  const auto chain = [&](const std::vector<std::array<int, 2>> &chainFaces, const std::vector<int> &order) {
+    std::vector<Vertex> out;
+    out.reserve(2 * order.size());
+    for (std::size_t k = 0; k < order.size(); ++k) {
+      const auto &face = chainFaces[order[k]];
+      out.push_back(vertex(face[0]));
+      if (chainFaces[order[(k + 1) % order.size()]][0] != face[1]) {
+        out.push_back(vertex(face[1]));
+      }
     }
-  }
+    return out;
+  };
+  std::vector<Vertex> polygon = chain(faces, order_);
   if (!piston_.empty()) {
     // The boundary from its open end to the axis; ahead of the piston's corner it is cut away.
     const auto pistonFaces = solid.boundaryFaces(piston_);
@@ -139,13 +144,7 @@ Enclosure ChamberEnclosure::measure(const solid::SolidModel &solid) const {
     const Vertex open = polygon.front();
     std::vector<Vertex> closed;
     if (corner.y < open.y) {
-      for (std::size_t k = 0; k < pistonOrder_.size(); ++k) {
-        const auto &face = pistonFaces[pistonOrder_[k]];
-        closed.push_back(vertex(face[0]));
-        if (k + 1 == pistonOrder_.size() || pistonFaces[pistonOrder_[k + 1]][0] != face[1]) {
-          closed.push_back(vertex(face[1]));
-        }
-      }
+      closed = chain(pistonFaces, pistonOrder_); // open: it ends at the corner
       std::size_t i = 0;
       while (i < polygon.size() && polygon[i].y > corner.y) {
         ++i;

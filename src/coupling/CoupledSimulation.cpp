@@ -438,17 +438,17 @@ CoupledSimulation::WallWork CoupledSimulation::wallWork() const {
     if (found == boundaries.end()) {
       found = boundaries.emplace(couplings_[c].boundary, solid_->pressureWork(couplings_[c].boundary)).first;
     }
+    const auto add = [&total = work.chamber[c]](const solid::PressureWork &face) {
+      total.work += face.work;
+      total.sweptVolume += face.sweptVolume;
+      total.sweptRate += face.sweptRate;
+    };
     for (int k : ownedFaces_[c]) {
-      const auto &face = found->second[static_cast<std::size_t>(k)];
-      work.chamber[c].work += face.work;
-      work.chamber[c].sweptVolume += face.sweptVolume;
-      work.chamber[c].sweptRate += face.sweptRate;
+      add(found->second[static_cast<std::size_t>(k)]);
     }
     if (!couplings_[c].piston.empty()) {
       for (const auto &face : solid_->pressureWork(couplings_[c].piston)) {
-        work.chamber[c].work += face.work;
-        work.chamber[c].sweptVolume += face.sweptVolume;
-        work.chamber[c].sweptRate += face.sweptRate;
+        add(face);
       }
     }
   }

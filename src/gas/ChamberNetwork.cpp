@@ -101,9 +101,10 @@ struct FrictionCell {
 FrictionCell frictionCell(double frictionParameter, double step) {
   const double position = std::log(frictionParameter) / step;
   const double nearest = std::round(position);
-  const double cell = std::abs(position - nearest) <= 1e-9 ? nearest : std::floor(position);
-  const double weight = std::abs(position - nearest) <= 1e-9 ? 0.0 : position - cell;
-  return {roundedKey(std::exp(cell * step)), roundedKey(std::exp((cell + 1.0) * step)), weight};
+  const bool onNode = std::abs(position - nearest) <= 1e-9;
+  const double cell = onNode ? nearest : std::floor(position);
+  return {roundedKey(std::exp(cell * step)), roundedKey(std::exp((cell + 1.0) * step)),
+          onNode ? 0.0 : position - cell};
 }
 
 // The duct a shared table is built for: the dimensionless one of its key (A_in = 1, L = D = 1,
@@ -1101,12 +1102,12 @@ const RealGasCharacteristic &ChamberNetwork::realGasReverse(const ConduitEntry &
 std::shared_ptr<const RealGasCharacteristic>
 ChamberNetwork::realGasTable(const ConduitGeometry &geometry,
                              const CharacteristicResolution &resolution) const {
-  // The key to 30 significant bits: equal geometries computed along different paths (a coupling's
-  // crack lengths rounded to shared values of f L / D) differ in their last bits.
+  // The key to 30 significant bits: equal geometries computed along different paths (a grid node's
+  // fL/D from exp(k h), the same from a conduit's L and D) differ in their last bits.
   const double ratio = roundedKey(geometry.outletArea / geometry.inletArea);
   const double friction = roundedKey(geometry.frictionParameter());
   const auto odeTable = [&](double frictionParameter) {
-    // Tables are kept for the whole run (a crack that returns to a shape finds its table again).
+    // Tables are kept for the whole run (the grid's nodes, and conduits of equal shape, share them).
     auto &table =
         realGasTables_[{ratio, frictionParameter, resolution.nonIdealitySpacing, resolution.intervals}];
     if (!table) {

@@ -1,6 +1,7 @@
 #include "blast/gas/ConduitCharacteristic.h"
 
 #include "ConduitDuct.h"
+#include "MonotoneHermite.h"
 #include "blast/core/Error.h"
 
 #include <algorithm>
@@ -8,28 +9,6 @@
 
 namespace blast::gas {
 namespace {
-
-// Fritsch-Carlson limiting of the node slopes: the cubic Hermite interpolant is then monotone
-// on every interval where the data are (Fritsch & Carlson, SIAM J. Numer. Anal. 17, 1980).
-void limitSlopes(double delta, double &slopeLeft, double &slopeRight) {
-  if (delta == 0.0) {
-    slopeLeft = 0.0;
-    slopeRight = 0.0;
-    return;
-  }
-  double alpha = slopeLeft / delta;
-  double beta = slopeRight / delta;
-  alpha = std::max(alpha, 0.0);
-  beta = std::max(beta, 0.0);
-  const double norm = alpha * alpha + beta * beta;
-  if (norm > 9.0) {
-    const double tau = 3.0 / std::sqrt(norm);
-    alpha *= tau;
-    beta *= tau;
-  }
-  slopeLeft = alpha * delta;
-  slopeRight = beta * delta;
-}
 
 // PCHIP node slopes (weighted harmonic mean of the neighbouring secants) for data without exact slopes.
 double harmonicSlope(double deltaLeft, double deltaRight) {
@@ -99,15 +78,7 @@ ConduitCharacteristic::ConduitCharacteristic(const ConduitGeometry &geometry, do
       nodes_[i].machOutSlope = std::max(deltaLeftOut, 0.0);
     }
   }
-  for (std::size_t i = 0; i < count; ++i) {
-    const double delta = (nodes_[i + 1].massFlux - nodes_[i].massFlux) / spacing_;
-    double left = nodes_[i].massFluxSlope;
-    double right = nodes_[i + 1].massFluxSlope;
-    limitSlopes(delta, left, right);
-    // A node is shared by two intervals: keep the smaller (both limits then hold).
-    nodes_[i].massFluxSlope = std::min(nodes_[i].massFluxSlope, left);
-    nodes_[i + 1].massFluxSlope = std::min(nodes_[i + 1].massFluxSlope, right);
-  }
+  detail::limitMonotone(nodes_, spacing_, &Node::massFlux, &Node::massFluxSlope);
 }
 
 std::unique_ptr<ConduitCharacteristic>

@@ -1,5 +1,6 @@
 #include "blast/gas/RealGasCharacteristic.h"
 
+#include "MonotoneHermite.h"
 #include "blast/core/Error.h"
 #include "blast/core/NumberText.h"
 #include "blast/gas/RealGasConduit.h"
@@ -18,26 +19,6 @@ namespace {
 
 // Any temperature gives the same dimensionless characteristic (the EOS contract above).
 constexpr double referenceTemperature = 1000.0;
-
-// Fritsch-Carlson limiting of the node slopes: the cubic Hermite interpolant is then monotone
-// on every interval where the data are (Fritsch & Carlson, SIAM J. Numer. Anal. 17, 1980).
-void limitSlopes(double delta, double &slopeLeft, double &slopeRight) {
-  if (delta == 0.0) {
-    slopeLeft = 0.0;
-    slopeRight = 0.0;
-    return;
-  }
-  double alpha = std::max(slopeLeft / delta, 0.0);
-  double beta = std::max(slopeRight / delta, 0.0);
-  const double norm = alpha * alpha + beta * beta;
-  if (norm > 9.0) {
-    const double tau = 3.0 / std::sqrt(norm);
-    alpha *= tau;
-    beta *= tau;
-  }
-  slopeLeft = alpha * delta;
-  slopeRight = beta * delta;
-}
 
 // Cubic Hermite basis on [0, 1], h10 and h11 already times the spacing h.
 struct HermiteValue {
@@ -118,7 +99,7 @@ public:
         machOut_[i] = solution.machOut;
       }
     }
-    limitAllSlopes();
+    detail::limitMonotone(nodes_, spacing_, &Node::flux, &Node::fluxSlope); // monotone in u
   }
 
   // The weighted geometric mean of columns that share the u nodes: ln Phi blended and dPhi/du its
@@ -170,7 +151,7 @@ public:
       node.fluxSlope =
           node.flux * linear([i](const Column &c) { return c.nodes_[i].fluxSlope / c.nodes_[i].flux; });
     }
-    limitAllSlopes();
+    detail::limitMonotone(nodes_, spacing_, &Node::flux, &Node::fluxSlope); // monotone in u
   }
 
   [[nodiscard]] const ConduitChoking &choking() const { return choking_; }
@@ -226,17 +207,6 @@ public:
   }
 
 private:
-  // Fritsch-Carlson on every interval: the cubic Hermite table is monotone in u.
-  void limitAllSlopes() {
-    for (std::size_t i = 0; i + 1 < nodes_.size(); ++i) {
-      const double delta = (nodes_[i + 1].flux - nodes_[i].flux) / spacing_;
-      double left = nodes_[i].fluxSlope;
-      double right = nodes_[i + 1].fluxSlope;
-      limitSlopes(delta, left, right);
-      nodes_[i].fluxSlope = std::min(nodes_[i].fluxSlope, left);
-      nodes_[i + 1].fluxSlope = std::min(nodes_[i + 1].fluxSlope, right);
-    }
-  }
   [[nodiscard]] double rootAt(double u) const { return chokeRoot_ * u * (2.0 - u); }
   [[nodiscard]] double rootRate(double u) const { return 2.0 * chokeRoot_ * (1.0 - u); } // ds/du
 

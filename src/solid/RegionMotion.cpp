@@ -9,16 +9,17 @@ std::vector<RegionMotion> regionMotions(const SolidModel &model) {
   const auto triangles = model.triangles();
   const auto eroded = model.erodedTriangles();
   const auto isEroded = [&](std::size_t t) { return t < eroded.size() && eroded[t] != 0; };
-  std::vector<int> regionOfGroup(mesh.groupNames.size(), -1);
-  std::vector<RegionMotion> out;
-  for (std::size_t t = 0; t < triangles.size(); ++t) {
-    const int group = mesh.triangleRegion[t];
-    if (group >= 0 && regionOfGroup[static_cast<std::size_t>(group)] < 0) {
-      regionOfGroup[static_cast<std::size_t>(group)] = 0;
+  // The groups that triangles lie in, in group order.
+  std::vector<char> isRegion(mesh.groupNames.size(), 0);
+  for (const int group : mesh.triangleRegion) {
+    if (group >= 0) {
+      isRegion[static_cast<std::size_t>(group)] = 1;
     }
   }
-  for (std::size_t g = 0; g < regionOfGroup.size(); ++g) {
-    if (regionOfGroup[g] == 0) {
+  std::vector<int> regionOfGroup(mesh.groupNames.size(), -1);
+  std::vector<RegionMotion> out;
+  for (std::size_t g = 0; g < isRegion.size(); ++g) {
+    if (isRegion[g] != 0) {
       regionOfGroup[g] = static_cast<int>(out.size());
       out.push_back({mesh.groupNames[g]});
     }
