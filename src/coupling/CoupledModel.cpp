@@ -170,6 +170,7 @@ CoupledModel loadCoupledModel(const io::InputNode &root) {
       }
     }
     c.crackFriction = node.number("crack_friction", 0.0, Range::closed(0.0, 10.0), "1");
+    c.ventRamp = node.number("vent_ramp", 0.0, Range::closed(0.0, 100.0), "m");
     if (const auto zone = node.optionalChild("effective_zone")) {
       c.zone = readEffectiveZone(*zone);
     }

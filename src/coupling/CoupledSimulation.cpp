@@ -28,6 +28,9 @@ constexpr double kCrackFloorShare = 1e-4;
 struct CoupledSimulation::Loads {
   std::vector<double> chamber;  // Pa, on each coupled chamber's boundary
   std::vector<int> faceChamber; // per crack face: the network chamber whose gas fills it, or -1
+  // Per crack face: the share of it in the effective zone, which the gas fills and loads (the
+  // volume its walls sweep counts by the same share, so that P dV stays the loads' work).
+  std::vector<double> faceShare;
   std::vector<double> face;     // Pa, per crack face
   bool held = false;            // ref. [15]'s held pressure: on the whole boundary, front or not
   // Per coupled chamber: the height (y) its boundary is loaded up to (a piston's corner; +inf).
@@ -175,7 +178,7 @@ CoupledSimulation::CoupledSimulation(std::unique_ptr<solid::SolidModel> solid,
     if (couplings_[c].cracks == CrackFlow::conduits) {
       crackChambers_[c] = std::make_unique<CrackChambers>(
           couplings_[c].chamber, enclosures_[c].group(), couplings_[c].part, couplings_[c].atmosphere,
-          couplings_[c].zone, couplings_[c].crackFriction, kCrackFloorShare * volumes_[c],
+          couplings_[c].zone, couplings_[c].ventRamp, couplings_[c].crackFriction, kCrackFloorShare * volumes_[c],
           settings_.ventUpdateTolerance);
     }
   }
@@ -259,7 +262,7 @@ void CoupledSimulation::loadSolid() {
     const int chamber = loads_->faceChamber[i];
     // While the pressure is held, the gas is not in the cracks (ref. [15]'s algorithm).
     if (chamber >= 0 && !held && faceHoldsGas(static_cast<int>(i))) {
-      loads_->face[i] = pressures_[static_cast<std::size_t>(chamber)];
+      loads_->face[i] = loads_->faceShare[i] * pressures_[static_cast<std::size_t>(chamber)];
     }
   }
   // The solid carries these pressures over the whole of its next advance.
@@ -288,12 +291,13 @@ void CoupledSimulation::updateCracks(double t) {
   const auto cracks = solid_->crackNetwork();
   const std::vector<int> claimed = std::move(loads_->faceChamber);
   loads_->faceChamber.assign(cracks.faces.size(), -1);
+  loads_->faceShare.assign(cracks.faces.size(), 0.0);
   for (std::size_t c = 0; c < couplings_.size(); ++c) {
     const auto &coupling = couplings_[c];
     auto &state = states_[c];
     if (coupling.cracks == CrackFlow::conduits) {
       auto &chambers = *crackChambers_[c];
-      chambers.update(*solid_, cracks, *network_, t, claimed, loads_->faceChamber);
+      chambers.update(*solid_, cracks, *network_, t, claimed, loads_->faceChamber, loads_->faceShare);
       state.crackVolume = chambers.totalVolume();
       state.crackLength = chambers.reachedLength();
       state.cracks = chambers.openCracks();
@@ -304,7 +308,8 @@ void CoupledSimulation::updateCracks(double t) {
     if (coupling.cracks == CrackFlow::none) {
       continue;
     }
-    const auto gas = crackGas(*solid_, cracks, enclosures_[c].group(), coupling.part, coupling.zone);
+    const auto gas =
+        crackGas(*solid_, cracks, enclosures_[c].group(), coupling.part, coupling.zone, coupling.ventRamp);
     // A face the gas reaches now joins with the space between its sides (a free expansion); a face
     // it reached before keeps the volume its walls' work gave it.
     std::map<int, double> reached;
@@ -314,6 +319,7 @@ void CoupledSimulation::updateCracks(double t) {
         continue;
       }
       loads_->faceChamber[i] = coupling.chamber;
+      loads_->faceShare[i] = gas.share[i];
       const auto last = lumpedFaces_[c].find(static_cast<int>(i));
       const bool known = last != lumpedFaces_[c].end();
       const bool kept = known && last->second > 0.0; // a face pressed shut joins anew
@@ -476,7 +482,7 @@ std::vector<double> CoupledSimulation::sweptRates() const {
     const int chamber = loads_->faceChamber[i];
     if (chamber >= 0 && drivenOf[static_cast<std::size_t>(chamber)] >= 0) {
       rate[static_cast<std::size_t>(drivenOf[static_cast<std::size_t>(chamber)])] +=
-          now.crackFace[i].sweptRate;
+          loads_->faceShare[i] * now.crackFace[i].sweptRate;
     }
   }
   return rate;
@@ -494,8 +500,10 @@ CoupledSimulation::Sweep CoupledSimulation::sweep(const WallWork &before, const 
   for (std::size_t i = 0; i < after.crackFace.size(); ++i) {
     const auto last = i < before.crackFace.size() ? before.crackFace[i] : solid::PressureWork{};
     out.work += after.crackFace[i].work - last.work;
-    out.crackFace[i] = after.crackFace[i].sweptVolume - last.sweptVolume;
     const int chamber = i < loads_->faceChamber.size() ? loads_->faceChamber[i] : -1;
+    if (chamber >= 0) {
+      out.crackFace[i] = loads_->faceShare[i] * (after.crackFace[i].sweptVolume - last.sweptVolume);
+    }
     if (chamber >= 0 && drivenOf[static_cast<std::size_t>(chamber)] >= 0) {
       out.driven[static_cast<std::size_t>(drivenOf[static_cast<std::size_t>(chamber)])] += out.crackFace[i];
     }
@@ -714,6 +722,7 @@ void CoupledSimulation::saveState(io::RestartWriter &out, const std::string &pre
   out.putRecords(prefix + ".balance", std::vector<InterfaceBalance>{balance_});
   out.put(prefix + ".load_chamber", loads_->chamber);
   out.putRecords(prefix + ".load_face_chamber", loads_->faceChamber);
+  out.put(prefix + ".load_face_share", loads_->faceShare);
   out.put(prefix + ".load_face", loads_->face);
   out.putRecords(prefix + ".driven", driven_);
   out.put(prefix + ".volumes", volumes_);
@@ -767,6 +776,7 @@ void CoupledSimulation::restoreState(const io::RestartReader &in, const std::str
   balance_ = balance.front();
   loads_->chamber = in.reals(prefix + ".load_chamber");
   loads_->faceChamber = in.records<int>(prefix + ".load_face_chamber");
+  loads_->faceShare = in.reals(prefix + ".load_face_share");
   loads_->face = in.reals(prefix + ".load_face");
   driven_ = in.records<int>(prefix + ".driven");
   volumes_ = in.reals(prefix + ".volumes");
@@ -793,6 +803,7 @@ void CoupledSimulation::restoreState(const io::RestartReader &in, const std::str
   in.expectCount(prefix + ".pressures", static_cast<std::size_t>(network_->chamberCount()),
                  pressures_.size());
   in.expectCount(prefix + ".load_face", loads_->faceChamber.size(), loads_->face.size());
+  in.expectCount(prefix + ".load_face_share", loads_->faceChamber.size(), loads_->faceShare.size());
   if (!heldVolumes_.empty()) {
     in.expectCount(prefix + ".held_volumes", driven_.size(), heldVolumes_.size());
   }

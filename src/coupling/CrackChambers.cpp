@@ -11,9 +11,10 @@ constexpr double kSmallestFloorShare = 0.1;
 } // namespace
 
 CrackChambers::CrackChambers(int chamber, int chamberGroup, BoundaryPart part, int atmosphere,
-                             EffectiveZone zone, double friction, double floorVolume, double updateTolerance)
+                             EffectiveZone zone, double ventRamp, double friction, double floorVolume,
+                             double updateTolerance)
     : chamber_(chamber), group_(chamberGroup), part_(part), atmosphere_(atmosphere), zone_(std::move(zone)),
-      friction_(friction), floorVolume_(floorVolume), tolerance_(updateTolerance) {}
+      ventRamp_(ventRamp), friction_(friction), floorVolume_(floorVolume), tolerance_(updateTolerance) {}
 
 double CrackChambers::totalVolume() const {
   double v = 0.0;
@@ -114,14 +115,14 @@ void CrackChambers::moveWalls(std::span<const double> sweptVolume) {
 
 void CrackChambers::update(const solid::SolidModel &solid, const solid::CrackNetwork &cracks,
                            gas::ChamberNetwork &network, double t, std::span<const int> claimed,
-                           std::vector<int> &faceChamber) {
+                           std::vector<int> &faceChamber, std::vector<double> &faceShare) {
   const auto x = solid.positions();
   const bool axisymmetric = solid.settings().analysis == solid::Analysis::Axisymmetric;
   const double thickness = solid.settings().thickness;
   const auto width = [&](double r) { return axisymmetric ? 2.0 * std::numbers::pi * r : thickness; };
   struct Reach {
     double volume = 0.0, length = 0.0, mouth = 0.0, apertureLength = 0.0, ventAperture = 0.0,
-           mouthWidth = 0.0, ventWidth = 0.0;
+           mouthWidth = 0.0, ventWidth = 0.0, outside = 0.0;
   };
   std::vector<Reach> reach(chambers_.size());
   const auto aperture = [](const solid::CrackFace &f) {
@@ -232,25 +233,29 @@ void CrackChambers::update(const solid::SolidModel &solid, const solid::CrackNet
         }
       }
       auto &r = reach[static_cast<std::size_t>(owner)];
-      const auto m = middle(f);
+      const auto in = faceInZone(zone_, f, x);
       const double w = aperture(f);
-      if (!zone_.contains(m[0], m[1])) {
-        if (!left) {
-          left = true;
-          r.ventAperture = std::max(r.ventAperture, w);
-          r.ventWidth = width(m[0]);
-        }
+      r.outside += (1.0 - in.share) * f.length;
+      if (in.share < 1.0 && !left) {
+        // The first face (in hop order from the chamber) that leaves the zone sets the vent.
+        left = true;
+        r.ventAperture = std::max(r.ventAperture, in.crosses ? in.edgeAperture : w);
+        r.ventWidth = width(in.crosses ? in.edgeX : in.middleX);
+      }
+      if (!(in.share > 0.0)) {
         continue;
       }
       faceChamber[static_cast<std::size_t>(i)] = chambers_[static_cast<std::size_t>(owner)].chamber;
-      r.length += f.length;
-      r.apertureLength += w * f.length;
+      faceShare[static_cast<std::size_t>(i)] = in.share;
+      const double inside = in.share * f.length;
+      r.length += inside;
+      r.apertureLength += w * inside;
       // A face the gas did not reach at the last update joins at once with the space between its
       // sides; a face it reached then keeps the volume its walls' work gave it.
       // A face closed to zero volume joins again as a new one when its sides part.
       const auto &last = counted_[static_cast<std::size_t>(f.edge)];
       const bool kept = last.owner >= 0 && last.volume > 0.0;
-      const double faceVolume = kept ? last.volume : w * f.length * width(m[0]);
+      const double faceVolume = kept ? last.volume : w * inside * width(in.middleX);
       r.volume += faceVolume;
       counted[static_cast<std::size_t>(f.edge)] = {owner, faceVolume};
       countedEdges.push_back(f.edge);
@@ -290,13 +295,15 @@ void CrackChambers::update(const solid::SolidModel &solid, const solid::CrackNet
     c.length = r.length;
     c.mouth = r.mouth;
     c.aperture = r.length > 0.0 ? r.apertureLength / r.length : 0.0;
-    c.ventAperture = r.ventAperture;
     c.longest = std::max(c.longest, r.length);
     // A closed mouth still leaks, through the aperture that spreads the floor volume over the
     // longest reach: the gas a closing crack holds goes back to its chamber instead of being
     // crushed into the floor volume (GPa pockets that pushed the faces apart, step after step).
     // (a reach of at least 1 cm, so that a crack just born does not leak wide open).
     const double leak = r.mouthWidth > 0.0 ? floorVolume_ / (std::max(c.longest, 1e-2) * r.mouthWidth) : 0.0;
+    // The vent, once the crack runs out of the zone, leaks at least as the mouth does (a slit of a
+    // few 1e-11 m where a crack leaves the zone just shut is no conduit a table can hold).
+    c.ventAperture = r.outside > 0.0 ? std::max(r.ventAperture, leak) * ventOpening(r.outside, ventRamp_) : 0.0;
     const double mouth = std::max(c.mouth, leak);
     const double reachLength = std::max(0.5 * r.length, 2.0 * mouth);
     const double meanAperture = 0.5 * (mouth + std::max(c.aperture, leak));

@@ -7,10 +7,11 @@
 namespace blast::coupling {
 
 CrackGasState crackGas(const solid::SolidModel &solid, const solid::CrackNetwork &network, int chamberGroup,
-                       const BoundaryPart &part, const EffectiveZone &zone) {
+                       const BoundaryPart &part, const EffectiveZone &zone, double ventRamp) {
   CrackGasState state;
   state.reached.assign(network.faces.size(), 0);
   state.faceVolume.assign(network.faces.size(), 0.0);
+  state.share.assign(network.faces.size(), 0.0);
   const auto x = solid.positions();
   const bool axisymmetric = solid.settings().analysis == solid::Analysis::Axisymmetric;
   const double thickness = solid.settings().thickness;
@@ -32,31 +33,32 @@ CrackGasState crackGas(const solid::SolidModel &solid, const solid::CrackNetwork
     }
     ++state.cracks;
     double inside = 0.0;
+    double outside = 0.0;
     bool vents = false;
     double ventAperture = 0.0;
     double ventWidth = 0.0;
     for (int i : crack.orderedFaces) {
       const auto &face = network.faces[i];
-      const double mx =
-          0.25 * (x[2 * face.sideA[0]] + x[2 * face.sideA[1]] + x[2 * face.sideB[0]] + x[2 * face.sideB[1]]);
-      const double my = 0.25 * (x[2 * face.sideA[0] + 1] + x[2 * face.sideA[1] + 1] +
-                                x[2 * face.sideB[0] + 1] + x[2 * face.sideB[1] + 1]);
+      const auto in = faceInZone(zone, face, x);
       const double aperture = 0.5 * (std::max(face.opening[0], 0.0) + std::max(face.opening[1], 0.0));
-      if (!zone.contains(mx, my)) {
+      outside += (1.0 - in.share) * face.length;
+      if (in.share < 1.0 && !vents) {
         // The first face out of the zone (in hop order from the chamber) sets the vent's aperture.
-        if (!vents) {
-          vents = true;
-          ventAperture = aperture;
-          ventWidth = width(mx);
-        }
+        vents = true;
+        ventAperture = in.crosses ? in.edgeAperture : aperture;
+        ventWidth = width(in.crosses ? in.edgeX : in.middleX);
+      }
+      if (!(in.share > 0.0)) {
         continue;
       }
       state.reached[i] = 1;
-      inside += face.length;
-      state.faceVolume[i] = aperture * face.length * width(mx);
+      state.share[i] = in.share;
+      inside += in.share * face.length;
+      state.faceVolume[i] = aperture * in.share * face.length * width(in.middleX);
       state.volume += state.faceVolume[i];
     }
     state.length += inside;
+    ventAperture *= ventOpening(outside, ventRamp);
     if (vents && ventAperture > 0.0) {
       ++state.vent.cracks;
       state.vent.area += ventAperture * ventWidth;

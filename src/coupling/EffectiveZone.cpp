@@ -2,6 +2,7 @@
 
 #include "blast/core/Error.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -67,6 +68,110 @@ bool EffectiveZone::contains(double x, double y) const {
   }
   }
   return false;
+}
+
+SegmentInZone EffectiveZone::clip(std::array<double, 2> a, std::array<double, 2> b) const {
+  SegmentInZone out;
+  if (shape_ == Shape::everywhere) {
+    return out;
+  }
+  const double dx = b[0] - a[0], dy = b[1] - a[1];
+  const auto keep = [&](double t) {
+    if (t > 0.0 && t < 1.0) {
+      out.crossings.push_back(t);
+    }
+  };
+  if (shape_ == Shape::circle) {
+    // |a + t d - c|^2 = R^2
+    const double fx = a[0] - center_[0], fy = a[1] - center_[1];
+    const double qa = dx * dx + dy * dy;
+    const double qb = 2.0 * (fx * dx + fy * dy);
+    const double qc = fx * fx + fy * fy - radius_ * radius_;
+    const double discriminant = qb * qb - 4.0 * qa * qc;
+    if (qa > 0.0 && discriminant > 0.0) {
+      const double root = std::sqrt(discriminant);
+      keep((-qb - root) / (2.0 * qa));
+      keep((-qb + root) / (2.0 * qa));
+    }
+  } else {
+    std::vector<std::array<double, 2>> corners = vertices_;
+    if (shape_ == Shape::rectangle) {
+      const auto lower = vertices_[0], upper = vertices_[1];
+      corners = {lower, {upper[0], lower[1]}, upper, {lower[0], upper[1]}};
+    }
+    // a + t d = p + s e; each corner counted once (s in [0, 1)).
+    for (std::size_t i = 0; i < corners.size(); ++i) {
+      const auto &p = corners[i];
+      const auto &q = corners[(i + 1) % corners.size()];
+      const double ex = q[0] - p[0], ey = q[1] - p[1];
+      const double denominator = dx * ey - dy * ex;
+      if (denominator == 0.0) {
+        continue; // parallel: a segment along an edge crosses it at the adjacent edges
+      }
+      const double px = p[0] - a[0], py = p[1] - a[1];
+      const double t = (px * ey - py * ex) / denominator;
+      const double s = (px * dy - py * dx) / denominator;
+      if (s >= 0.0 && s < 1.0) {
+        keep(t);
+      }
+    }
+  }
+  std::sort(out.crossings.begin(), out.crossings.end());
+  out.crossings.erase(std::unique(out.crossings.begin(), out.crossings.end()), out.crossings.end());
+  double share = 0.0;
+  double from = 0.0;
+  for (std::size_t i = 0; i <= out.crossings.size(); ++i) {
+    const double to = i < out.crossings.size() ? out.crossings[i] : 1.0;
+    const double t = 0.5 * (from + to);
+    if (to > from && contains(a[0] + t * dx, a[1] + t * dy)) {
+      share += to - from;
+    }
+    from = to;
+  }
+  out.share = std::clamp(share, 0.0, 1.0);
+  return out;
+}
+
+FaceInZone faceInZone(const EffectiveZone &zone, const solid::CrackFace &face, std::span<const double> x) {
+  const auto end = [&](int k) {
+    const auto a = static_cast<std::size_t>(face.sideA[static_cast<std::size_t>(k)]);
+    const auto b = static_cast<std::size_t>(face.sideB[static_cast<std::size_t>(k)]);
+    return std::array<double, 2>{0.5 * (x[2 * a] + x[2 * b]), 0.5 * (x[2 * a + 1] + x[2 * b + 1])};
+  };
+  const auto p = end(0), q = end(1);
+  FaceInZone out;
+  out.middleX = 0.5 * (p[0] + q[0]);
+  const auto clipped = zone.clip(p, q);
+  out.share = clipped.share;
+  if (clipped.crossings.empty()) {
+    return out;
+  }
+  // Leaving from the inside end: the crossing nearest it (from the first end if both are inside
+  // or both outside, where the gas's way along the face is not known).
+  const bool fromSecond = !zone.contains(p[0], p[1]) && zone.contains(q[0], q[1]);
+  const double t = fromSecond ? clipped.crossings.back() : clipped.crossings.front();
+  // The gap between the sides' nodes at an open end: a quantity of the node pair, which the faces
+  // meeting there share (the normal opening depends on each face's direction, and would jump where
+  // the boundary passes a kink of the crack).
+  const auto opening = [&](std::size_t k) {
+    if (!(face.opening[k] > 0.0)) {
+      return 0.0;
+    }
+    const auto a = static_cast<std::size_t>(face.sideA[k]);
+    const auto b = static_cast<std::size_t>(face.sideB[k]);
+    return std::hypot(x[2 * b] - x[2 * a], x[2 * b + 1] - x[2 * a + 1]);
+  };
+  out.crosses = true;
+  out.edgeAperture = (1.0 - t) * opening(0) + t * opening(1);
+  out.edgeX = p[0] + t * (q[0] - p[0]);
+  return out;
+}
+
+double ventOpening(double outside, double ramp) {
+  if (!(outside > 0.0)) {
+    return 0.0;
+  }
+  return ramp > 0.0 ? std::min(outside / ramp, 1.0) : 1.0;
 }
 
 std::string EffectiveZone::describe() const {

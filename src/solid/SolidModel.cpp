@@ -14,6 +14,7 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
+#include <optional>
 #include <queue>
 #include <type_traits>
 #include <utility>
@@ -104,6 +105,7 @@ SolidModel::SolidModel(Mesh mesh, SolidSettings settings)
   computeReferenceGeometry();
   buildTopology();
   recomputeMasses();
+  cutJoints();
   updateFragments();
   if (settings_.contact.enabled) {
     ContactParameters p;
@@ -533,9 +535,13 @@ void SolidModel::computeForces(bool accumulateWork) {
 
 void SolidModel::cohesiveForces(bool /*accumulateWork*/) {
   const auto &fr = settings_.fracture;
-  const CohesiveLaw law(fr.tensileStrength, fr.fractureEnergy, fr.softening);
+  // Joints (separated from the start) need no cohesive law, and exist also without fracture.
+  std::optional<CohesiveLaw> law;
+  if (fr.enabled) {
+    law.emplace(fr.tensileStrength, fr.fractureEnergy, fr.softening);
+  }
   const double beta2 = 1.0; // shear opening weight of the effective opening (Camacho & Ortiz)
-  const double critical = law.criticalOpening();
+  const double critical = law ? law->criticalOpening() : 0.0;
   const double handOverGap = 0.1; // of the face length
   for (auto &face : interfaces_) {
     if (face.handedOver) {
@@ -547,7 +553,9 @@ void SolidModel::cohesiveForces(bool /*accumulateWork*/) {
     const std::array<std::array<int, 2>, 2> ends{{{sideA[0], sideB[1]}, {sideA[1], sideB[0]}}};
     // A zipped end (node not yet duplicated) holds the insertion preload and no force.
     const double preload =
-        law.respond(face.initialOpening, face.initialOpening, face.initialOpening).storedEnergy;
+        !law || !(face.initialOpening > 0.0) // a joint: no initial branch
+            ? 0.0
+            : law->respond(face.initialOpening, face.initialOpening, face.initialOpening).storedEnergy;
     if (ends[0][0] == ends[0][1] && ends[1][0] == ends[1][1]) {
       face.stored = {face.weight[0] * preload, face.weight[1] * preload};
       continue;
@@ -571,19 +579,8 @@ void SolidModel::cohesiveForces(bool /*accumulateWork*/) {
       // The normal opening is counted from -initialOpening, so that the new interface carries
       // f_t at zero gap: insertion does not release the edge's traction as a shock.
       const double dn = gx * nx + gy * ny + face.initialOpening, ds = gx * tx + gy * ty;
-      const double dnPositive = std::max(dn, 0.0);
-      const double effective = std::sqrt(dnPositive * dnPositive + beta2 * ds * ds);
-      face.maxOpening[k] = std::max(face.maxOpening[k], effective);
-      const auto response = law.respond(effective, face.maxOpening[k], face.initialOpening);
-      double fx = response.stiffness * (dnPositive * nx + beta2 * ds * tx);
-      double fy = response.stiffness * (dnPositive * ny + beta2 * ds * ty);
-      double stored = response.storedEnergy;
-      if (dn < 0.0) {
-        // Zipped faces do not interpenetrate while cohesive (contact takes over once separated).
-        fx += face.penalty * dn * nx;
-        fy += face.penalty * dn * ny;
-        stored += 0.5 * face.penalty * dn * dn;
-      }
+      double fx = 0.0, fy = 0.0, stored = 0.0;
+      double dissipated = 0.0;
       if (face.separated) {
         // No cohesion left: only the pair's own penalty keeps the faces apart until they are far
         // enough apart to hand over to general contact (opposite faces of a fresh crack nearly
@@ -592,6 +589,21 @@ void SolidModel::cohesiveForces(bool /*accumulateWork*/) {
         fy = dn < 0.0 ? face.penalty * dn * ny : 0.0;
         stored = dn < 0.0 ? 0.5 * face.penalty * dn * dn : 0.0;
         apart = apart && std::hypot(gx, gy) > handOverGap * face.length0;
+      } else {
+        const double dnPositive = std::max(dn, 0.0);
+        const double effective = std::sqrt(dnPositive * dnPositive + beta2 * ds * ds);
+        face.maxOpening[k] = std::max(face.maxOpening[k], effective);
+        const auto response = law->respond(effective, face.maxOpening[k], face.initialOpening);
+        fx = response.stiffness * (dnPositive * nx + beta2 * ds * tx);
+        fy = response.stiffness * (dnPositive * ny + beta2 * ds * ty);
+        stored = response.storedEnergy;
+        dissipated = response.dissipatedEnergy;
+        if (dn < 0.0) {
+          // Zipped faces do not interpenetrate while cohesive (contact takes over once separated).
+          fx += face.penalty * dn * nx;
+          fy += face.penalty * dn * ny;
+          stored += 0.5 * face.penalty * dn * dn;
+        }
       }
       const double w = face.weight[k];
       force_[2 * p] += w * fx;
@@ -600,7 +612,7 @@ void SolidModel::cohesiveForces(bool /*accumulateWork*/) {
       force_[2 * q + 1] -= w * fy;
       face.stored[k] = w * stored;
       if (!face.separated) {
-        face.dissipated[k] = w * response.dissipatedEnergy;
+        face.dissipated[k] = w * dissipated;
       }
     }
     if (!face.separated && face.maxOpening[0] >= critical && face.maxOpening[1] >= critical) {
@@ -885,6 +897,54 @@ bool SolidModel::insertCracks() {
   return true;
 }
 
+void SolidModel::cutJoints() {
+  if (settings_.joints.empty()) {
+    return;
+  }
+  const MeshEdges edges{triangles_, triangleEdge_, edgeTriangle_, edgeLocal_, edgeInterface_};
+  std::vector<std::array<int, 2>> ends;
+  for (std::size_t j = 0; j < settings_.joints.size(); ++j) {
+    std::vector<int> path;
+    try {
+      path = jointPath(edges, X_, settings_.joints[j]);
+    } catch (const Error &e) {
+      throw Error("joint " + std::to_string(j) + ": " + std::string(e.what()).substr(std::string("joint: ").size()));
+    }
+    for (const int e : path) {
+      if (edgeInterface_[e] >= 0) {
+        continue; // crossing joints share the edge
+      }
+      Interface face;
+      face.edge = e;
+      const int t = edgeTriangle_[e][0], local = edgeLocal_[e][0];
+      const int ma = triangles_[t][local], mb = triangles_[t][(local + 1) % 3];
+      face.length0 = std::hypot(X_[2 * mb] - X_[2 * ma], X_[2 * mb + 1] - X_[2 * ma + 1]);
+      const double modulus =
+          std::max(lame_[material_[edgeTriangle_[e][0]]][1], lame_[material_[edgeTriangle_[e][1]]][1]);
+      // No cohesion and no initial branch: the faces push back only where they overlap.
+      face.penalty = settings_.fracture.penaltyFactor * 2.5 * modulus / face.length0;
+      face.initialOpening = 0.0;
+      for (int k = 0; k < 2; ++k) {
+        const int m = k == 0 ? ma : mb;
+        const double w =
+            settings_.analysis == Analysis::Axisymmetric ? 2.0 * pi * X_[2 * m] : settings_.thickness;
+        face.weight[k] = 0.5 * face.length0 * w;
+      }
+      face.separated = true;
+      edgeInterface_[e] = static_cast<int>(interfaces_.size());
+      interfaces_.push_back(face);
+      ++topologyVersion_;
+      ends.push_back({t, local});
+      ends.push_back({t, (local + 1) % 3});
+    }
+  }
+  for (const auto &[t, local] : ends) {
+    duplicateNode(triangles_[t][local]);
+  }
+  surfaceDirty_ = true;
+  fragmentsDirty_ = true;
+}
+
 void SolidModel::duplicateNode(int node) {
   const std::vector<int> fan = nodeTriangles_[node];
   if (fan.size() <= 1) {
@@ -1130,13 +1190,19 @@ std::vector<std::array<double, 4>> SolidModel::stresses() const {
   return out;
 }
 
+double SolidModel::criticalOpening() const {
+  const auto &fr = settings_.fracture;
+  // Without fracture every interface is a joint, separated from the start.
+  return fr.enabled ? CohesiveLaw(fr.tensileStrength, fr.fractureEnergy, fr.softening).criticalOpening()
+                    : std::numeric_limits<double>::infinity();
+}
+
 std::vector<double> SolidModel::triangleDamage() const {
   std::vector<double> damage(triangles_.size(), 0.0);
   if (interfaces_.empty()) {
     return damage;
   }
-  const auto &fr = settings_.fracture;
-  const double critical = CohesiveLaw(fr.tensileStrength, fr.fractureEnergy, fr.softening).criticalOpening();
+  const double critical = criticalOpening();
   for (const auto &face : interfaces_) {
     const double d =
         face.separated ? 1.0 : std::min(1.0, std::max(face.maxOpening[0], face.maxOpening[1]) / critical);
@@ -1305,8 +1371,7 @@ CrackNetwork SolidModel::crackNetwork() const {
     crackTopologyVersion_ = topologyVersion_;
   }
   CrackNetwork network = crackTopology_;
-  const auto &fr = settings_.fracture;
-  const double critical = CohesiveLaw(fr.tensileStrength, fr.fractureEnergy, fr.softening).criticalOpening();
+  const double critical = criticalOpening();
   std::vector<CrackFaceState> state(interfaces_.size());
   for (std::size_t i = 0; i < interfaces_.size(); ++i) {
     const auto &face = interfaces_[i];

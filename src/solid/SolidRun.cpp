@@ -180,6 +180,9 @@ std::unique_ptr<SolidModel> build(const io::InputNode &solid, std::vector<std::s
     settings.erosionJacobian = erosion->number("min_area_ratio", Range::open(0.0, 1.0), "1");
   }
 
+  for (const auto &joint : solid.optionalList("joints")) {
+    settings.joints.push_back({readPair(joint, "from", Range::any(), "m"), readPair(joint, "to", Range::any(), "m")});
+  }
   Mesh mesh = readMesh(solid, closedBoundaries);
   const auto conditions = solid.optionalList("boundary_conditions");
   for (const auto &bc : conditions) {
@@ -196,7 +199,7 @@ std::unique_ptr<SolidModel> build(const io::InputNode &solid, std::vector<std::s
   try {
     model = std::make_unique<SolidModel>(std::move(mesh), settings);
   } catch (const Error &e) {
-    solid.fail("", e.what());
+    solid.fail(std::string(e.what()).rfind("joint", 0) == 0 ? "joints" : "", e.what());
   }
   for (const auto &bc : conditions) {
     const auto name = bc.text("boundary");

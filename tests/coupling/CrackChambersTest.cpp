@@ -79,7 +79,7 @@ TEST_CASE("crack chambers: volumes, merges and vents", "[coupling][cracks]") {
   const int atmosphere = network.addChamber(air);
   // The zone: a circle of 0.1 m around the hole's centre.
   CrackChambers cracks(chamber, group, BoundaryPart{}, atmosphere, EffectiveZone::circle({0.2, 0.2}, 0.1),
-                       0.02, 1e-9, 1e-3);
+                       0.0, 0.02, 1e-9, 1e-3);
   const int inside1 = nodeNear(model, 0.26, 0.2);
   const int inside2 = nodeNear(model, 0.28, 0.2);
   const int inside3 = nodeNear(model, 0.14, 0.2);
@@ -94,7 +94,8 @@ TEST_CASE("crack chambers: volumes, merges and vents", "[coupling][cracks]") {
                face(21, inside3, w, l)};
   two.cracks = {crack({0, 1}, group), crack({2, 3}, group)};
   std::vector<int> loaded(two.faces.size(), -1);
-  cracks.update(model, two, network, 0.0, {}, loaded);
+  std::vector<double> share(32, 0.0);
+  cracks.update(model, two, network, 0.0, {}, loaded, share);
   REQUIRE(cracks.chambers().size() == 2);
   CHECK(cracks.chambers()[0].volume == Approx(2 * w * l + floor).epsilon(1e-12));
   CHECK(cracks.chambers()[1].volume == Approx(2 * w * l + floor).epsilon(1e-12));
@@ -115,7 +116,7 @@ TEST_CASE("crack chambers: volumes, merges and vents", "[coupling][cracks]") {
                   face(20, inside3, w, l)};
   merged.cracks = {crack({0, 1, 2, 3, 4}, group)};
   loaded.assign(merged.faces.size(), -1);
-  cracks.update(model, merged, network, 1e-6, {}, loaded);
+  cracks.update(model, merged, network, 1e-6, {}, loaded, share);
   REQUIRE(cracks.chambers().size() == 2);
   CHECK(cracks.chambers()[0].volume == Approx(3 * w * l + floor).epsilon(1e-12));
   CHECK(cracks.chambers()[1].volume == Approx(2 * w * l + floor).epsilon(1e-12));
@@ -137,7 +138,7 @@ TEST_CASE("crack chambers: volumes, merges and vents", "[coupling][cracks]") {
                   face(20, inside3, w, l), face(21, inside3, w, l)};
   vented.cracks = {crack({0, 1, 2}, group), crack({3, 4}, group)};
   loaded.assign(vented.faces.size(), -1);
-  cracks.update(model, vented, network, 2e-6, {}, loaded);
+  cracks.update(model, vented, network, 2e-6, {}, loaded, share);
   CHECK_FALSE(network.conduitOpen(2));
   // The bridge face is lost, but the chamber keeps its volume and the gas in it (it is not
   // squeezed into the rest); the face out of the zone never counted.
@@ -158,7 +159,7 @@ TEST_CASE("crack chambers: volumes, merges and vents", "[coupling][cracks]") {
   opened.faces[3].opening = {2 * w, 2 * w};
   opened.faces[4].opening = {2 * w, 2 * w};
   loaded.assign(opened.faces.size(), -1);
-  cracks.update(model, opened, network, 3e-6, {}, loaded);
+  cracks.update(model, opened, network, 3e-6, {}, loaded, share);
   CHECK(cracks.chambers()[1].joined == Approx(0.0).margin(1e-18));
   CHECK(cracks.chambers()[1].volume == Approx(2 * w * l + floor).epsilon(1e-12));
   std::vector<double> swept(32, 0.0); // by failed-edge id
@@ -187,8 +188,65 @@ TEST_CASE("crack chambers: volumes, merges and vents", "[coupling][cracks]") {
   CHECK_FALSE(cracks.holdsGas(12)); // out of the zone
   // The next update joins them anew with the gap between their sides (a free expansion).
   loaded.assign(opened.faces.size(), -1);
-  cracks.update(model, opened, network, 4e-6, {}, loaded);
+  cracks.update(model, opened, network, 4e-6, {}, loaded, share);
   CHECK(cracks.chambers()[1].volume == Approx(4 * w * l + floor).epsilon(1e-12));
   CHECK(cracks.chambers()[1].joined == Approx(4 * w * l + 0.5 * floor).epsilon(1e-12));
   CHECK(cracks.holdsGas(20));
+}
+
+// A face across the zone's boundary counts by its share inside: its volume, its length and the
+// pressure it carries; the vent takes the aperture where the face leaves the zone and opens over
+// the ramp length of crack beyond it.
+TEST_CASE("crack chambers: a face clipped at the effective zone", "[coupling][cracks][zone]") {
+  const auto model = holedBlock();
+  const int group = model.boundaryGroup("hole");
+  const int atmosphere = 1;
+  const int from = nodeNear(model, 0.26, 0.2);
+  const int to = nodeNear(model, 0.38, 0.2);
+  const auto p = model.positions();
+  const std::array<double, 2> a{p[2 * from], p[2 * from + 1]};
+  const std::array<double, 2> b{p[2 * to], p[2 * to + 1]};
+  const auto zone = EffectiveZone::circle({0.2, 0.2}, 0.1);
+  const double expected = zone.clip(a, b).share;
+  REQUIRE(expected > 0.1);
+  REQUIRE(expected < 0.9);
+  const double w = 1e-4;
+  solid::CrackFace f = face(5, from, w, std::hypot(b[0] - a[0], b[1] - a[1]));
+  f.sideA = {from, to};
+  f.sideB = {from, to};
+  f.opening = {w, 3 * w}; // along the face: w(t) = w (1 + 2 t)
+  solid::CrackNetwork one;
+  one.faces = {f};
+  one.cracks = {crack({0}, group)};
+  const double outside = (1.0 - expected) * f.length;
+  for (const double ramp : {0.0, 2.0 * outside}) {
+    gas::ChamberNetwork network(std::make_shared<gas::IdealGas>(1.4, 287.0), gas::FlowMode::consistent);
+    gas::ChamberSpec hole;
+    hole.name = "hole";
+    hole.volume = 5e-4;
+    hole.pressure = 1e7;
+    const int chamber = network.addChamber(hole, gas::VolumeLaw::external);
+    gas::ChamberSpec air;
+    air.name = "atmosphere";
+    air.reservoir = true;
+    REQUIRE(network.addChamber(air) == atmosphere);
+    CrackChambers cracks(chamber, group, BoundaryPart{}, atmosphere, zone, ramp, 0.02, 1e-9, 1e-3);
+    std::vector<int> loaded(1, -1);
+    std::vector<double> share(1, 0.0);
+    cracks.update(model, one, network, 0.0, {}, loaded, share);
+    REQUIRE(cracks.chambers().size() == 1);
+    const auto &c = cracks.chambers()[0];
+    CHECK(loaded[0] == c.chamber);
+    CHECK(share[0] == Approx(expected).epsilon(1e-14));
+    CHECK(c.length == Approx(expected * f.length).epsilon(1e-14));
+    CHECK(c.volume == Approx(2 * w * expected * f.length + 1e-9).epsilon(1e-12));
+    // The full vent (no ramp) or half of it (a ramp of twice the crack beyond the zone). The
+    // face's sides lie on the same nodes, so the gap where it leaves the zone is the leak's: the
+    // floor volume over the reach (the mouth's floor).
+    const auto p1 = model.positions();
+    const double gap = faceInZone(zone, f, p1).edgeAperture;
+    const double leak = 1e-9 / std::max(c.longest, 1e-2);
+    const double full = std::max(gap, leak);
+    CHECK(cracks.ventArea() == Approx((ramp > 0.0 ? 0.5 : 1.0) * full).epsilon(1e-12));
+  }
 }

@@ -4,6 +4,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <vector>
+
 using namespace blast::coupling;
 
 TEST_CASE("effective zone: circle, rectangle and polygon", "[coupling][zone]") {
@@ -21,4 +23,80 @@ TEST_CASE("effective zone: circle, rectangle and polygon", "[coupling][zone]") {
   REQUIRE(EffectiveZone::everywhere().contains(1e9, -1e9));
   REQUIRE_THROWS_AS(EffectiveZone::circle({0, 0}, 0.0), blast::Error);
   REQUIRE_THROWS_AS(EffectiveZone::polygon({{0, 0}, {1, 1}}), blast::Error);
+}
+
+// The share of a segment inside the zone is exact (the crossings with the boundary, each piece
+// between them tested at its middle) and moves continuously with the zone's size.
+TEST_CASE("effective zone: the share of a segment inside it", "[coupling][zone]") {
+  const auto circle = EffectiveZone::circle({0.0, 0.0}, 1.0);
+  auto clip = circle.clip({0.0, 0.0}, {2.0, 0.0});
+  CHECK(clip.share == Approx(0.5).epsilon(1e-14));
+  REQUIRE(clip.crossings.size() == 1);
+  CHECK(clip.crossings[0] == Approx(0.5).epsilon(1e-14));
+  // A chord at height 0.6: 1.6 m of 4 m.
+  clip = circle.clip({-2.0, 0.6}, {2.0, 0.6});
+  CHECK(clip.share == Approx(0.4).epsilon(1e-14));
+  REQUIRE(clip.crossings.size() == 2);
+  CHECK(clip.crossings[0] == Approx(0.3).epsilon(1e-14));
+  CHECK(clip.crossings[1] == Approx(0.7).epsilon(1e-14));
+  CHECK(circle.clip({3.0, 0.0}, {4.0, 0.0}).share == 0.0);
+  CHECK(circle.clip({0.1, 0.0}, {0.2, 0.3}).share == 1.0);
+  // Continuous in the radius: a unit segment from the centre has the share R.
+  for (const double radius : {0.3, 0.41, 0.5, 0.6999}) {
+    CHECK(EffectiveZone::circle({0.0, 0.0}, radius).clip({0.0, 0.0}, {1.0, 0.0}).share ==
+          Approx(radius).epsilon(1e-13));
+  }
+
+  const auto rectangle = EffectiveZone::rectangle({0.0, 0.0}, {2.0, 1.0});
+  CHECK(rectangle.clip({1.0, 0.5}, {3.0, 0.5}).share == Approx(0.5).epsilon(1e-14));
+  // A diagonal through a corner region: x, y = -1 + 4 t, inside for t in [0.25, 0.5].
+  CHECK(rectangle.clip({-1.0, -1.0}, {3.0, 3.0}).share == Approx(0.25).epsilon(1e-14));
+
+  // A U-shaped (non-convex) polygon: a line across both prongs is inside over 2 m of 5 m.
+  const auto u = EffectiveZone::polygon({{0, 0}, {3, 0}, {3, 2}, {2, 2}, {2, 1}, {1, 1}, {1, 2}, {0, 2}});
+  clip = u.clip({-1.0, 1.5}, {4.0, 1.5});
+  CHECK(clip.share == Approx(0.4).epsilon(1e-14));
+  CHECK(clip.crossings.size() == 4);
+  // Through the inner corner (1, 1) only: inside on both sides, the corner counted once.
+  const auto l = EffectiveZone::polygon({{0, 0}, {0, 2}, {1, 2}, {1, 1}, {2, 1}, {2, 0}});
+  CHECK(l.clip({1.5, 0.5}, {0.5, 1.5}).share == Approx(1.0).epsilon(1e-14));
+  CHECK(l.clip({0.2, 1.8}, {1.8, 1.8}).share == Approx(0.5).epsilon(1e-14));
+  CHECK(EffectiveZone::everywhere().clip({0.0, 0.0}, {1e9, 0.0}).share == 1.0);
+}
+
+TEST_CASE("effective zone: a crack face across its boundary, and the vent's opening", "[coupling][zone]") {
+  // A face from x = 0 to 1 whose sides part by 1 mm at its first end and 3 mm at its second (side
+  // B's nodes at y = 0.001 and 0.003): its midline runs from (0, 0.0005) to (1, 0.0015).
+  const std::vector<double> positions{0.0, 0.0, 1.0, 0.0, 0.0, 0.001, 1.0, 0.003};
+  blast::solid::CrackFace face;
+  face.sideA = {0, 1};
+  face.sideB = {2, 3};
+  face.opening = {1e-3, 3e-3};
+  face.length = 1.0;
+  // The zone holds the first end: the face leaves it a quarter along (to 1e-6, the midline's
+  // slope), where the sides are 1.5 mm apart.
+  auto in = faceInZone(EffectiveZone::circle({0.0, 0.0005}, 0.25), face, positions);
+  CHECK(in.share == Approx(0.25).epsilon(1e-6));
+  REQUIRE(in.crosses);
+  CHECK(in.edgeAperture == Approx(1.5e-3).epsilon(1e-6));
+  CHECK(in.edgeX == Approx(0.25).epsilon(1e-6));
+  CHECK(in.middleX == Approx(0.5).epsilon(1e-14));
+  // The zone holds the second end: the face leaves it at x = 0.75 (2.5 mm).
+  in = faceInZone(EffectiveZone::circle({1.0, 0.0015}, 0.25), face, positions);
+  CHECK(in.share == Approx(0.25).epsilon(1e-6));
+  CHECK(in.edgeAperture == Approx(2.5e-3).epsilon(1e-6));
+  CHECK(in.edgeX == Approx(0.75).epsilon(1e-6));
+  // A closed end has no gap, whatever its nodes' distance.
+  face.opening[1] = -1e-6;
+  in = faceInZone(EffectiveZone::circle({0.0, 0.0005}, 0.25), face, positions);
+  CHECK(in.edgeAperture == Approx(0.75e-3).epsilon(1e-6));
+  face.opening[1] = 3e-3;
+  in = faceInZone(EffectiveZone::everywhere(), face, positions);
+  CHECK(in.share == 1.0);
+  CHECK_FALSE(in.crosses);
+
+  CHECK(ventOpening(0.0, 0.01) == 0.0);
+  CHECK(ventOpening(0.005, 0.01) == Approx(0.5).epsilon(1e-14));
+  CHECK(ventOpening(0.02, 0.01) == 1.0);
+  CHECK(ventOpening(1e-9, 0.0) == 1.0); // no ramp: open at once
 }

@@ -62,6 +62,9 @@ struct ChamberCoupling {
   CrackFlow cracks = CrackFlow::conduits; // how the gas enters the cracks opening on the boundary
   int atmosphere = -1;                    // reservoir that cracks leaving the zone vent to; -1: none
   double crackFriction = 0.0;             // Darcy f of the crack conduits and vents (Eq. 21)
+  // m of crack beyond the zone over which a crack's vent opens to its full area (0: at once, the
+  // paper's switch; > 0 makes the run continuous in the zone's size, for a calibration of it).
+  double ventRamp = 0.0;
   // A moving wall of another body that closes the chamber (a bullet's base): its faces carry the
   // chamber's pressure, and the boundary's faces only behind its corner, until the corner passes
   // the boundary's open end (the muzzle); then `pistonEvent` fires (conduits waiting on it open)

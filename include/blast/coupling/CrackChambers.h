@@ -51,7 +51,7 @@ struct CrackChamber {
   double longest = 0.0;              // m, the longest reach so far
   double mouth = 0.0;                // m, aperture at the mouth
   double aperture = 0.0;             // m, mean over the reached faces
-  double ventAperture = 0.0;         // m, where the crack leaves the zone (0: inside)
+  double ventAperture = 0.0;         // m, where the crack leaves the zone (0: inside), x its ventOpening
   bool open = false;                 // the conduit from the chamber is open
   bool ventOpen = false;             // the vent is open
   gas::ConduitGeometry geometry;     // last geometry given to the conduit
@@ -63,16 +63,21 @@ public:
   // `floorVolume`: the volume a crack chamber has beyond its faces' (a closed crack still holds a
   // little gas, which the conduit then returns to the chamber), m^3.
   // `part`: the part of the boundary whose cracks this chamber feeds (by the crack's mouth).
+  // `ventRamp`: the crack length beyond the zone over which a vent opens to its full area (m, 0:
+  // at once; see ventOpening).
   CrackChambers(int chamber, int chamberGroup, BoundaryPart part, int atmosphere, EffectiveZone zone,
-                double friction, double floorVolume, double updateTolerance);
+                double ventRamp, double friction, double floorVolume, double updateTolerance);
 
   // Reads the cracks, adds chambers and conduits for new ones (at time t), joins the faces the
   // gas now reaches and drops those it lost, and updates the conduits' geometry. `faceChamber`
   // (per crack face of `cracks`, the network chamber whose pressure loads it, -1 none) is filled
   // for this chamber's cracks; a face set there already, or in `claimed` (the same at the last
-  // update, may be empty), belongs to another part's gas and is not taken.
+  // update, may be empty), belongs to another part's gas and is not taken. `faceShare` (per crack
+  // face, the same size) gets the share of each face taken that lies in the effective zone: the
+  // gas fills and loads only that share (a face across the zone's boundary is clipped there).
   void update(const solid::SolidModel &solid, const solid::CrackNetwork &cracks, gas::ChamberNetwork &network,
-              double t, std::span<const int> claimed, std::vector<int> &faceChamber);
+              double t, std::span<const int> claimed, std::vector<int> &faceChamber,
+              std::vector<double> &faceShare);
   // The walls of the reached faces moved: `sweptVolume` (m^3, by failed-edge id CrackFace::edge)
   // is the volume each face's sides swept under the gas pressure (the work the solid took from
   // it divided by that pressure).
@@ -103,6 +108,7 @@ private:
   BoundaryPart part_;
   int atmosphere_;
   EffectiveZone zone_;
+  double ventRamp_;
   double friction_;
   double floorVolume_;
   double tolerance_;

@@ -26,7 +26,8 @@ struct CrackVent {
 
 struct CrackGasState {
   std::vector<char> reached;      // per CrackNetwork face: the chamber's gas loads it
-  std::vector<double> faceVolume; // per CrackNetwork face: m^3 between its sides (reached faces)
+  std::vector<double> share;      // per CrackNetwork face: the share of a reached face in the zone
+  std::vector<double> faceVolume; // per CrackNetwork face: m^3 between its sides (reached share)
   double volume = 0.0;            // m^3 of the reached crack space inside the zone
   double length = 0.0;            // m, reached crack length
   int cracks = 0;                 // cracks reached from the chamber
@@ -34,8 +35,10 @@ struct CrackGasState {
 };
 
 // The cracks of `network` reached from boundary group `chamberGroup` (whose mouth lies in `part`)
-// within `zone`.
+// within `zone` (faces across its boundary clipped there: faceInZone); a vent opens over `ventRamp`
+// (m) of crack beyond the zone (ventOpening).
 [[nodiscard]] CrackGasState crackGas(const solid::SolidModel &solid, const solid::CrackNetwork &network,
-                                     int chamberGroup, const BoundaryPart &part, const EffectiveZone &zone);
+                                     int chamberGroup, const BoundaryPart &part, const EffectiveZone &zone,
+                                     double ventRamp);
 
 } // namespace blast::coupling

@@ -3,11 +3,21 @@
 // which the detonation gas loads the faces it reaches. A crack that leaves the zone lets its gas
 // escape to the atmosphere. The paper leaves its size open ("further study is required"); it is a
 // plain model value here, so that a calibration can fit it.
+#include "blast/solid/CrackNetwork.h"
+
 #include <array>
+#include <span>
 #include <string>
 #include <vector>
 
 namespace blast::coupling {
+
+// How a straight segment a -> b lies in the zone: the share of its length inside, and where the
+// boundary crosses it (parameters along a -> b in (0, 1), increasing).
+struct SegmentInZone {
+  double share = 1.0;
+  std::vector<double> crossings;
+};
 
 class EffectiveZone {
 public:
@@ -20,6 +30,10 @@ public:
   static EffectiveZone polygon(std::vector<std::array<double, 2>> vertices);
 
   [[nodiscard]] bool contains(double x, double y) const;
+  // Exact for every shape (the crossings with the circle or the polygon's edges, each piece
+  // between them tested at its middle), so that the share moves continuously with the zone's size:
+  // a calibration of the zone sees a smooth objective, not the steps of whole faces.
+  [[nodiscard]] SegmentInZone clip(std::array<double, 2> a, std::array<double, 2> b) const;
   [[nodiscard]] Shape shape() const { return shape_; }
   [[nodiscard]] std::string describe() const;
 
@@ -29,5 +43,25 @@ private:
   double radius_ = 0.0;
   std::vector<std::array<double, 2>> vertices_; // polygon, or the rectangle's two corners
 };
+
+// A crack face against the zone: the share of its midline (between the middles of its two ends)
+// inside, and, if the midline crosses the boundary, the aperture where it leaves the zone from its
+// inside end (linear along the face between the gaps of its open ends: the distance between the
+// sides' nodes, which the faces meeting at an end share, so that the aperture at the boundary is
+// continuous as the boundary moves across the faces and their kinks) and that point's x (a radius
+// in axisymmetry).
+struct FaceInZone {
+  double share = 1.0;
+  bool crosses = false;
+  double edgeAperture = 0.0; // m, at the crossing (if it crosses)
+  double edgeX = 0.0;        // m, the crossing's x
+  double middleX = 0.0;      // m, the face's middle x
+};
+[[nodiscard]] FaceInZone faceInZone(const EffectiveZone &zone, const solid::CrackFace &face,
+                                    std::span<const double> positions);
+
+// The share of a vent's full area that is open once a crack has run `outside` (m of its length)
+// beyond the zone: rising linearly over `ramp` (m; 0: fully open at once, the paper's switch).
+[[nodiscard]] double ventOpening(double outside, double ramp);
 
 } // namespace blast::coupling

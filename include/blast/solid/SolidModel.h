@@ -213,6 +213,8 @@ private:
   void applyConstraints(double time);
   void kick(double halfStep);
   bool insertCracks();
+  void cutJoints();
+  [[nodiscard]] double criticalOpening() const;
   void duplicateNode(int node);
   void updateFragments();
   void updateContactSurface();

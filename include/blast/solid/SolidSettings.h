@@ -1,10 +1,12 @@
 #pragma once
 // Everything a SolidModel needs besides its mesh and boundary conditions. SI units.
+#include "blast/solid/JointPath.h"
 #include "blast/solid/CohesiveLaw.h"
 #include "blast/solid/ElasticMaterial.h"
 
 #include <array>
 #include <map>
+#include <vector>
 #include <string>
 
 namespace blast::solid {
@@ -50,6 +52,8 @@ struct SolidSettings {
   std::map<std::string, ElasticMaterial> regionMaterials; // by region group name (optional)
   FractureSettings fracture;
   ContactSettings contact;
+  // Pre-existing cracks, cut before the run (JointPath): without cohesion, with or without fracture.
+  std::vector<Joint> joints;
   double massDamping = 0.0;                // alpha in f = -alpha m v, 1/s
   std::array<double, 2> gravity{0.0, 0.0}; // m/s^2
   double timeStepSafety = 0.5;             // fraction of the stable step, (0, 1]
