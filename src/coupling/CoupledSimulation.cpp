@@ -31,8 +31,8 @@ struct CoupledSimulation::Loads {
   // Per crack face: the share of it in the effective zone, which the gas fills and loads (the
   // volume its walls sweep counts by the same share, so that P dV stays the loads' work).
   std::vector<double> faceShare;
-  std::vector<double> face;     // Pa, per crack face
-  bool held = false;            // ref. [15]'s held pressure: on the whole boundary, front or not
+  std::vector<double> face; // Pa, per crack face
+  bool held = false;        // ref. [15]'s held pressure: on the whole boundary, front or not
   // Per coupled chamber: the height (y) its boundary is loaded up to (a piston's corner; +inf).
   std::vector<double> loadedBelow;
   std::vector<char> pistonLeft; // its piston no longer closes it
@@ -178,8 +178,8 @@ CoupledSimulation::CoupledSimulation(std::unique_ptr<solid::SolidModel> solid,
     if (couplings_[c].cracks == CrackFlow::conduits) {
       crackChambers_[c] = std::make_unique<CrackChambers>(
           couplings_[c].chamber, enclosures_[c].group(), couplings_[c].part, couplings_[c].atmosphere,
-          couplings_[c].zone, couplings_[c].ventRamp, couplings_[c].crackFriction, kCrackFloorShare * volumes_[c],
-          settings_.ventUpdateTolerance);
+          couplings_[c].zone, couplings_[c].ventRamp, couplings_[c].crackFriction,
+          kCrackFloorShare * volumes_[c], settings_.ventUpdateTolerance);
     }
   }
   if (settings_.loading == Loading::held) {

@@ -303,7 +303,8 @@ void CrackChambers::update(const solid::SolidModel &solid, const solid::CrackNet
     const double leak = r.mouthWidth > 0.0 ? floorVolume_ / (std::max(c.longest, 1e-2) * r.mouthWidth) : 0.0;
     // The vent, once the crack runs out of the zone, leaks at least as the mouth does (a slit of a
     // few 1e-11 m where a crack leaves the zone just shut is no conduit a table can hold).
-    c.ventAperture = r.outside > 0.0 ? std::max(r.ventAperture, leak) * ventOpening(r.outside, ventRamp_) : 0.0;
+    c.ventAperture =
+        r.outside > 0.0 ? std::max(r.ventAperture, leak) * ventOpening(r.outside, ventRamp_) : 0.0;
     const double mouth = std::max(c.mouth, leak);
     const double reachLength = std::max(0.5 * r.length, 2.0 * mouth);
     const double meanAperture = 0.5 * (mouth + std::max(c.aperture, leak));

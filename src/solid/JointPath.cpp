@@ -15,9 +15,10 @@ namespace {
 double distanceToSegment(std::array<double, 2> p, const Joint &joint) {
   const double dx = joint.to[0] - joint.from[0], dy = joint.to[1] - joint.from[1];
   const double squared = dx * dx + dy * dy;
-  const double t = squared > 0.0
-                       ? std::clamp(((p[0] - joint.from[0]) * dx + (p[1] - joint.from[1]) * dy) / squared, 0.0, 1.0)
-                       : 0.0;
+  const double t =
+      squared > 0.0
+          ? std::clamp(((p[0] - joint.from[0]) * dx + (p[1] - joint.from[1]) * dy) / squared, 0.0, 1.0)
+          : 0.0;
   return std::hypot(p[0] - joint.from[0] - t * dx, p[1] - joint.from[1] - t * dy);
 }
 
@@ -26,7 +27,8 @@ double distanceToSegment(std::array<double, 2> p, const Joint &joint) {
 std::vector<int> jointPath(const MeshEdges &edges, std::span<const double> nodes, const Joint &joint) {
   const std::size_t nodeCount = nodes.size() / 2;
   const auto point = [&](int n) {
-    return std::array<double, 2>{nodes[2 * static_cast<std::size_t>(n)], nodes[2 * static_cast<std::size_t>(n) + 1]};
+    return std::array<double, 2>{nodes[2 * static_cast<std::size_t>(n)],
+                                 nodes[2 * static_cast<std::size_t>(n) + 1]};
   };
   const auto nearest = [&](std::array<double, 2> p) {
     int best = -1;
@@ -76,7 +78,7 @@ std::vector<int> jointPath(const MeshEdges &edges, std::span<const double> nodes
       const auto q = point(m);
       const double length = std::hypot(q[0] - p[0], q[1] - p[1]);
       const double offset = distanceToSegment({0.5 * (p[0] + q[0]), 0.5 * (p[1] + q[1])}, joint) / length;
-      const double next = c + length * (1.0 + 10.0 * offset * offset);
+      const double next = c + length * (1.0 + offset * offset);
       if (next < cost[static_cast<std::size_t>(m)]) {
         cost[static_cast<std::size_t>(m)] = next;
         via[static_cast<std::size_t>(m)] = e;

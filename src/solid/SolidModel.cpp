@@ -908,7 +908,8 @@ void SolidModel::cutJoints() {
     try {
       path = jointPath(edges, X_, settings_.joints[j]);
     } catch (const Error &e) {
-      throw Error("joint " + std::to_string(j) + ": " + std::string(e.what()).substr(std::string("joint: ").size()));
+      throw Error("joint " + std::to_string(j) + ": " +
+                  std::string(e.what()).substr(std::string("joint: ").size()));
     }
     for (const int e : path) {
       if (edgeInterface_[e] >= 0) {

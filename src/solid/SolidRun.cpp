@@ -181,7 +181,8 @@ std::unique_ptr<SolidModel> build(const io::InputNode &solid, std::vector<std::s
   }
 
   for (const auto &joint : solid.optionalList("joints")) {
-    settings.joints.push_back({readPair(joint, "from", Range::any(), "m"), readPair(joint, "to", Range::any(), "m")});
+    settings.joints.push_back(
+        {readPair(joint, "from", Range::any(), "m"), readPair(joint, "to", Range::any(), "m")});
   }
   Mesh mesh = readMesh(solid, closedBoundaries);
   const auto conditions = solid.optionalList("boundary_conditions");

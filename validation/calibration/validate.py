@@ -33,6 +33,30 @@ for algorithm in ("bobyqa", "direct"):
                    why="reference made by the model at the known value")
     case.text(f"Twin experiment ({algorithm}): see `{case.name}/twin-{algorithm}/report.md`.\n")
 
+# A coupled twin: the borehole pressure of models/borehole-twin.yaml (gas network and jointed
+# concrete square coupled) at an effective-zone radius of 0.08 m and gamma = 1.15, made by this
+# build (so that it holds on any machine), recovered from 0.11 m and 1.5.
+twin_dir = os.path.join(case.out_dir, "coupled-twin-input")
+os.makedirs(twin_dir, exist_ok=True)
+source = os.path.join(case.case_dir, "coupled-twin")
+subprocess.run([sys.executable, os.path.join(source, "make_reference.py"), case.blastfdem, twin_dir], check=True)
+with open(os.path.join(source, "borehole-twin.yaml")) as f:
+    calibration = f.read().replace("model: ../../../models/borehole-twin.yaml",
+                                   "model: " + os.path.abspath(os.path.join(case.case_dir, "..", "..", "models",
+                                                                            "borehole-twin.yaml")))
+with open(os.path.join(twin_dir, "borehole-twin.yaml"), "w") as f:
+    f.write(calibration)
+shutil.copy(os.path.join(case.case_dir, "plot_calibration.py"), os.path.join(case.out_dir, "plot_calibration.py"))
+out, rows = calibrate(os.path.join(twin_dir, "borehole-twin.yaml"), "coupled-twin")
+for path, known, start in (("coupling.chambers.0.effective_zone.circle.radius", 0.08, 0.11), ("eos.gamma", 1.15, 1.5)):
+    # The issue's bound: 1e-3 from a start at least 30 % away. The run moves continuously with
+    # both (faces clipped at the zone's boundary, the vent's gap a quantity of the crack's nodes)
+    # and its reference carries 17 digits, so BOBYQA lands far closer; 1e-3 still fails any bias.
+    case.check(f"coupled twin: {path} (start {start}, {abs(start - known) / known:.0%} away)",
+               float(rows[path]["value"]), known, 1e-3, why="reference made by the coupled model at the known value")
+case.text("Coupled twin experiment (models/borehole-twin.yaml: a jointed concrete square whose gas vents where the "
+          f"joints leave the effective zone): see `{case.name}/coupled-twin/report.md`.\n")
+
 # Example 2: the explosion state's energy u_exp with gamma at Table 1's 1.15 (preferred), and
 # gamma with u_exp held at Table 1's Q_exp (the alternative), side by side.
 q_exp, cv_t_exp = 6.28e6, 264.0 * 4920.0 / 0.15  # J/kg: Table 1's Q_exp and Cv T_exp

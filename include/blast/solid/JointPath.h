@@ -18,10 +18,11 @@ struct Joint {
 };
 
 // The interior edges (ids of `edges`) of the cheapest path over the mesh's edges from the node
-// nearest `from` to the node nearest `to`. An edge costs its length times 1 + 10 (d / L)^2, d the
+// nearest `from` to the node nearest `to`. An edge costs its length times 1 + (d / L)^2, d the
 // distance of its middle from the joint's line and L its length: edges along the line cost their
-// length, an edge one length off it 11 times that. `nodes`: x, y per node. Throws if the two ends
-// are one node or no interior path joins them.
+// length, an edge one length off it twice that (a heavier weight hugs the line with a zigzag up to
+// 1.5 times as long; this one keeps the chain within an element of the line and ~10 % longer). `nodes`: x, y
+// per node. Throws if the two ends are one node or no interior path joins them.
 [[nodiscard]] std::vector<int> jointPath(const MeshEdges &edges, std::span<const double> nodes,
                                          const Joint &joint);
 

@@ -1,13 +1,13 @@
 #pragma once
 // Everything a SolidModel needs besides its mesh and boundary conditions. SI units.
-#include "blast/solid/JointPath.h"
 #include "blast/solid/CohesiveLaw.h"
 #include "blast/solid/ElasticMaterial.h"
+#include "blast/solid/JointPath.h"
 
 #include <array>
 #include <map>
-#include <vector>
 #include <string>
+#include <vector>
 
 namespace blast::solid {
 
