@@ -6,9 +6,10 @@ title: A borehole in a concrete square, gas and solid coupled, for a twin calibr
 # chambers, and where a joint passes the effective zone (a circle around the hole) it vents to
 # the atmosphere: 30 % of the gas leaves in 0.3 ms. The zone's radius and the products' gamma are what
 # validation/calibration/coupled-twin recovers from the borehole pressure this model makes.
-# The vent opens over 1 cm of crack beyond the zone (vent_ramp) and the coupling updates the
-# cracks' conduits at every change (vent_update_tolerance), so that the run moves continuously
-# with the zone's radius; the macro step is one solid step.
+# The joints run past the zone from the start, so its vents open as the joints do, not when a
+# crack's tip passes the boundary (vent_ramp, 1 cm, would smooth that); the coupling updates the
+# cracks' conduits at every change (vent_update_tolerance) and the macro step is one solid step,
+# so that the run moves continuously with the zone's radius.
 eos:
   model: density-power     # Eq. (13), the paper's Table 1 constants for nitroglycerin
   gamma: 1.15

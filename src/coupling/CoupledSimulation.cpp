@@ -163,6 +163,12 @@ CoupledSimulation::CoupledSimulation(std::unique_ptr<solid::SolidModel> solid,
     return i < loads->face.size() ? loads->face[i] : 0.0;
   });
 
+  // A crack's gas enters at a chamber's wall: its faces are ordered from there.
+  std::vector<int> origins;
+  for (const auto &enclosure : enclosures_) {
+    origins.push_back(enclosure.group());
+  }
+  solid_->setCrackOrigins(std::move(origins));
   measureEnclosures();
   for (std::size_t c = 0; c < n; ++c) {
     volumes_.push_back(states_[c].holeVolume);

@@ -153,6 +153,7 @@ void CrackChambers::update(const solid::SolidModel &solid, const solid::CrackNet
   std::vector<std::pair<int, int>> meeting(meshNode.size(), {-1, -1});
   std::vector<std::size_t> met;
   const auto ownerOf = [&](const solid::CrackFace &f) { return owner_[static_cast<std::size_t>(f.edge)]; };
+  const auto gaps = crackEndGaps(cracks);
   for (const auto &crack : cracks.cracks) {
     if (!crack.touches(group_) || crack.orderedFaces.empty()) {
       continue;
@@ -233,7 +234,7 @@ void CrackChambers::update(const solid::SolidModel &solid, const solid::CrackNet
         }
       }
       auto &r = reach[static_cast<std::size_t>(owner)];
-      const auto in = faceInZone(zone_, f, x);
+      const auto in = faceInZone(zone_, f, x, gaps[static_cast<std::size_t>(i)]);
       const double w = aperture(f);
       r.outside += (1.0 - in.share) * f.length;
       if (in.share < 1.0 && !left) {
@@ -301,10 +302,12 @@ void CrackChambers::update(const solid::SolidModel &solid, const solid::CrackNet
     // crushed into the floor volume (GPa pockets that pushed the faces apart, step after step).
     // (a reach of at least 1 cm, so that a crack just born does not leak wide open).
     const double leak = r.mouthWidth > 0.0 ? floorVolume_ / (std::max(c.longest, 1e-2) * r.mouthWidth) : 0.0;
-    // The vent, once the crack runs out of the zone, leaks at least as the mouth does (a slit of a
-    // few 1e-11 m where a crack leaves the zone just shut is no conduit a table can hold).
-    c.ventAperture =
-        r.outside > 0.0 ? std::max(r.ventAperture, leak) * ventOpening(r.outside, ventRamp_) : 0.0;
+    // A crack open where it leaves the zone vents through at least the mouth's leak (a slit of a
+    // few 1e-11 m, where a crack leaves the zone barely open, is no conduit a table can hold); the
+    // ramp scales its area, not its hydraulic diameter.
+    const bool vents = r.outside > 0.0 && r.ventAperture > 0.0 && r.ventWidth > 0.0;
+    c.ventAperture = vents ? std::max(r.ventAperture, leak) : 0.0;
+    const double ventShare = ventOpening(r.outside, ventRamp_);
     const double mouth = std::max(c.mouth, leak);
     const double reachLength = std::max(0.5 * r.length, 2.0 * mouth);
     const double meanAperture = 0.5 * (mouth + std::max(c.aperture, leak));
@@ -314,10 +317,10 @@ void CrackChambers::update(const solid::SolidModel &solid, const solid::CrackNet
     const gas::ConduitGeometry mouthGeometry{mouth * r.mouthWidth, mouth * r.mouthWidth, reachLength,
                                              mouthDiameter, friction_};
     setGeometry(network, c.conduit, mouthGeometry, c.geometry, c.open, mouth > 0.0);
-    if (atmosphere_ >= 0 && c.ventAperture > 0.0) {
+    if (atmosphere_ >= 0 && c.ventAperture > 0.0 && ventShare > 0.0) {
       const double ventDiameter = gas::slitHydraulicDiameter(c.ventAperture);
-      const gas::ConduitGeometry ventGeometry{c.ventAperture * r.ventWidth, c.ventAperture * r.ventWidth,
-                                              reachLength, ventDiameter, friction_};
+      const double ventArea = ventShare * c.ventAperture * r.ventWidth;
+      const gas::ConduitGeometry ventGeometry{ventArea, ventArea, reachLength, ventDiameter, friction_};
       if (c.vent < 0) {
         c.vent = network.addConduit(
             crackConduit(network.chamber(c.chamber).name + "_vent", c.chamber, atmosphere_, ventGeometry));

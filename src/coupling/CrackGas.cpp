@@ -13,6 +13,7 @@ CrackGasState crackGas(const solid::SolidModel &solid, const solid::CrackNetwork
   state.faceVolume.assign(network.faces.size(), 0.0);
   state.share.assign(network.faces.size(), 0.0);
   const auto x = solid.positions();
+  const auto gaps = crackEndGaps(network);
   const bool axisymmetric = solid.settings().analysis == solid::Analysis::Axisymmetric;
   const double thickness = solid.settings().thickness;
   // Out-of-plane measure of a slit at radius r.
@@ -39,7 +40,7 @@ CrackGasState crackGas(const solid::SolidModel &solid, const solid::CrackNetwork
     double ventWidth = 0.0;
     for (int i : crack.orderedFaces) {
       const auto &face = network.faces[i];
-      const auto in = faceInZone(zone, face, x);
+      const auto in = faceInZone(zone, face, x, gaps[static_cast<std::size_t>(i)]);
       const double aperture = 0.5 * (std::max(face.opening[0], 0.0) + std::max(face.opening[1], 0.0));
       outside += (1.0 - in.share) * face.length;
       if (in.share < 1.0 && !vents) {
@@ -58,10 +59,10 @@ CrackGasState crackGas(const solid::SolidModel &solid, const solid::CrackNetwork
       state.volume += state.faceVolume[i];
     }
     state.length += inside;
-    ventAperture *= ventOpening(outside, ventRamp);
-    if (vents && ventAperture > 0.0) {
+    const double ventShare = ventOpening(outside, ventRamp); // of the area, not the aperture
+    if (vents && ventAperture > 0.0 && ventShare > 0.0) {
       ++state.vent.cracks;
-      state.vent.area += ventAperture * ventWidth;
+      state.vent.area += ventShare * ventAperture * ventWidth;
       state.vent.aperture = std::max(state.vent.aperture, ventAperture);
       state.vent.length = std::max(state.vent.length, inside);
     }

@@ -132,7 +132,36 @@ SegmentInZone EffectiveZone::clip(std::array<double, 2> a, std::array<double, 2>
   return out;
 }
 
-FaceInZone faceInZone(const EffectiveZone &zone, const solid::CrackFace &face, std::span<const double> x) {
+std::vector<std::array<double, 2>> crackEndGaps(const solid::CrackNetwork &cracks) {
+  // By the pair's lower node id (dense): a node lies on one side of one crack, so its pair is one,
+  // but at a branch of three or more sides, where the pairs that share a node are averaged.
+  int nodes = 0;
+  for (const auto &f : cracks.faces) {
+    nodes = std::max({nodes, f.sideA[0] + 1, f.sideA[1] + 1, f.sideB[0] + 1, f.sideB[1] + 1});
+  }
+  std::vector<double> sum(static_cast<std::size_t>(nodes), 0.0);
+  std::vector<int> count(static_cast<std::size_t>(nodes), 0);
+  const auto key = [](const solid::CrackFace &f, std::size_t k) {
+    return static_cast<std::size_t>(std::min(f.sideA[k], f.sideB[k]));
+  };
+  for (const auto &f : cracks.faces) {
+    for (std::size_t k = 0; k < 2; ++k) {
+      sum[key(f, k)] += std::max(f.opening[k], 0.0);
+      ++count[key(f, k)];
+    }
+  }
+  std::vector<std::array<double, 2>> gaps(cracks.faces.size());
+  for (std::size_t i = 0; i < cracks.faces.size(); ++i) {
+    for (std::size_t k = 0; k < 2; ++k) {
+      const std::size_t at = key(cracks.faces[i], k);
+      gaps[i][k] = sum[at] / count[at];
+    }
+  }
+  return gaps;
+}
+
+FaceInZone faceInZone(const EffectiveZone &zone, const solid::CrackFace &face, std::span<const double> x,
+                      std::array<double, 2> endGaps) {
   const auto end = [&](int k) {
     const auto a = static_cast<std::size_t>(face.sideA[static_cast<std::size_t>(k)]);
     const auto b = static_cast<std::size_t>(face.sideB[static_cast<std::size_t>(k)]);
@@ -150,19 +179,8 @@ FaceInZone faceInZone(const EffectiveZone &zone, const solid::CrackFace &face, s
   // or both outside, where the gas's way along the face is not known).
   const bool fromSecond = !zone.contains(p[0], p[1]) && zone.contains(q[0], q[1]);
   const double t = fromSecond ? clipped.crossings.back() : clipped.crossings.front();
-  // The gap between the sides' nodes at an open end: a quantity of the node pair, which the faces
-  // meeting there share (the normal opening depends on each face's direction, and would jump where
-  // the boundary passes a kink of the crack).
-  const auto opening = [&](std::size_t k) {
-    if (!(face.opening[k] > 0.0)) {
-      return 0.0;
-    }
-    const auto a = static_cast<std::size_t>(face.sideA[k]);
-    const auto b = static_cast<std::size_t>(face.sideB[k]);
-    return std::hypot(x[2 * b] - x[2 * a], x[2 * b + 1] - x[2 * a + 1]);
-  };
   out.crosses = true;
-  out.edgeAperture = (1.0 - t) * opening(0) + t * opening(1);
+  out.edgeAperture = (1.0 - t) * endGaps[0] + t * endGaps[1];
   out.edgeX = p[0] + t * (q[0] - p[0]);
   return out;
 }

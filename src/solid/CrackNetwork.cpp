@@ -22,7 +22,8 @@ double CrackNetwork::totalLength() const {
 }
 
 CrackNetwork crackTopology(std::span<const int> failedEdges, const MeshEdges &edges,
-                           std::span<const int> meshNode, std::span<const std::vector<int>> meshNodeGroups) {
+                           std::span<const int> meshNode, std::span<const std::vector<int>> meshNodeGroups,
+                           std::span<const int> origins) {
   CrackNetwork network;
   const std::size_t count = failedEdges.size();
   std::vector<int> parent(count);
@@ -70,8 +71,14 @@ CrackNetwork crackTopology(std::span<const int> failedEdges, const MeshEdges &ed
       crack.orderedFaces = crack.faces;
       continue;
     }
-    // Breadth-first from the faces on the first touched boundary, over shared mesh nodes.
-    const int group = crack.boundaries.front();
+    // Breadth-first from the faces on its origin, over shared mesh nodes.
+    int group = crack.boundaries.front();
+    for (const int origin : origins) {
+      if (crack.touches(origin)) {
+        group = origin;
+        break;
+      }
+    }
     std::queue<int> frontier;
     for (int i : crack.faces) {
       for (int node : network.faces[i].sideA) {

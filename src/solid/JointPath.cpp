@@ -1,6 +1,7 @@
 #include "blast/solid/JointPath.h"
 
 #include "blast/core/Error.h"
+#include "blast/core/NumberText.h"
 
 #include <algorithm>
 #include <cmath>
@@ -47,15 +48,34 @@ std::vector<int> jointPath(const MeshEdges &edges, std::span<const double> nodes
   if (start < 0 || start == goal) {
     throw Error("joint: its two ends are nearest to one node of the mesh (a joint needs at least one edge)");
   }
-  // Interior edges by node.
+  // Interior edges by node; the boundary's nodes, and the longest edge at each node.
   std::vector<std::vector<std::pair<int, int>>> neighbours(nodeCount); // (node, edge)
+  std::vector<char> onBoundary(nodeCount, 0);
+  std::vector<double> longest(nodeCount, 0.0);
   for (std::size_t e = 0; e < edges.edgeTriangle.size(); ++e) {
+    const auto ends = edges.nodes(edges.edgeTriangle[e][0], edges.edgeLocal[e][0]);
+    const auto p = point(ends[0]), q = point(ends[1]);
+    for (const int n : ends) {
+      longest[static_cast<std::size_t>(n)] =
+          std::max(longest[static_cast<std::size_t>(n)], std::hypot(q[0] - p[0], q[1] - p[1]));
+    }
     if (edges.edgeTriangle[e][1] < 0) {
+      onBoundary[static_cast<std::size_t>(ends[0])] = 1;
+      onBoundary[static_cast<std::size_t>(ends[1])] = 1;
       continue;
     }
-    const auto ends = edges.nodes(edges.edgeTriangle[e][0], edges.edgeLocal[e][0]);
     neighbours[static_cast<std::size_t>(ends[0])].emplace_back(ends[1], static_cast<int>(e));
     neighbours[static_cast<std::size_t>(ends[1])].emplace_back(ends[0], static_cast<int>(e));
+  }
+  // Each end within an element of its node: an end far outside the body is a mistake.
+  for (const auto &[end, node] : {std::pair{joint.from, start}, std::pair{joint.to, goal}}) {
+    const auto at = point(node);
+    const double off = std::hypot(at[0] - end[0], at[1] - end[1]);
+    if (off > longest[static_cast<std::size_t>(node)]) {
+      throw Error("joint: its end (" + numberText(end[0]) + ", " + numberText(end[1]) + ") m lies " +
+                  numberText(off) +
+                  " m from the nearest node of the mesh, more than an element (outside the body?)");
+    }
   }
   // Dijkstra from the start.
   std::vector<double> cost(nodeCount, std::numeric_limits<double>::infinity());
@@ -75,6 +95,9 @@ std::vector<int> jointPath(const MeshEdges &edges, std::span<const double> nodes
     }
     const auto p = point(n);
     for (const auto &[m, e] : neighbours[static_cast<std::size_t>(n)]) {
+      if (onBoundary[static_cast<std::size_t>(m)] != 0 && m != goal) {
+        continue; // a cut through a boundary node would part the body there
+      }
       const auto q = point(m);
       const double length = std::hypot(q[0] - p[0], q[1] - p[1]);
       const double offset = distanceToSegment({0.5 * (p[0] + q[0]), 0.5 * (p[1] + q[1])}, joint) / length;
@@ -90,12 +113,23 @@ std::vector<int> jointPath(const MeshEdges &edges, std::span<const double> nodes
     throw Error("joint: no chain of interior mesh edges joins its two ends");
   }
   std::vector<int> path;
+  double chain = 0.0;
   for (int n = goal; n != start;) {
     const int e = via[static_cast<std::size_t>(n)];
     path.push_back(e);
     const auto ends = edges.nodes(edges.edgeTriangle[static_cast<std::size_t>(e)][0],
                                   edges.edgeLocal[static_cast<std::size_t>(e)][0]);
-    n = ends[0] == n ? ends[1] : ends[0];
+    const int next = ends[0] == n ? ends[1] : ends[0];
+    const auto p = point(n), q = point(next);
+    chain += std::hypot(q[0] - p[0], q[1] - p[1]);
+    n = next;
+  }
+  const double line = std::hypot(joint.to[0] - joint.from[0], joint.to[1] - joint.from[1]);
+  const double slack = longest[static_cast<std::size_t>(start)] + longest[static_cast<std::size_t>(goal)];
+  if (chain > 1.5 * line + slack) {
+    throw Error("joint: the chain of interior mesh edges between its ends is " + numberText(chain) +
+                " m long against the line's " + numberText(line) +
+                " m (a hole or the body's edge in the way)");
   }
   std::reverse(path.begin(), path.end());
   return path;

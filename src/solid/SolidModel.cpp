@@ -11,6 +11,7 @@
 #include "blast/solid/StableTimeStep.h"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <limits>
 #include <numeric>
@@ -593,6 +594,7 @@ void SolidModel::cohesiveForces(bool /*accumulateWork*/) {
         const double dnPositive = std::max(dn, 0.0);
         const double effective = std::sqrt(dnPositive * dnPositive + beta2 * ds * ds);
         face.maxOpening[k] = std::max(face.maxOpening[k], effective);
+        assert(law); // only joints exist without fracture, and they are separated
         const auto response = law->respond(effective, face.maxOpening[k], face.initialOpening);
         fx = response.stiffness * (dnPositive * nx + beta2 * ds * tx);
         fy = response.stiffness * (dnPositive * ny + beta2 * ds * ty);
@@ -1191,6 +1193,11 @@ std::vector<std::array<double, 4>> SolidModel::stresses() const {
   return out;
 }
 
+void SolidModel::setCrackOrigins(std::vector<int> groups) {
+  crackOrigins_ = std::move(groups);
+  crackTopologyVersion_ = ~std::uint64_t{0}; // ordered anew
+}
+
 double SolidModel::criticalOpening() const {
   const auto &fr = settings_.fracture;
   // Without fracture every interface is a joint, separated from the start.
@@ -1368,7 +1375,7 @@ CrackNetwork SolidModel::crackNetwork() const {
     }
     crackTopology_ =
         crackTopology(failed, {triangles_, triangleEdge_, edgeTriangle_, edgeLocal_, edgeInterface_},
-                      meshNode_, meshNodeGroups_);
+                      meshNode_, meshNodeGroups_, crackOrigins_);
     crackTopologyVersion_ = topologyVersion_;
   }
   CrackNetwork network = crackTopology_;

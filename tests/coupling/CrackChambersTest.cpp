@@ -240,13 +240,12 @@ TEST_CASE("crack chambers: a face clipped at the effective zone", "[coupling][cr
     CHECK(share[0] == Approx(expected).epsilon(1e-14));
     CHECK(c.length == Approx(expected * f.length).epsilon(1e-14));
     CHECK(c.volume == Approx(2 * w * expected * f.length + 1e-9).epsilon(1e-12));
-    // The full vent (no ramp) or half of it (a ramp of twice the crack beyond the zone). The
-    // face's sides lie on the same nodes, so the gap where it leaves the zone is the leak's: the
-    // floor volume over the reach (the mouth's floor).
-    const auto p1 = model.positions();
-    const double gap = faceInZone(zone, f, p1).edgeAperture;
-    const double leak = 1e-9 / std::max(c.longest, 1e-2);
-    const double full = std::max(gap, leak);
+    // The full vent (no ramp) or half of it (a ramp of twice the crack beyond the zone): the
+    // aperture where the face leaves the zone, w (1 + 2 t), over the whole thickness.
+    const double t = zone.clip(a, b).crossings.front();
+    const double full = w * (1.0 + 2.0 * t);
+    CHECK(faceInZone(zone, f, model.positions(), crackEndGaps(one)[0]).edgeAperture ==
+          Approx(full).epsilon(1e-12));
     CHECK(cracks.ventArea() == Approx((ramp > 0.0 ? 0.5 : 1.0) * full).epsilon(1e-12));
   }
 }

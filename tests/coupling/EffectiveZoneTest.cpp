@@ -65,35 +65,45 @@ TEST_CASE("effective zone: the share of a segment inside it", "[coupling][zone]"
 }
 
 TEST_CASE("effective zone: a crack face across its boundary, and the vent's opening", "[coupling][zone]") {
-  // A face from x = 0 to 1 whose sides part by 1 mm at its first end and 3 mm at its second (side
-  // B's nodes at y = 0.001 and 0.003): its midline runs from (0, 0.0005) to (1, 0.0015).
-  const std::vector<double> positions{0.0, 0.0, 1.0, 0.0, 0.0, 0.001, 1.0, 0.003};
+  // A face along y = 0.001 from x = 0 to 1 (sides at y = 0 and 0.002) whose ends open 1 mm and 3 mm.
+  const std::vector<double> positions{0.0, 0.0, 1.0, 0.0, 0.0, 0.002, 1.0, 0.002};
   blast::solid::CrackFace face;
   face.sideA = {0, 1};
   face.sideB = {2, 3};
   face.opening = {1e-3, 3e-3};
   face.length = 1.0;
-  // The zone holds the first end: the face leaves it a quarter along (to 1e-6, the midline's
-  // slope), where the sides are 1.5 mm apart.
-  auto in = faceInZone(EffectiveZone::circle({0.0, 0.0005}, 0.25), face, positions);
-  CHECK(in.share == Approx(0.25).epsilon(1e-6));
+  const std::array<double, 2> gaps{1e-3, 3e-3};
+  // The zone holds the first end: the face leaves it at x = 0.25, where the aperture is 1.5 mm.
+  auto in = faceInZone(EffectiveZone::circle({0.0, 0.001}, 0.25), face, positions, gaps);
+  CHECK(in.share == Approx(0.25).epsilon(1e-12));
   REQUIRE(in.crosses);
-  CHECK(in.edgeAperture == Approx(1.5e-3).epsilon(1e-6));
-  CHECK(in.edgeX == Approx(0.25).epsilon(1e-6));
+  CHECK(in.edgeAperture == Approx(1.5e-3).epsilon(1e-12));
+  CHECK(in.edgeX == Approx(0.25).epsilon(1e-12));
   CHECK(in.middleX == Approx(0.5).epsilon(1e-14));
   // The zone holds the second end: the face leaves it at x = 0.75 (2.5 mm).
-  in = faceInZone(EffectiveZone::circle({1.0, 0.0015}, 0.25), face, positions);
-  CHECK(in.share == Approx(0.25).epsilon(1e-6));
-  CHECK(in.edgeAperture == Approx(2.5e-3).epsilon(1e-6));
-  CHECK(in.edgeX == Approx(0.75).epsilon(1e-6));
-  // A closed end has no gap, whatever its nodes' distance.
-  face.opening[1] = -1e-6;
-  in = faceInZone(EffectiveZone::circle({0.0, 0.0005}, 0.25), face, positions);
-  CHECK(in.edgeAperture == Approx(0.75e-3).epsilon(1e-6));
-  face.opening[1] = 3e-3;
-  in = faceInZone(EffectiveZone::everywhere(), face, positions);
+  in = faceInZone(EffectiveZone::circle({1.0, 0.001}, 0.25), face, positions, gaps);
+  CHECK(in.share == Approx(0.25).epsilon(1e-12));
+  CHECK(in.edgeAperture == Approx(2.5e-3).epsilon(1e-12));
+  CHECK(in.edgeX == Approx(0.75).epsilon(1e-12));
+  in = faceInZone(EffectiveZone::everywhere(), face, positions, gaps);
   CHECK(in.share == 1.0);
   CHECK_FALSE(in.crosses);
+
+  // Two faces meeting at a kink share the opening at their common node pair (the mean of their
+  // normal openings there); a pressed end counts 0.
+  blast::solid::CrackNetwork kinked;
+  kinked.faces.resize(2);
+  kinked.faces[0].sideA = {0, 1};
+  kinked.faces[0].sideB = {5, 4};
+  kinked.faces[0].opening = {1e-3, 2e-3};
+  kinked.faces[1].sideA = {4, 7}; // the other side first: the pair is (1, 4) still
+  kinked.faces[1].sideB = {1, 6};
+  kinked.faces[1].opening = {3e-3, -1e-6};
+  const auto shared = crackEndGaps(kinked);
+  CHECK(shared[0][0] == Approx(1e-3).epsilon(1e-14));
+  CHECK(shared[0][1] == Approx(2.5e-3).epsilon(1e-14));
+  CHECK(shared[1][0] == Approx(2.5e-3).epsilon(1e-14));
+  CHECK(shared[1][1] == 0.0);
 
   CHECK(ventOpening(0.0, 0.01) == 0.0);
   CHECK(ventOpening(0.005, 0.01) == Approx(0.5).epsilon(1e-14));

@@ -43,8 +43,8 @@ TEST_CASE("joints: a chain of mesh edges along the line splits the block", "[sol
   double length = 0.0;
   for (const auto &face : cracks.faces) {
     length += face.length;
-    const double middle = 0.25 * (x[2 * face.sideA[0]] + x[2 * face.sideA[1]] + x[2 * face.sideB[0]] +
-                                  x[2 * face.sideB[1]]);
+    const double middle =
+        0.25 * (x[2 * face.sideA[0]] + x[2 * face.sideA[1]] + x[2 * face.sideB[0]] + x[2 * face.sideB[1]]);
     CHECK(std::abs(middle - 0.2) < 0.02);
     CHECK(face.separated);
   }
@@ -80,8 +80,11 @@ TEST_CASE("joints: a chain of mesh edges along the line splits the block", "[sol
   }
 }
 
-TEST_CASE("joints: the ends must be two nodes apart", "[solid][joints]") {
+TEST_CASE("joints: ends two nodes apart, each within an element of its node", "[solid][joints]") {
   auto s = jointedSettings();
   s.joints = {{{0.2, 0.1}, {0.2001, 0.1}}};
   REQUIRE_THROWS_AS(SolidModel(block(), s), blast::Error);
+  // An end far outside the block (0.3 m above its top) is a mistake, not the nearest node.
+  s.joints = {{{0.2, 0.0}, {0.2, 0.5}}};
+  REQUIRE_THROWS_WITH(SolidModel(block(), s), Catch::Contains("more than an element"));
 }

@@ -51,7 +51,7 @@ struct CrackChamber {
   double longest = 0.0;              // m, the longest reach so far
   double mouth = 0.0;                // m, aperture at the mouth
   double aperture = 0.0;             // m, mean over the reached faces
-  double ventAperture = 0.0;         // m, where the crack leaves the zone (0: inside), x its ventOpening
+  double ventAperture = 0.0;         // m, where the crack leaves the zone (0: inside or shut there)
   bool open = false;                 // the conduit from the chamber is open
   bool ventOpen = false;             // the vent is open
   gas::ConduitGeometry geometry;     // last geometry given to the conduit

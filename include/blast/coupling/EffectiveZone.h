@@ -44,10 +44,15 @@ private:
   std::vector<std::array<double, 2>> vertices_; // polygon, or the rectangle's two corners
 };
 
+// The opening at each end of each crack face as one number per pair of side nodes: the mean of the
+// normal openings (>= 0) of the faces that end at that pair. Each face measures its opening
+// normal to itself, so at a kink of the crack its neighbours' openings differ; this mean is shared
+// (the distance between the nodes would be shared too, but counts sliding as opening).
+[[nodiscard]] std::vector<std::array<double, 2>> crackEndGaps(const solid::CrackNetwork &cracks);
+
 // A crack face against the zone: the share of its midline (between the middles of its two ends)
 // inside, and, if the midline crosses the boundary, the aperture where it leaves the zone from its
-// inside end (linear along the face between the gaps of its open ends: the distance between the
-// sides' nodes, which the faces meeting at an end share, so that the aperture at the boundary is
+// inside end (linear along the face between its `endGaps`, so that the aperture at the boundary is
 // continuous as the boundary moves across the faces and their kinks) and that point's x (a radius
 // in axisymmetry).
 struct FaceInZone {
@@ -58,7 +63,7 @@ struct FaceInZone {
   double middleX = 0.0;      // m, the face's middle x
 };
 [[nodiscard]] FaceInZone faceInZone(const EffectiveZone &zone, const solid::CrackFace &face,
-                                    std::span<const double> positions);
+                                    std::span<const double> positions, std::array<double, 2> endGaps);
 
 // The share of a vent's full area that is open once a crack has run `outside` (m of its length)
 // beyond the zone: rising linearly over `ramp` (m; 0: fully open at once, the paper's switch).

@@ -26,8 +26,10 @@ struct Crack {
   double meanOpening = 0.0;    // length-weighted mean of the end openings, m
   double area = 0.0;           // integral of the opening along the crack, m^2
   std::vector<int> boundaries; // boundary group ids the crack touches
-  // Faces ordered by hop distance from the first touched boundary (a path outwards from it
-  // when the crack is a chain); equal to `faces` when the crack touches no boundary.
+  // Faces ordered by hop distance from its origin: the first touched boundary among the origins
+  // crackTopology is given (the chambers' walls, where the gas gets in), else the first touched
+  // (a path outwards from it when the crack is a chain); equal to `faces` when the crack touches
+  // no boundary.
   std::vector<int> orderedFaces;
   [[nodiscard]] bool touches(int group) const;
 };
@@ -42,10 +44,12 @@ struct CrackNetwork {
 // that share a mesh node belong to one crack; each crack lists the boundary groups its faces
 // touch and its faces ordered outwards from the first of them (breadth-first over shared mesh
 // nodes). `failedEdges[i]` is the mesh edge of failed edge i; the geometry is left at zero
-// (measureCracks). Changes only when an edge fails or a node splits.
+// (measureCracks). `origins`: boundary groups the order starts from by preference. Changes only
+// when an edge fails or a node splits.
 [[nodiscard]] CrackNetwork crackTopology(std::span<const int> failedEdges, const MeshEdges &edges,
                                          std::span<const int> meshNode,
-                                         std::span<const std::vector<int>> meshNodeGroups);
+                                         std::span<const std::vector<int>> meshNodeGroups,
+                                         std::span<const int> origins = {});
 
 // The state of failed edge i beside the geometry: whether it has separated, its damage, and
 // whether it holds no gap (a face of eroded debris is reported closed).

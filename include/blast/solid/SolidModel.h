@@ -138,6 +138,9 @@ public:
   // --- fracture and fragments ---
   [[nodiscard]] std::size_t failedEdgeCount() const { return interfaces_.size(); }
   [[nodiscard]] CrackNetwork crackNetwork() const;
+  // Boundary groups that crackNetwork orders a crack's faces from, by preference (a coupling's
+  // chamber walls: the gas enters a crack there, whichever boundary it touched first).
+  void setCrackOrigins(std::vector<int> groups);
   // Fragment id of each triangle (connected over edges that are not fully separated).
   [[nodiscard]] const std::vector<int> &triangleFragments() const { return triangleFragment_; }
   [[nodiscard]] std::vector<FragmentSummary> fragments() const;
@@ -276,6 +279,7 @@ private:
   std::uint64_t topologyVersion_ = 0;
   mutable std::uint64_t crackTopologyVersion_ = ~std::uint64_t{0};
   mutable CrackNetwork crackTopology_;
+  std::vector<int> crackOrigins_;
   // energy bookkeeping
   double externalWork_ = 0.0, dampingDissipated_ = 0.0, initialEnergy_ = 0.0;
   double constraintWork_ = 0.0;
