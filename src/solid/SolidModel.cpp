@@ -3,7 +3,6 @@
 #include "UnionFind.h"
 #include "blast/core/Error.h"
 #include "blast/core/NumberText.h"
-#include "blast/solid/CohesiveLaw.h"
 #include "blast/solid/ContactModel.h"
 #include "blast/solid/CorotationalTriangle.h"
 #include "blast/solid/CrackInitiation.h"
@@ -11,11 +10,9 @@
 #include "blast/solid/StableTimeStep.h"
 
 #include <algorithm>
-#include <cassert>
 #include <cmath>
 #include <limits>
 #include <numeric>
-#include <optional>
 #include <queue>
 #include <type_traits>
 #include <utility>
@@ -90,6 +87,7 @@ SolidModel::SolidModel(Mesh mesh, SolidSettings settings)
     }
     stress_.assign(triangles_.size(), {0.0, 0.0, 0.0});
   }
+  interfaces_ = CohesiveInterfaces(settings_.fracture);
   eroded_.assign(triangles_.size(), 0);
   int threads = 1;
 #ifdef _OPENMP
@@ -394,26 +392,7 @@ double SolidModel::criticalTimeStep() const {
 void SolidModel::updateTimeStep(bool contactChanged) {
   // The cohesive springs' stiffness at each node (StableTimeStep.h).
   std::vector<double> springStiffness(mass_.size(), 0.0);
-  bool anySpring = false;
-  for (const auto &face : interfaces_) {
-    if (face.handedOver) {
-      continue; // separated faces keep their pair penalty until handed over to contact
-    }
-    const auto &e = edgeTriangle_[face.edge];
-    const auto sideA = edgeNodes(e[0], edgeLocal_[face.edge][0]);
-    const auto sideB = edgeNodes(e[1], edgeLocal_[face.edge][1]);
-    // Ends: (a1, a2) = (sideA[0], sideB[1]) and (b1, b2) = (sideA[1], sideB[0]).
-    const std::array<std::array<int, 2>, 2> ends{{{sideA[0], sideB[1]}, {sideA[1], sideB[0]}}};
-    for (int k = 0; k < 2; ++k) {
-      if (ends[k][0] == ends[k][1]) {
-        continue;
-      }
-      const double stiffness = face.penalty * face.weight[k];
-      springStiffness[ends[k][0]] += stiffness;
-      springStiffness[ends[k][1]] += stiffness;
-      anySpring = true;
-    }
-  }
+  const bool anySpring = interfaces_.addSpringStiffness(meshEdges(), springStiffness);
   if (contact_ && contactChanged) {
     contactTimeStep_ = contact_->stableTimeStep(x_, mass_);
   }
@@ -524,107 +503,15 @@ void SolidModel::computeForces(bool accumulateWork) {
     throw SolverError(invertedMessage(worst.triangle, worst.jacobian, ""));
   }
   if (!interfaces_.empty()) {
-    cohesiveForces(accumulateWork);
+    const auto changes = interfaces_.addForces(meshEdges(), x_, force_);
+    fragmentsDirty_ = fragmentsDirty_ || changes.separated;
+    surfaceDirty_ = surfaceDirty_ || changes.handedOver;
   }
   if (!loadFaces_.empty() || (crackPressure_ && !interfaces_.empty())) {
     loadForces(accumulateWork, false);
   }
   if (contact_) {
     contact_->addForces(x_, v_, lastTimeStep_, force_);
-  }
-}
-
-void SolidModel::cohesiveForces(bool /*accumulateWork*/) {
-  const auto &fr = settings_.fracture;
-  // Joints (separated from the start) need no cohesive law, and exist also without fracture.
-  std::optional<CohesiveLaw> law;
-  if (fr.enabled) {
-    law.emplace(fr.tensileStrength, fr.fractureEnergy, fr.softening);
-  }
-  const double beta2 = 1.0; // shear opening weight of the effective opening (Camacho & Ortiz)
-  const double critical = law ? law->criticalOpening() : 0.0;
-  const double handOverGap = 0.1; // of the face length
-  for (auto &face : interfaces_) {
-    if (face.handedOver) {
-      continue;
-    }
-    const auto &tri = edgeTriangle_[face.edge];
-    const auto sideA = edgeNodes(tri[0], edgeLocal_[face.edge][0]);
-    const auto sideB = edgeNodes(tri[1], edgeLocal_[face.edge][1]);
-    const std::array<std::array<int, 2>, 2> ends{{{sideA[0], sideB[1]}, {sideA[1], sideB[0]}}};
-    // A zipped end (node not yet duplicated) holds the insertion preload and no force.
-    const double preload =
-        !law || !(face.initialOpening > 0.0) // a joint: no initial branch
-            ? 0.0
-            : law->respond(face.initialOpening, face.initialOpening, face.initialOpening).storedEnergy;
-    if (ends[0][0] == ends[0][1] && ends[1][0] == ends[1][1]) {
-      face.stored = {face.weight[0] * preload, face.weight[1] * preload};
-      continue;
-    }
-    // Mid-plane tangent of the two faces; normal out of side A.
-    double tx = (x_[2 * sideA[1]] - x_[2 * sideA[0]]) + (x_[2 * sideB[0]] - x_[2 * sideB[1]]);
-    double ty = (x_[2 * sideA[1] + 1] - x_[2 * sideA[0] + 1]) + (x_[2 * sideB[0] + 1] - x_[2 * sideB[1] + 1]);
-    const double length = std::hypot(tx, ty);
-    tx /= length;
-    ty /= length;
-    const double nx = ty, ny = -tx;
-    bool apart = true;
-    for (int k = 0; k < 2; ++k) {
-      const int p = ends[k][0], q = ends[k][1];
-      if (p == q) {
-        face.stored[k] = face.weight[k] * preload;
-        apart = false;
-        continue;
-      }
-      const double gx = x_[2 * q] - x_[2 * p], gy = x_[2 * q + 1] - x_[2 * p + 1];
-      // The normal opening is counted from -initialOpening, so that the new interface carries
-      // f_t at zero gap: insertion does not release the edge's traction as a shock.
-      const double dn = gx * nx + gy * ny + face.initialOpening, ds = gx * tx + gy * ty;
-      double fx = 0.0, fy = 0.0, stored = 0.0;
-      double dissipated = 0.0;
-      if (face.separated) {
-        // No cohesion left: only the pair's own penalty keeps the faces apart until they are far
-        // enough apart to hand over to general contact (opposite faces of a fresh crack nearly
-        // coincide, where node-to-face search is ill-posed at kinks).
-        fx = dn < 0.0 ? face.penalty * dn * nx : 0.0;
-        fy = dn < 0.0 ? face.penalty * dn * ny : 0.0;
-        stored = dn < 0.0 ? 0.5 * face.penalty * dn * dn : 0.0;
-        apart = apart && std::hypot(gx, gy) > handOverGap * face.length0;
-      } else {
-        const double dnPositive = std::max(dn, 0.0);
-        const double effective = std::sqrt(dnPositive * dnPositive + beta2 * ds * ds);
-        face.maxOpening[k] = std::max(face.maxOpening[k], effective);
-        assert(law); // only joints exist without fracture, and they are separated
-        const auto response = law->respond(effective, face.maxOpening[k], face.initialOpening);
-        fx = response.stiffness * (dnPositive * nx + beta2 * ds * tx);
-        fy = response.stiffness * (dnPositive * ny + beta2 * ds * ty);
-        stored = response.storedEnergy;
-        dissipated = response.dissipatedEnergy;
-        if (dn < 0.0) {
-          // Zipped faces do not interpenetrate while cohesive (contact takes over once separated).
-          fx += face.penalty * dn * nx;
-          fy += face.penalty * dn * ny;
-          stored += 0.5 * face.penalty * dn * dn;
-        }
-      }
-      const double w = face.weight[k];
-      force_[2 * p] += w * fx;
-      force_[2 * p + 1] += w * fy;
-      force_[2 * q] -= w * fx;
-      force_[2 * q + 1] -= w * fy;
-      face.stored[k] = w * stored;
-      if (!face.separated) {
-        face.dissipated[k] = w * dissipated;
-      }
-    }
-    if (!face.separated && face.maxOpening[0] >= critical && face.maxOpening[1] >= critical) {
-      face.separated = true;
-      fragmentsDirty_ = true;
-    } else if (face.separated && apart) {
-      face.handedOver = true;
-      face.stored = {0.0, 0.0};
-      surfaceDirty_ = true;
-    }
   }
 }
 
@@ -692,7 +579,7 @@ void SolidModel::loadForces(bool accumulateWork, bool replace) {
   }
   if (crackPressure_) {
     for (std::size_t i = 0; i < interfaces_.size(); ++i) {
-      auto &face = interfaces_[i];
+      const auto &face = interfaces_[i];
       const auto &tri = edgeTriangle_[face.edge];
       if (eroded_[tri[0]] != 0 || eroded_[tri[1]] != 0) {
         continue; // no crack left there: the network reports it closed
@@ -706,7 +593,7 @@ void SolidModel::loadForces(bool accumulateWork, bool replace) {
         const double half = 0.5 * faceWeight(s[0], s[1]);
         const double loaded = p != 0.0 ? 1.0 : 0.0;
         push(s[0], s[1], -p * dy * half, p * dx * half, -loaded * dy * half, loaded * dx * half,
-             face.crackSides[static_cast<std::size_t>(side)]);
+             crackLoads_[i][static_cast<std::size_t>(side)]);
       }
     }
   }
@@ -861,33 +748,14 @@ bool SolidModel::insertCracks() {
   }
   std::vector<std::array<int, 2>> ends; // (triangle, local vertex) of each failing edge's end nodes
   for (int e : failing) {
-    Interface face;
-    face.edge = e;
     const int t = edgeTriangle_[e][0], local = edgeLocal_[e][0];
     const int ma = meshNode_[triangles_[t][local]], mb = meshNode_[triangles_[t][(local + 1) % 3]];
     const double length0 = std::hypot(mesh_.nodes[2 * mb] - mesh_.nodes[2 * ma],
                                       mesh_.nodes[2 * mb + 1] - mesh_.nodes[2 * ma + 1]);
     const double modulus =
         std::max(lame_[material_[edgeTriangle_[e][0]]][1], lame_[material_[edgeTriangle_[e][1]]][1]);
-    // Penalty factor x E / L, with E ~ 2.5 mu: stiff against the elements, a small initial branch.
-    face.penalty = fr.penaltyFactor * 2.5 * modulus / length0;
-    face.initialOpening = fr.tensileStrength / face.penalty;
-    face.length0 = length0;
-    for (int k = 0; k < 2; ++k) {
-      const int m = k == 0 ? ma : mb;
-      const double w =
-          settings_.analysis == Analysis::Axisymmetric ? 2.0 * pi * mesh_.nodes[2 * m] : settings_.thickness;
-      face.weight[k] = 0.5 * length0 * w;
-    }
-    // The preloaded initial branch stores f_t d0 / 2 per area at insertion: booked as work done
-    // on the solid so that the balance stays closed (it is ~1e-4 of G_f).
-    const CohesiveLaw law(fr.tensileStrength, fr.fractureEnergy, fr.softening);
-    const double preload =
-        law.respond(face.initialOpening, face.initialOpening, face.initialOpening).storedEnergy;
-    insertionEnergy_ += preload * (face.weight[0] + face.weight[1]);
-    face.maxOpening = {face.initialOpening, face.initialOpening};
-    edgeInterface_[e] = static_cast<int>(interfaces_.size());
-    interfaces_.push_back(face);
+    edgeInterface_[e] = interfaces_.insert(e, length0, modulus, endWeights(ma, mb, length0));
+    crackLoads_.emplace_back();
     ++topologyVersion_;
     ends.push_back({t, local});
     ends.push_back({t, (local + 1) % 3});
@@ -917,25 +785,13 @@ void SolidModel::cutJoints() {
       if (edgeInterface_[e] >= 0) {
         continue; // crossing joints share the edge
       }
-      Interface face;
-      face.edge = e;
       const int t = edgeTriangle_[e][0], local = edgeLocal_[e][0];
       const int ma = triangles_[t][local], mb = triangles_[t][(local + 1) % 3];
-      face.length0 = std::hypot(X_[2 * mb] - X_[2 * ma], X_[2 * mb + 1] - X_[2 * ma + 1]);
+      const double length0 = std::hypot(X_[2 * mb] - X_[2 * ma], X_[2 * mb + 1] - X_[2 * ma + 1]);
       const double modulus =
           std::max(lame_[material_[edgeTriangle_[e][0]]][1], lame_[material_[edgeTriangle_[e][1]]][1]);
-      // No cohesion and no initial branch: the faces push back only where they overlap.
-      face.penalty = settings_.fracture.penaltyFactor * 2.5 * modulus / face.length0;
-      face.initialOpening = 0.0;
-      for (int k = 0; k < 2; ++k) {
-        const int m = k == 0 ? ma : mb;
-        const double w =
-            settings_.analysis == Analysis::Axisymmetric ? 2.0 * pi * X_[2 * m] : settings_.thickness;
-        face.weight[k] = 0.5 * face.length0 * w;
-      }
-      face.separated = true;
-      edgeInterface_[e] = static_cast<int>(interfaces_.size());
-      interfaces_.push_back(face);
+      edgeInterface_[e] = interfaces_.addJoint(e, length0, modulus, endWeights(ma, mb, length0));
+      crackLoads_.emplace_back();
       ++topologyVersion_;
       ends.push_back({t, local});
       ends.push_back({t, (local + 1) % 3});
@@ -1140,8 +996,7 @@ void SolidModel::erodeDebris() {
       erodedNodes_.push_back(triangles_[t][k]);
       const int face = edgeInterface_[triangleEdge_[t][k]];
       if (face >= 0) {
-        interfaces_[face].handedOver = true; // no pair penalty; the live side becomes free surface
-        interfaces_[face].stored = {0.0, 0.0};
+        interfaces_.handOver(static_cast<std::size_t>(face)); // the live side becomes free surface
       }
     }
   }
@@ -1198,11 +1053,20 @@ void SolidModel::setCrackOrigins(std::vector<int> groups) {
   crackTopologyVersion_ = ~std::uint64_t{0}; // ordered anew
 }
 
-double SolidModel::criticalOpening() const {
-  const auto &fr = settings_.fracture;
-  // Without fracture every interface is a joint, separated from the start.
-  return fr.enabled ? CohesiveLaw(fr.tensileStrength, fr.fractureEnergy, fr.softening).criticalOpening()
-                    : std::numeric_limits<double>::infinity();
+std::array<double, 2> SolidModel::endWeights(int a, int b, double length0) const {
+  // Half the edge's length times the thickness, or the circumference at each end (axisymmetric).
+  std::array<double, 2> weight{};
+  for (int k = 0; k < 2; ++k) {
+    const int m = k == 0 ? a : b;
+    const double w =
+        settings_.analysis == Analysis::Axisymmetric ? 2.0 * pi * mesh_.nodes[2 * m] : settings_.thickness;
+    weight[k] = 0.5 * length0 * w;
+  }
+  return weight;
+}
+
+MeshEdges SolidModel::meshEdges() const {
+  return {triangles_, triangleEdge_, edgeTriangle_, edgeLocal_, edgeInterface_};
 }
 
 std::vector<double> SolidModel::triangleDamage() const {
@@ -1210,10 +1074,8 @@ std::vector<double> SolidModel::triangleDamage() const {
   if (interfaces_.empty()) {
     return damage;
   }
-  const double critical = criticalOpening();
   for (const auto &face : interfaces_) {
-    const double d =
-        face.separated ? 1.0 : std::min(1.0, std::max(face.maxOpening[0], face.maxOpening[1]) / critical);
+    const double d = interfaces_.damage(face);
     for (int t : edgeTriangle_[face.edge]) {
       damage[t] = std::max(damage[t], d);
     }
@@ -1249,7 +1111,7 @@ EnergyBalance SolidModel::energies() const {
   }
   e.dampingDissipated = dampingDissipated_;
   e.eroded = erodedEnergy_;
-  e.externalWork = externalWork_ + constraintWork_ + gravityWork + insertionEnergy_;
+  e.externalWork = externalWork_ + constraintWork_ + gravityWork + interfaces_.insertionEnergy();
   // Before the first step the state is the initial one (an initial velocity included): nothing has
   // been exchanged yet.
   e.initial = !started_ && steps_ == 0 ? e.kinetic + e.strain : initialEnergy_;
@@ -1347,7 +1209,7 @@ std::vector<PressureWork> SolidModel::crackPressureWork() const {
     const std::array<std::array<int, 2>, 2> sides{edgeNodes(tri[0], edgeLocal_[face.edge][0]),
                                                   edgeNodes(tri[1], edgeLocal_[face.edge][1])};
     for (std::size_t side = 0; side < 2; ++side) {
-      const auto &account = face.crackSides[side];
+      const auto &account = crackLoads_[i][side];
       work[i].work += account.total.work;
       work[i].sweptVolume += account.total.sweptVolume;
       work[i].sweptRate += sweptRate(account, sides[side][0], sides[side][1]);
@@ -1379,14 +1241,12 @@ CrackNetwork SolidModel::crackNetwork() const {
     crackTopologyVersion_ = topologyVersion_;
   }
   CrackNetwork network = crackTopology_;
-  const double critical = criticalOpening();
   std::vector<CrackFaceState> state(interfaces_.size());
   for (std::size_t i = 0; i < interfaces_.size(); ++i) {
     const auto &face = interfaces_[i];
     const auto &tri = edgeTriangle_[face.edge];
     state[i].separated = face.separated;
-    state[i].damage =
-        face.separated ? 1.0 : std::min(1.0, std::max(face.maxOpening[0], face.maxOpening[1]) / critical);
+    state[i].damage = interfaces_.damage(face);
     // A face of eroded debris holds no gap: it is reported closed (the frozen debris would
     // otherwise open a gap as its neighbour moves on).
     state[i].shut = eroded_[tri[0]] != 0 || eroded_[tri[1]] != 0;
@@ -1433,7 +1293,7 @@ void SolidModel::saveState(io::RestartWriter &out, const std::string &prefix) co
                                             nodesDuplicated_ ? 1 : 0, fragmentsDirty_ ? 1 : 0, threads_,
                                             static_cast<std::int64_t>(topologyVersion_)});
   out.put(prefix + ".energies", std::vector<double>{externalWork_, dampingDissipated_, initialEnergy_,
-                                                    constraintWork_, insertionEnergy_, erodedEnergy_});
+                                                    constraintWork_, interfaces_.insertionEnergy(), erodedEnergy_});
   out.put(prefix + ".reference_positions", X_);
   out.put(prefix + ".positions", x_);
   out.put(prefix + ".velocities", v_);
@@ -1455,7 +1315,8 @@ void SolidModel::saveState(io::RestartWriter &out, const std::string &prefix) co
   out.putRecords(prefix + ".edge_interface", edgeInterface_);
   out.putNested(prefix + ".node_triangles", nodeTriangles_);
   out.putRecords(prefix + ".boundary_edge_group", boundaryEdgeGroup_);
-  out.putRecords(prefix + ".interfaces", interfaces_);
+  out.putRecords(prefix + ".interfaces", interfaces_.faces());
+  out.putRecords(prefix + ".crack_loads", crackLoads_);
   out.putRecords(prefix + ".triangle_fragment", triangleFragment_);
   std::vector<std::array<double, 2>> resultants;
   for (const auto &load : loads_) {
@@ -1523,7 +1384,6 @@ void SolidModel::restoreState(const io::RestartReader &in, const std::string &pr
   dampingDissipated_ = energies[1];
   initialEnergy_ = energies[2];
   constraintWork_ = energies[3];
-  insertionEnergy_ = energies[4];
   erodedEnergy_ = energies[5];
   X_ = in.reals(prefix + ".reference_positions");
   x_ = in.reals(prefix + ".positions");
@@ -1574,7 +1434,9 @@ void SolidModel::restoreState(const io::RestartReader &in, const std::string &pr
   constrainedDof_ = in.records<char>(prefix + ".constrained_dof");
   triangles_ = std::move(triangles);
   nodeTriangles_ = in.nested<int>(prefix + ".node_triangles");
-  interfaces_ = in.records<Interface>(prefix + ".interfaces");
+  interfaces_.restore(in.records<CohesiveInterface>(prefix + ".interfaces"), energies[4]);
+  crackLoads_ = in.records<std::array<LoadAccount, 2>>(prefix + ".crack_loads");
+  in.expectCount(prefix + ".crack_loads", interfaces_.size(), crackLoads_.size());
   erodedNodes_ = in.records<int>(prefix + ".eroded_nodes");
   for (std::size_t i = 0; i < loads_.size(); ++i) {
     loads_[i].resultant = resultants[i];

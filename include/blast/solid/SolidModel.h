@@ -15,6 +15,7 @@
 // Node ids grow when cracks duplicate nodes; triangles keep their ids (those of the mesh).
 #include "blast/io/RestartFile.h"
 #include "blast/solid/BoundaryConditions.h"
+#include "blast/solid/CohesiveInterfaces.h"
 #include "blast/solid/CorotationalTriangle.h"
 #include "blast/solid/CrackNetwork.h"
 #include "blast/solid/EnergyBalance.h"
@@ -165,19 +166,6 @@ private:
     std::array<double, 2> previousArea{};  // per node, m^2 (zero while unloaded)
     PressureWork total;
   };
-  struct Interface {
-    int edge = -1;
-    std::array<double, 2> maxOpening{};
-    std::array<double, 2> weight{}; // tributary area of each end, m^2 (length/2 x thickness)
-    double initialOpening = 0.0;    // end of the stiff initial branch, m
-    double length0 = 0.0;           // reference length, m
-    double penalty = 0.0;           // compression penalty f_t / initialOpening, Pa/m
-    std::array<double, 2> stored{};
-    std::array<double, 2> dissipated{};
-    std::array<LoadAccount, 2> crackSides{}; // the crack pressure on side A and side B
-    bool separated = false;
-    bool handedOver = false; // separated and apart enough to be contact faces
-  };
   struct LoadFace {
     int triangle = -1;
     int local = 0;
@@ -210,14 +198,15 @@ private:
   };
   template <bool Axisymmetric, bool StoreStress>
   Inversion elementForces(std::size_t begin, std::size_t end, double *force);
-  void cohesiveForces(bool accumulateWork);
   // `replace`: the state has not moved since the last evaluation; swap the loads' old forces for new.
   void loadForces(bool accumulateWork, bool replace);
   void applyConstraints(double time);
   void kick(double halfStep);
   bool insertCracks();
   void cutJoints();
-  [[nodiscard]] double criticalOpening() const;
+  // Each end's tributary area of a new interface between nodes a and b (reference length0).
+  [[nodiscard]] std::array<double, 2> endWeights(int a, int b, double length0) const;
+  [[nodiscard]] MeshEdges meshEdges() const;
   void duplicateNode(int node);
   void updateFragments();
   void updateContactSurface();
@@ -265,7 +254,8 @@ private:
   std::vector<int> edgeInterface_; // -1 intact, else index into interfaces_
   std::vector<std::vector<int>> nodeTriangles_;
   std::vector<int> boundaryEdgeGroup_; // group of an edge on a named boundary, else -1
-  std::vector<Interface> interfaces_;
+  CohesiveInterfaces interfaces_{FractureSettings{}}; // set once the fracture settings are checked
+  std::vector<std::array<LoadAccount, 2>> crackLoads_; // per interface: the crack pressure on its sides
   std::vector<int> triangleFragment_;
   // loads and constraints
   std::vector<Load> loads_;
@@ -283,7 +273,6 @@ private:
   // energy bookkeeping
   double externalWork_ = 0.0, dampingDissipated_ = 0.0, initialEnergy_ = 0.0;
   double constraintWork_ = 0.0;
-  double insertionEnergy_ = 0.0; // preload of new cohesive interfaces
   double lastTimeStep_ = 0.0;
   bool surfaceDirty_ = false;
   bool nodesDuplicated_ = false;

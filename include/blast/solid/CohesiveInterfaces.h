@@ -1,0 +1,79 @@
+#pragma once
+// The cohesive interfaces of a FEM/DEM solid: one per failed edge, joining the two faces whose
+// nodes the edge's failure duplicated. Each end carries the traction of CohesiveLaw on the
+// effective opening of Camacho & Ortiz (1996), delta = sqrt(<dn>^2 + beta^2 ds^2) with beta = 1,
+// counted from -initialOpening so that a new interface carries f_t at zero gap (no shock at
+// insertion), and a penalty against overlap. Once both ends pass the critical opening the face is
+// separated: only the pair's penalty acts, until its sides are a tenth of its length apart and it
+// is handed over to general contact. Joints (pre-existing cracks) are separated from the start and
+// have no initial branch.
+#include "blast/solid/CohesiveLaw.h"
+#include "blast/solid/MeshEdges.h"
+#include "blast/solid/SolidSettings.h"
+
+#include <array>
+#include <cstddef>
+#include <optional>
+#include <span>
+#include <vector>
+
+namespace blast::solid {
+
+struct CohesiveInterface {
+  int edge = -1;
+  std::array<double, 2> maxOpening{};
+  std::array<double, 2> weight{}; // tributary area of each end, m^2 (length/2 x thickness)
+  double initialOpening = 0.0;    // end of the stiff initial branch, m
+  double length0 = 0.0;           // reference length, m
+  double penalty = 0.0;           // compression penalty f_t / initialOpening, Pa/m
+  std::array<double, 2> stored{};
+  std::array<double, 2> dissipated{};
+  bool separated = false;
+  bool handedOver = false; // separated and apart enough to be contact faces
+};
+
+class CohesiveInterfaces {
+public:
+  explicit CohesiveInterfaces(const FractureSettings &fracture);
+
+  // An interface on failing edge `edge` (reference length, the larger shear modulus of its two
+  // triangles, each end's tributary area): penalty factor x 2.5 mu / L (2.5 mu ~ E), its initial
+  // branch preloaded to f_t (booked in insertionEnergy()). Returns its index.
+  int insert(int edge, double length0, double shearModulus, std::array<double, 2> weight);
+  // A joint's interface: separated, no initial branch, the same penalty against overlap.
+  int addJoint(int edge, double length0, double shearModulus, std::array<double, 2> weight);
+
+  struct Changes {
+    bool separated = false;  // a face lost its last cohesion (the fragments change)
+    bool handedOver = false; // a face became contact surface
+  };
+  // Adds the interfaces' nodal forces at positions x to `force` and updates their stored and
+  // dissipated energy.
+  Changes addForces(const MeshEdges &edges, std::span<const double> x, std::span<double> force);
+  // Adds each spring's stiffness (penalty x tributary area) to its two nodes (StableTimeStep.h);
+  // false when no spring acts.
+  bool addSpringStiffness(const MeshEdges &edges, std::span<double> stiffness) const;
+  // Eroded debris: the face leaves the pair's penalty, its stored energy goes with the debris.
+  void handOver(std::size_t i);
+
+  [[nodiscard]] double criticalOpening() const;                     // infinite without fracture (joints only)
+  [[nodiscard]] double damage(const CohesiveInterface &face) const; // max opening / critical; 1 separated
+  [[nodiscard]] double insertionEnergy() const { return insertionEnergy_; }
+
+  [[nodiscard]] const std::vector<CohesiveInterface> &faces() const { return faces_; }
+  [[nodiscard]] std::size_t size() const { return faces_.size(); }
+  [[nodiscard]] bool empty() const { return faces_.empty(); }
+  [[nodiscard]] const CohesiveInterface &operator[](std::size_t i) const { return faces_[i]; }
+  [[nodiscard]] auto begin() const { return faces_.begin(); }
+  [[nodiscard]] auto end() const { return faces_.end(); }
+  // A restart's state.
+  void restore(std::vector<CohesiveInterface> faces, double insertionEnergy);
+
+private:
+  FractureSettings fracture_;
+  std::optional<CohesiveLaw> law_; // with fracture; joints need none
+  std::vector<CohesiveInterface> faces_;
+  double insertionEnergy_ = 0.0;
+};
+
+} // namespace blast::solid

@@ -1,0 +1,185 @@
+#include "blast/solid/CohesiveInterfaces.h"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <limits>
+#include <utility>
+
+namespace blast::solid {
+
+CohesiveInterfaces::CohesiveInterfaces(const FractureSettings &fracture) : fracture_(fracture) {
+  if (fracture.enabled) {
+    law_.emplace(fracture.tensileStrength, fracture.fractureEnergy, fracture.softening);
+  }
+}
+
+int CohesiveInterfaces::insert(int edge, double length0, double shearModulus, std::array<double, 2> weight) {
+  assert(law_);
+  CohesiveInterface face;
+  face.edge = edge;
+  // Penalty factor x E / L, with E ~ 2.5 mu: stiff against the elements, a small initial branch.
+  face.penalty = fracture_.penaltyFactor * 2.5 * shearModulus / length0;
+  face.initialOpening = fracture_.tensileStrength / face.penalty;
+  face.length0 = length0;
+  face.weight = weight;
+  // The preloaded initial branch stores f_t d0 / 2 per area at insertion: booked as work done
+  // on the solid so that the balance stays closed (it is ~1e-4 of G_f).
+  const double preload =
+      law_->respond(face.initialOpening, face.initialOpening, face.initialOpening).storedEnergy;
+  insertionEnergy_ += preload * (face.weight[0] + face.weight[1]);
+  face.maxOpening = {face.initialOpening, face.initialOpening};
+  faces_.push_back(face);
+  return static_cast<int>(faces_.size()) - 1;
+}
+
+int CohesiveInterfaces::addJoint(int edge, double length0, double shearModulus,
+                                 std::array<double, 2> weight) {
+  CohesiveInterface face;
+  face.edge = edge;
+  face.length0 = length0;
+  // No cohesion and no initial branch: the faces push back only where they overlap.
+  face.penalty = fracture_.penaltyFactor * 2.5 * shearModulus / length0;
+  face.initialOpening = 0.0;
+  face.weight = weight;
+  face.separated = true;
+  faces_.push_back(face);
+  return static_cast<int>(faces_.size()) - 1;
+}
+
+CohesiveInterfaces::Changes CohesiveInterfaces::addForces(const MeshEdges &edges, std::span<const double> x,
+                                                          std::span<double> force) {
+  Changes changes;
+  const double beta2 = 1.0; // shear opening weight of the effective opening (Camacho & Ortiz)
+  const double critical = law_ ? law_->criticalOpening() : 0.0;
+  const double handOverGap = 0.1; // of the face length
+  for (auto &face : faces_) {
+    if (face.handedOver) {
+      continue;
+    }
+    const auto &tri = edges.edgeTriangle[face.edge];
+    const auto sideA = edges.nodes(tri[0], edges.edgeLocal[face.edge][0]);
+    const auto sideB = edges.nodes(tri[1], edges.edgeLocal[face.edge][1]);
+    const std::array<std::array<int, 2>, 2> ends{{{sideA[0], sideB[1]}, {sideA[1], sideB[0]}}};
+    // A zipped end (node not yet duplicated) holds the insertion preload and no force.
+    const double preload =
+        !law_ || !(face.initialOpening > 0.0) // a joint: no initial branch
+            ? 0.0
+            : law_->respond(face.initialOpening, face.initialOpening, face.initialOpening).storedEnergy;
+    if (ends[0][0] == ends[0][1] && ends[1][0] == ends[1][1]) {
+      face.stored = {face.weight[0] * preload, face.weight[1] * preload};
+      continue;
+    }
+    // Mid-plane tangent of the two faces; normal out of side A.
+    double tx = (x[2 * sideA[1]] - x[2 * sideA[0]]) + (x[2 * sideB[0]] - x[2 * sideB[1]]);
+    double ty = (x[2 * sideA[1] + 1] - x[2 * sideA[0] + 1]) + (x[2 * sideB[0] + 1] - x[2 * sideB[1] + 1]);
+    const double length = std::hypot(tx, ty);
+    tx /= length;
+    ty /= length;
+    const double nx = ty, ny = -tx;
+    bool apart = true;
+    for (int k = 0; k < 2; ++k) {
+      const int p = ends[k][0], q = ends[k][1];
+      if (p == q) {
+        face.stored[k] = face.weight[k] * preload;
+        apart = false;
+        continue;
+      }
+      const double gx = x[2 * q] - x[2 * p], gy = x[2 * q + 1] - x[2 * p + 1];
+      // The normal opening is counted from -initialOpening, so that the new interface carries
+      // f_t at zero gap: insertion does not release the edge's traction as a shock.
+      const double dn = gx * nx + gy * ny + face.initialOpening, ds = gx * tx + gy * ty;
+      double fx = 0.0, fy = 0.0, stored = 0.0;
+      double dissipated = 0.0;
+      if (face.separated) {
+        // No cohesion left: only the pair's own penalty keeps the faces apart until they are far
+        // enough apart to hand over to general contact (opposite faces of a fresh crack nearly
+        // coincide, where node-to-face search is ill-posed at kinks).
+        fx = dn < 0.0 ? face.penalty * dn * nx : 0.0;
+        fy = dn < 0.0 ? face.penalty * dn * ny : 0.0;
+        stored = dn < 0.0 ? 0.5 * face.penalty * dn * dn : 0.0;
+        apart = apart && std::hypot(gx, gy) > handOverGap * face.length0;
+      } else {
+        const double dnPositive = std::max(dn, 0.0);
+        const double effective = std::sqrt(dnPositive * dnPositive + beta2 * ds * ds);
+        face.maxOpening[k] = std::max(face.maxOpening[k], effective);
+        assert(law_); // only joints exist without fracture, and they are separated
+        const auto response = law_->respond(effective, face.maxOpening[k], face.initialOpening);
+        fx = response.stiffness * (dnPositive * nx + beta2 * ds * tx);
+        fy = response.stiffness * (dnPositive * ny + beta2 * ds * ty);
+        stored = response.storedEnergy;
+        dissipated = response.dissipatedEnergy;
+        if (dn < 0.0) {
+          // Zipped faces do not interpenetrate while cohesive (contact takes over once separated).
+          fx += face.penalty * dn * nx;
+          fy += face.penalty * dn * ny;
+          stored += 0.5 * face.penalty * dn * dn;
+        }
+      }
+      const double w = face.weight[k];
+      force[2 * p] += w * fx;
+      force[2 * p + 1] += w * fy;
+      force[2 * q] -= w * fx;
+      force[2 * q + 1] -= w * fy;
+      face.stored[k] = w * stored;
+      if (!face.separated) {
+        face.dissipated[k] = w * dissipated;
+      }
+    }
+    if (!face.separated && face.maxOpening[0] >= critical && face.maxOpening[1] >= critical) {
+      face.separated = true;
+      changes.separated = true;
+    } else if (face.separated && apart) {
+      face.handedOver = true;
+      face.stored = {0.0, 0.0};
+      changes.handedOver = true;
+    }
+  }
+  return changes;
+}
+
+bool CohesiveInterfaces::addSpringStiffness(const MeshEdges &edges, std::span<double> stiffness) const {
+  bool anySpring = false;
+  for (const auto &face : faces_) {
+    if (face.handedOver) {
+      continue; // separated faces keep their pair penalty until handed over to contact
+    }
+    const auto &e = edges.edgeTriangle[face.edge];
+    const auto sideA = edges.nodes(e[0], edges.edgeLocal[face.edge][0]);
+    const auto sideB = edges.nodes(e[1], edges.edgeLocal[face.edge][1]);
+    // Ends: (a1, a2) = (sideA[0], sideB[1]) and (b1, b2) = (sideA[1], sideB[0]).
+    const std::array<std::array<int, 2>, 2> ends{{{sideA[0], sideB[1]}, {sideA[1], sideB[0]}}};
+    for (int k = 0; k < 2; ++k) {
+      if (ends[k][0] == ends[k][1]) {
+        continue;
+      }
+      const double spring = face.penalty * face.weight[k];
+      stiffness[ends[k][0]] += spring;
+      stiffness[ends[k][1]] += spring;
+      anySpring = true;
+    }
+  }
+  return anySpring;
+}
+
+void CohesiveInterfaces::handOver(std::size_t i) {
+  faces_[i].handedOver = true;
+  faces_[i].stored = {0.0, 0.0};
+}
+
+double CohesiveInterfaces::criticalOpening() const {
+  // Without fracture every interface is a joint, separated from the start.
+  return law_ ? law_->criticalOpening() : std::numeric_limits<double>::infinity();
+}
+
+double CohesiveInterfaces::damage(const CohesiveInterface &face) const {
+  return face.separated ? 1.0
+                        : std::min(1.0, std::max(face.maxOpening[0], face.maxOpening[1]) / criticalOpening());
+}
+
+void CohesiveInterfaces::restore(std::vector<CohesiveInterface> faces, double insertionEnergy) {
+  faces_ = std::move(faces);
+  insertionEnergy_ = insertionEnergy;
+}
+
+} // namespace blast::solid
