@@ -1292,8 +1292,9 @@ void SolidModel::saveState(io::RestartWriter &out, const std::string &prefix) co
                   std::vector<std::int64_t>{steps_, started_ ? 1 : 0, surfaceDirty_ ? 1 : 0,
                                             nodesDuplicated_ ? 1 : 0, fragmentsDirty_ ? 1 : 0, threads_,
                                             static_cast<std::int64_t>(topologyVersion_)});
-  out.put(prefix + ".energies", std::vector<double>{externalWork_, dampingDissipated_, initialEnergy_,
-                                                    constraintWork_, interfaces_.insertionEnergy(), erodedEnergy_});
+  out.put(prefix + ".energies",
+          std::vector<double>{externalWork_, dampingDissipated_, initialEnergy_, constraintWork_,
+                              interfaces_.insertionEnergy(), erodedEnergy_});
   out.put(prefix + ".reference_positions", X_);
   out.put(prefix + ".positions", x_);
   out.put(prefix + ".velocities", v_);

@@ -253,8 +253,8 @@ private:
   std::vector<std::array<int, 3>> triangleEdge_;
   std::vector<int> edgeInterface_; // -1 intact, else index into interfaces_
   std::vector<std::vector<int>> nodeTriangles_;
-  std::vector<int> boundaryEdgeGroup_; // group of an edge on a named boundary, else -1
-  CohesiveInterfaces interfaces_{FractureSettings{}}; // set once the fracture settings are checked
+  std::vector<int> boundaryEdgeGroup_;                 // group of an edge on a named boundary, else -1
+  CohesiveInterfaces interfaces_{FractureSettings{}};  // set once the fracture settings are checked
   std::vector<std::array<LoadAccount, 2>> crackLoads_; // per interface: the crack pressure on its sides
   std::vector<int> triangleFragment_;
   // loads and constraints
