@@ -1,6 +1,5 @@
 #include "blast/solid/SolidModel.h"
 
-#include "UnionFind.h"
 #include "blast/core/Error.h"
 #include "blast/core/NumberText.h"
 #include "blast/solid/ContactModel.h"
@@ -58,14 +57,12 @@ SolidModel::SolidModel(Mesh mesh, SolidSettings settings)
   x_ = mesh_.nodes;
   v_.assign(2 * n, 0.0);
   force_.assign(2 * n, 0.0);
-  meshNode_.resize(n);
-  std::iota(meshNode_.begin(), meshNode_.end(), 0);
   constrainedDof_.assign(2 * n, 0);
-  triangles_ = mesh_.triangles;
+  topo_.triangles = mesh_.triangles;
 
   lame_.push_back(
       {settings_.material.lameLambda(), settings_.material.shearModulus(), settings_.material.density});
-  material_.assign(triangles_.size(), 0);
+  material_.assign(topo_.triangles.size(), 0);
   for (const auto &[name, m] : settings_.regionMaterials) {
     const int group = mesh_.groupId(name);
     if (group < 0) {
@@ -75,7 +72,7 @@ SolidModel::SolidModel(Mesh mesh, SolidSettings settings)
       throw Error("solid: the material of region '" + name + "' needs density > 0, E > 0 and -1 < nu < 0.5");
     }
     lame_.push_back({m.lameLambda(), m.shearModulus(), m.density});
-    for (std::size_t t = 0; t < triangles_.size(); ++t) {
+    for (std::size_t t = 0; t < topo_.triangles.size(); ++t) {
       if (mesh_.triangleRegion[t] == group) {
         material_[t] = static_cast<int>(lame_.size()) - 1;
       }
@@ -85,15 +82,15 @@ SolidModel::SolidModel(Mesh mesh, SolidSettings settings)
     if (!(settings_.fracture.tensileStrength > 0.0) || !(settings_.fracture.fractureEnergy > 0.0)) {
       throw Error("solid: fracture needs a positive tensile strength and fracture energy");
     }
-    stress_.assign(triangles_.size(), {0.0, 0.0, 0.0});
+    stress_.assign(topo_.triangles.size(), {0.0, 0.0, 0.0});
   }
   interfaces_ = CohesiveInterfaces(settings_.fracture);
-  eroded_.assign(triangles_.size(), 0);
+  eroded_.assign(topo_.triangles.size(), 0);
   int threads = 1;
 #ifdef _OPENMP
   threads = settings_.threads > 0 ? settings_.threads : omp_get_max_threads();
   // Below a few thousand triangles the fork/join costs more than the work.
-  if (triangles_.size() < 4000) {
+  if (topo_.triangles.size() < 4000) {
     threads = 1;
   }
 #endif
@@ -102,7 +99,7 @@ SolidModel::SolidModel(Mesh mesh, SolidSettings settings)
     threadForces_.assign(static_cast<std::size_t>(threads), std::vector<double>(2 * n, 0.0));
   }
   computeReferenceGeometry();
-  buildTopology();
+  topo_ = Topology::build(mesh_);
   recomputeMasses();
   cutJoints();
   updateFragments();
@@ -111,7 +108,7 @@ SolidModel::SolidModel(Mesh mesh, SolidSettings settings)
     p.penaltyStiffness = settings_.contact.penaltyFactor * settings_.material.youngsModulus;
     p.friction = settings_.contact.friction;
     double smallest = std::numeric_limits<double>::infinity();
-    for (std::size_t t = 0; t < triangles_.size(); ++t) {
+    for (std::size_t t = 0; t < topo_.triangles.size(); ++t) {
       smallest = std::min(smallest, std::sqrt(2.0 * std::abs(mesh_.area(t))));
     }
     p.searchBuffer = settings_.contact.searchBuffer > 0.0 ? settings_.contact.searchBuffer : 0.2 * smallest;
@@ -127,14 +124,14 @@ SolidModel::SolidModel(SolidModel &&) noexcept = default;
 SolidModel &SolidModel::operator=(SolidModel &&) noexcept = default;
 
 void SolidModel::computeReferenceGeometry() {
-  const std::size_t nt = triangles_.size();
+  const std::size_t nt = topo_.triangles.size();
   inverseShape_.resize(nt);
   volume_.resize(nt);
   inverseRadius3_.assign(nt, 0.0);
   elementTimeStep_ = std::numeric_limits<double>::infinity();
   const bool axisymmetric = settings_.analysis == Analysis::Axisymmetric;
   for (std::size_t t = 0; t < nt; ++t) {
-    const auto &tri = triangles_[t];
+    const auto &tri = topo_.triangles[t];
     const double x0 = X_[2 * tri[0]], y0 = X_[2 * tri[0] + 1];
     const double a11 = X_[2 * tri[1]] - x0, a21 = X_[2 * tri[1] + 1] - y0;
     const double a12 = X_[2 * tri[2]] - x0, a22 = X_[2 * tri[2] + 1] - y0;
@@ -158,74 +155,12 @@ void SolidModel::computeReferenceGeometry() {
   }
 }
 
-void SolidModel::buildTopology() {
-  const std::size_t nt = triangles_.size();
-  std::vector<std::pair<std::pair<int, int>, std::pair<int, int>>> half; // (min,max) -> (tri, local)
-  half.reserve(3 * nt);
-  for (std::size_t t = 0; t < nt; ++t) {
-    for (int k = 0; k < 3; ++k) {
-      const int a = triangles_[t][k], b = triangles_[t][(k + 1) % 3];
-      half.push_back({{std::min(a, b), std::max(a, b)}, {static_cast<int>(t), k}});
-    }
-  }
-  std::sort(half.begin(), half.end());
-  triangleEdge_.assign(nt, {-1, -1, -1});
-  edgeTriangle_.clear();
-  edgeLocal_.clear();
-  for (std::size_t i = 0; i < half.size();) {
-    std::size_t j = i + 1;
-    while (j < half.size() && half[j].first == half[i].first) {
-      ++j;
-    }
-    if (j - i > 2) {
-      throw Error("solid: an edge of the mesh is shared by more than two triangles");
-    }
-    const int e = static_cast<int>(edgeTriangle_.size());
-    edgeTriangle_.push_back({half[i].second.first, j - i == 2 ? half[i + 1].second.first : -1});
-    edgeLocal_.push_back({half[i].second.second, j - i == 2 ? half[i + 1].second.second : -1});
-    for (std::size_t h = i; h < j; ++h) {
-      triangleEdge_[half[h].second.first][half[h].second.second] = e;
-    }
-    i = j;
-  }
-  edgeInterface_.assign(edgeTriangle_.size(), -1);
-  nodeTriangles_.assign(mass_.empty() ? mesh_.nodeCount() : mass_.size(), {});
-  for (std::size_t t = 0; t < nt; ++t) {
-    for (int n : triangles_[t]) {
-      nodeTriangles_[n].push_back(static_cast<int>(t));
-    }
-  }
-  // Boundary groups: each mesh face is found as the directed edge of its triangle.
-  groupFaces_.assign(mesh_.groupNames.size(), {});
-  boundaryEdgeGroup_.assign(edgeTriangle_.size(), -1);
-  meshNodeGroups_.assign(mesh_.nodeCount(), {});
-  for (const auto &face : mesh_.boundaryFaces) {
-    const int a = face.nodes[0], b = face.nodes[1];
-    bool found = false;
-    for (int t : nodeTriangles_[a]) {
-      for (int k = 0; k < 3 && !found; ++k) {
-        if (triangles_[t][k] == a && triangles_[t][(k + 1) % 3] == b) {
-          groupFaces_[face.group].push_back({t, k});
-          boundaryEdgeGroup_[triangleEdge_[t][k]] = face.group;
-          found = true;
-        }
-      }
-    }
-    for (int node : face.nodes) {
-      auto &groups = meshNodeGroups_[node];
-      if (std::find(groups.begin(), groups.end(), face.group) == groups.end()) {
-        groups.push_back(face.group);
-      }
-    }
-  }
-}
-
 void SolidModel::recomputeMasses() {
-  const std::size_t n = nodeTriangles_.size();
+  const std::size_t n = topo_.nodeTriangles.size();
   mass_.assign(n, 0.0);
-  for (std::size_t t = 0; t < triangles_.size(); ++t) {
+  for (std::size_t t = 0; t < topo_.triangles.size(); ++t) {
     const double share = lame_[material_[t]][2] * volume_[t] / 3.0;
-    for (int node : triangles_[t]) {
+    for (int node : topo_.triangles[t]) {
       mass_[node] += share;
     }
   }
@@ -233,7 +168,7 @@ void SolidModel::recomputeMasses() {
   minimumMass_ = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < n; ++i) {
     if (!(mass_[i] > 0.0)) {
-      throw Error("solid: node " + std::to_string(meshNode_[i]) + " belongs to no triangle");
+      throw Error("solid: node " + std::to_string(topo_.meshNode[i]) + " belongs to no triangle");
     }
     invMass_[2 * i] = invMass_[2 * i + 1] = 1.0 / mass_[i];
     minimumMass_ = std::min(minimumMass_, mass_[i]);
@@ -245,7 +180,7 @@ int SolidModel::boundaryGroup(const std::string &name) const {
 }
 
 std::array<int, 2> SolidModel::edgeNodes(int triangle, int local) const {
-  return {triangles_[triangle][local], triangles_[triangle][(local + 1) % 3]};
+  return {topo_.triangles[triangle][local], topo_.triangles[triangle][(local + 1) % 3]};
 }
 
 double SolidModel::faceWeight(int a, int b) const {
@@ -260,7 +195,7 @@ double SolidModel::faceWeight(int a, int b) const {
 
 void SolidModel::addVelocityCondition(const VelocityCondition &condition) {
   const int group = mesh_.groupId(condition.boundary);
-  if (group < 0 || groupFaces_[group].empty()) {
+  if (group < 0 || topo_.groupFaces[group].empty()) {
     throw Error("solid: no boundary named '" + condition.boundary + "' for a velocity condition");
   }
   std::array<int, 2> function{-1, -1};
@@ -272,7 +207,7 @@ void SolidModel::addVelocityCondition(const VelocityCondition &condition) {
     velocityFunctions_.push_back(*condition.velocityY);
     function[1] = static_cast<int>(velocityFunctions_.size()) - 1;
   }
-  for (const auto &[t, local] : groupFaces_[group]) {
+  for (const auto &[t, local] : topo_.groupFaces[group]) {
     for (int node : edgeNodes(t, local)) {
       for (int c = 0; c < 2; ++c) {
         if (function[c] < 0) {
@@ -298,7 +233,7 @@ void SolidModel::addVelocityCondition(const VelocityCondition &condition) {
 
 void SolidModel::addPressure(const PressureCondition &condition) {
   const int group = mesh_.groupId(condition.boundary);
-  if (group < 0 || groupFaces_[group].empty()) {
+  if (group < 0 || topo_.groupFaces[group].empty()) {
     throw Error("solid: no boundary named '" + condition.boundary + "' for a pressure");
   }
   if (!condition.pressure) {
@@ -309,7 +244,7 @@ void SolidModel::addPressure(const PressureCondition &condition) {
   load.pressure = condition.pressure;
   loads_.push_back(std::move(load));
   int index = 0;
-  for (const auto &[t, local] : groupFaces_[group]) {
+  for (const auto &[t, local] : topo_.groupFaces[group]) {
     loadFaces_.push_back({t, local, static_cast<int>(loads_.size()) - 1, index++, {}});
   }
   started_ = false;
@@ -317,7 +252,7 @@ void SolidModel::addPressure(const PressureCondition &condition) {
 
 void SolidModel::addTraction(const TractionCondition &condition) {
   const int group = mesh_.groupId(condition.boundary);
-  if (group < 0 || groupFaces_[group].empty()) {
+  if (group < 0 || topo_.groupFaces[group].empty()) {
     throw Error("solid: no boundary named '" + condition.boundary + "' for a traction");
   }
   Load load;
@@ -326,7 +261,7 @@ void SolidModel::addTraction(const TractionCondition &condition) {
   load.tractionY = condition.tractionY ? condition.tractionY : [](double) { return 0.0; };
   loads_.push_back(std::move(load));
   int index = 0;
-  for (const auto &[t, local] : groupFaces_[group]) {
+  for (const auto &[t, local] : topo_.groupFaces[group]) {
     loadFaces_.push_back({t, local, static_cast<int>(loads_.size()) - 1, index++, {}});
   }
   started_ = false;
@@ -392,7 +327,7 @@ double SolidModel::criticalTimeStep() const {
 void SolidModel::updateTimeStep(bool contactChanged) {
   // The cohesive springs' stiffness at each node (StableTimeStep.h).
   std::vector<double> springStiffness(mass_.size(), 0.0);
-  const bool anySpring = interfaces_.addSpringStiffness(meshEdges(), springStiffness);
+  const bool anySpring = interfaces_.addSpringStiffness(topo_.edges(), springStiffness);
   if (contact_ && contactChanged) {
     contactTimeStep_ = contact_->stableTimeStep(x_, mass_);
   }
@@ -408,7 +343,7 @@ template <bool Axisymmetric, bool StoreStress>
 SolidModel::Inversion SolidModel::elementForces(std::size_t begin, std::size_t end, double *force) {
   Inversion worst;
   const double *x = x_.data();
-  const auto *tris = triangles_.data();
+  const auto *tris = topo_.triangles.data();
   const auto *shape = inverseShape_.data();
   const double *volume = volume_.data();
   const int *material = material_.data();
@@ -455,7 +390,7 @@ SolidModel::Inversion SolidModel::elementForces(std::size_t begin, std::size_t e
 }
 
 void SolidModel::computeForces(bool accumulateWork) {
-  const std::size_t nt = triangles_.size();
+  const std::size_t nt = topo_.triangles.size();
   const bool axisymmetric = settings_.analysis == Analysis::Axisymmetric;
   const bool store = settings_.fracture.enabled;
   const auto kernel = [&](std::size_t begin, std::size_t end, double *out) {
@@ -503,7 +438,7 @@ void SolidModel::computeForces(bool accumulateWork) {
     throw SolverError(invertedMessage(worst.triangle, worst.jacobian, ""));
   }
   if (!interfaces_.empty()) {
-    const auto changes = interfaces_.addForces(meshEdges(), x_, force_);
+    const auto changes = interfaces_.addForces(topo_.edges(), x_, force_);
     fragmentsDirty_ = fragmentsDirty_ || changes.separated;
     surfaceDirty_ = surfaceDirty_ || changes.handedOver;
   }
@@ -580,13 +515,13 @@ void SolidModel::loadForces(bool accumulateWork, bool replace) {
   if (crackPressure_) {
     for (std::size_t i = 0; i < interfaces_.size(); ++i) {
       const auto &face = interfaces_[i];
-      const auto &tri = edgeTriangle_[face.edge];
+      const auto &tri = topo_.edgeTriangle[face.edge];
       if (eroded_[tri[0]] != 0 || eroded_[tri[1]] != 0) {
         continue; // no crack left there: the network reports it closed
       }
       const double p = crackPressure_(time_, static_cast<int>(i));
-      const auto sideA = edgeNodes(tri[0], edgeLocal_[face.edge][0]);
-      const auto sideB = edgeNodes(tri[1], edgeLocal_[face.edge][1]);
+      const auto sideA = edgeNodes(tri[0], topo_.edgeLocal[face.edge][0]);
+      const auto sideB = edgeNodes(tri[1], topo_.edgeLocal[face.edge][1]);
       for (int side = 0; side < 2; ++side) {
         const auto &s = side == 0 ? sideA : sideB;
         const double dx = x_[2 * s[1]] - x_[2 * s[0]], dy = x_[2 * s[1] + 1] - x_[2 * s[0] + 1];
@@ -740,28 +675,27 @@ void SolidModel::advanceTo(double t) {
 bool SolidModel::insertCracks() {
   const auto &fr = settings_.fracture;
   const CrackInitiation initiation(fr);
-  const std::vector<int> failing =
-      initiation.failingEdges({triangles_, triangleEdge_, edgeTriangle_, edgeLocal_, edgeInterface_}, stress_,
-                              x_, threads_, flagged_);
+  const std::vector<int> failing = initiation.failingEdges(topo_.edges(), stress_, x_, threads_, flagged_);
   if (failing.empty()) {
     return false;
   }
   std::vector<std::array<int, 2>> ends; // (triangle, local vertex) of each failing edge's end nodes
   for (int e : failing) {
-    const int t = edgeTriangle_[e][0], local = edgeLocal_[e][0];
-    const int ma = meshNode_[triangles_[t][local]], mb = meshNode_[triangles_[t][(local + 1) % 3]];
+    const int t = topo_.edgeTriangle[e][0], local = topo_.edgeLocal[e][0];
+    const int ma = topo_.meshNode[topo_.triangles[t][local]],
+              mb = topo_.meshNode[topo_.triangles[t][(local + 1) % 3]];
     const double length0 = std::hypot(mesh_.nodes[2 * mb] - mesh_.nodes[2 * ma],
                                       mesh_.nodes[2 * mb + 1] - mesh_.nodes[2 * ma + 1]);
-    const double modulus =
-        std::max(lame_[material_[edgeTriangle_[e][0]]][1], lame_[material_[edgeTriangle_[e][1]]][1]);
-    edgeInterface_[e] = interfaces_.insert(e, length0, modulus, endWeights(ma, mb, length0));
+    const double modulus = std::max(lame_[material_[topo_.edgeTriangle[e][0]]][1],
+                                    lame_[material_[topo_.edgeTriangle[e][1]]][1]);
+    topo_.edgeInterface[e] = interfaces_.insert(e, length0, modulus, endWeights(ma, mb, length0));
     crackLoads_.emplace_back();
-    ++topologyVersion_;
+    ++topo_.version;
     ends.push_back({t, local});
     ends.push_back({t, (local + 1) % 3});
   }
   for (const auto &[t, local] : ends) {
-    duplicateNode(triangles_[t][local]);
+    duplicateNode(topo_.triangles[t][local]);
   }
   surfaceDirty_ = true;
   return true;
@@ -771,7 +705,7 @@ void SolidModel::cutJoints() {
   if (settings_.joints.empty()) {
     return;
   }
-  const MeshEdges edges{triangles_, triangleEdge_, edgeTriangle_, edgeLocal_, edgeInterface_};
+  const MeshEdges edges = topo_.edges();
   std::vector<std::array<int, 2>> ends;
   for (std::size_t j = 0; j < settings_.joints.size(); ++j) {
     std::vector<int> path;
@@ -782,67 +716,35 @@ void SolidModel::cutJoints() {
                   std::string(e.what()).substr(std::string("joint: ").size()));
     }
     for (const int e : path) {
-      if (edgeInterface_[e] >= 0) {
+      if (topo_.edgeInterface[e] >= 0) {
         continue; // crossing joints share the edge
       }
-      const int t = edgeTriangle_[e][0], local = edgeLocal_[e][0];
-      const int ma = triangles_[t][local], mb = triangles_[t][(local + 1) % 3];
+      const int t = topo_.edgeTriangle[e][0], local = topo_.edgeLocal[e][0];
+      const int ma = topo_.triangles[t][local], mb = topo_.triangles[t][(local + 1) % 3];
       const double length0 = std::hypot(X_[2 * mb] - X_[2 * ma], X_[2 * mb + 1] - X_[2 * ma + 1]);
-      const double modulus =
-          std::max(lame_[material_[edgeTriangle_[e][0]]][1], lame_[material_[edgeTriangle_[e][1]]][1]);
-      edgeInterface_[e] = interfaces_.addJoint(e, length0, modulus, endWeights(ma, mb, length0));
+      const double modulus = std::max(lame_[material_[topo_.edgeTriangle[e][0]]][1],
+                                      lame_[material_[topo_.edgeTriangle[e][1]]][1]);
+      topo_.edgeInterface[e] = interfaces_.addJoint(e, length0, modulus, endWeights(ma, mb, length0));
       crackLoads_.emplace_back();
-      ++topologyVersion_;
+      ++topo_.version;
       ends.push_back({t, local});
       ends.push_back({t, (local + 1) % 3});
     }
   }
   for (const auto &[t, local] : ends) {
-    duplicateNode(triangles_[t][local]);
+    duplicateNode(topo_.triangles[t][local]);
   }
   surfaceDirty_ = true;
   fragmentsDirty_ = true;
 }
 
 void SolidModel::duplicateNode(int node) {
-  const std::vector<int> fan = nodeTriangles_[node];
-  if (fan.size() <= 1) {
-    return;
-  }
-  std::vector<int> parent(fan.size());
-  std::iota(parent.begin(), parent.end(), 0);
-  for (std::size_t f = 0; f < fan.size(); ++f) {
-    const int t = fan[f];
-    const int local =
-        static_cast<int>(std::find(triangles_[t].begin(), triangles_[t].end(), node) - triangles_[t].begin());
-    for (int edgeLocal : {local, (local + 2) % 3}) { // the two edges of t at the node
-      const int e = triangleEdge_[t][edgeLocal];
-      if (edgeTriangle_[e][1] < 0 || edgeInterface_[e] >= 0) {
-        continue;
-      }
-      const int other = edgeTriangle_[e][0] == t ? edgeTriangle_[e][1] : edgeTriangle_[e][0];
-      const auto it = std::find(fan.begin(), fan.end(), other);
-      if (it != fan.end()) {
-        detail::unite(parent, static_cast<int>(f), static_cast<int>(it - fan.begin()));
-      }
-    }
-  }
-  std::vector<std::vector<int>> groups;
-  std::vector<int> groupOfRoot(fan.size(), -1);
-  for (std::size_t f = 0; f < fan.size(); ++f) {
-    const int root = detail::findRoot(parent, static_cast<int>(f));
-    if (groupOfRoot[root] < 0) {
-      groupOfRoot[root] = static_cast<int>(groups.size());
-      groups.emplace_back();
-    }
-    groups[groupOfRoot[root]].push_back(fan[f]);
-  }
+  const auto groups = topo_.fanGroups(node);
   if (groups.size() <= 1) {
     return;
   }
-  nodeTriangles_[node] = groups[0];
   nodesDuplicated_ = true;
-  ++topologyVersion_;
+  ++topo_.version;
   for (std::size_t g = 1; g < groups.size(); ++g) {
     const int copy = static_cast<int>(mass_.size());
     for (int c = 0; c < 2; ++c) {
@@ -853,19 +755,11 @@ void SolidModel::duplicateNode(int node) {
       constrainedDof_.push_back(constrainedDof_[2 * node + c]);
       invMass_.push_back(0.0);
     }
-    meshNode_.push_back(meshNode_[node]);
     mass_.push_back(0.0);
     for (auto &buffer : threadForces_) {
       buffer.resize(x_.size(), 0.0);
     }
-    for (int t : groups[g]) {
-      for (auto &n : triangles_[t]) {
-        if (n == node) {
-          n = copy;
-        }
-      }
-    }
-    nodeTriangles_.push_back(groups[g]);
+    topo_.moveToCopy(node, copy, groups[0], groups[g]);
     const std::size_t existing = constraints_.size();
     for (std::size_t c = 0; c < existing; ++c) {
       if (constraints_[c].dof / 2 == node) {
@@ -883,7 +777,7 @@ void SolidModel::duplicateNode(int node) {
   }
   for (int n : touched) {
     double m = 0.0;
-    for (int t : nodeTriangles_[n]) {
+    for (int t : topo_.nodeTriangles[n]) {
       m += lame_[material_[t]][2] * volume_[t] / 3.0;
     }
     mass_[n] = m;
@@ -895,16 +789,16 @@ void SolidModel::duplicateNode(int node) {
 void SolidModel::updateFragments() {
   // Triangles on mesh nodes are joined across every edge of the mesh, so only the separated
   // failed edges split fragments (a cohesive edge with duplicated nodes still holds).
-  std::vector<std::array<int, 3>> meshTriangles(triangles_.size());
-  for (std::size_t t = 0; t < triangles_.size(); ++t) {
+  std::vector<std::array<int, 3>> meshTriangles(topo_.triangles.size());
+  for (std::size_t t = 0; t < topo_.triangles.size(); ++t) {
     for (int k = 0; k < 3; ++k) {
-      meshTriangles[t][k] = meshNode_[triangles_[t][k]];
+      meshTriangles[t][k] = topo_.meshNode[topo_.triangles[t][k]];
     }
   }
   std::vector<std::array<int, 2>> separated;
   for (const auto &face : interfaces_) {
     if (face.separated) {
-      separated.push_back(edgeTriangle_[face.edge]);
+      separated.push_back(topo_.edgeTriangle[face.edge]);
     }
   }
   const auto fragments = Fragments::compute(meshTriangles, separated, mesh_.nodeCount());
@@ -917,10 +811,11 @@ void SolidModel::updateContactSurface() {
   }
   std::vector<Face> faces;
   std::vector<int> fragment;
-  for (std::size_t e = 0; e < edgeTriangle_.size(); ++e) {
-    const auto &pair = edgeTriangle_[e];
+  for (std::size_t e = 0; e < topo_.edgeTriangle.size(); ++e) {
+    const auto &pair = topo_.edgeTriangle[e];
     const bool free = pair[1] < 0;
-    const bool separated = !free && edgeInterface_[e] >= 0 && interfaces_[edgeInterface_[e]].handedOver;
+    const bool separated =
+        !free && topo_.edgeInterface[e] >= 0 && interfaces_[topo_.edgeInterface[e]].handedOver;
     if (!free && !separated) {
       continue;
     }
@@ -928,19 +823,19 @@ void SolidModel::updateContactSurface() {
       if (eroded_[pair[side]] != 0) {
         continue;
       }
-      faces.push_back(edgeNodes(pair[side], edgeLocal_[e][side]));
+      faces.push_back(edgeNodes(pair[side], topo_.edgeLocal[e][side]));
       fragment.push_back(triangleFragment_[pair[side]]);
     }
   }
   // The mesh node of each node: twins at a crack mouth or junction are paired like a shared node.
-  contact_->setSurface(std::move(faces), std::move(fragment), nodeCount(), meshNode_);
+  contact_->setSurface(std::move(faces), std::move(fragment), nodeCount(), topo_.meshNode);
 }
 
 // ----------------------------------------------------------------------------------------------
 // erosion of crushed debris
 
 std::string SolidModel::invertedMessage(std::size_t t, double jacobian, const std::string &why) const {
-  const auto &tri = triangles_[t];
+  const auto &tri = topo_.triangles[t];
   const double cx = (x_[2 * tri[0]] + x_[2 * tri[1]] + x_[2 * tri[2]]) / 3.0;
   const double cy = (x_[2 * tri[0] + 1] + x_[2 * tri[1] + 1] + x_[2 * tri[2] + 1]) / 3.0;
   return "solid: triangle " + std::to_string(t) + " at (" + numberText(cx) + ", " + numberText(cy) +
@@ -955,11 +850,12 @@ double SolidModel::planeJacobian(std::size_t t) const {
 bool SolidModel::isFreeDebris(std::size_t t) const {
   // Its own nodes only, and no edge still bonded: removing it changes no other triangle.
   for (int k = 0; k < 3; ++k) {
-    if (nodeTriangles_[triangles_[t][k]].size() != 1) {
+    if (topo_.nodeTriangles[topo_.triangles[t][k]].size() != 1) {
       return false;
     }
-    const int e = triangleEdge_[t][k];
-    if (edgeTriangle_[e][1] >= 0 && (edgeInterface_[e] < 0 || !interfaces_[edgeInterface_[e]].separated)) {
+    const int e = topo_.triangleEdge[t][k];
+    if (topo_.edgeTriangle[e][1] >= 0 &&
+        (topo_.edgeInterface[e] < 0 || !interfaces_[topo_.edgeInterface[e]].separated)) {
       return false;
     }
   }
@@ -967,7 +863,7 @@ bool SolidModel::isFreeDebris(std::size_t t) const {
 }
 
 void SolidModel::collectDebris() {
-  for (std::size_t t = 0; t < triangles_.size(); ++t) {
+  for (std::size_t t = 0; t < topo_.triangles.size(); ++t) {
     if (eroded_[t] != 0) {
       continue;
     }
@@ -993,8 +889,8 @@ void SolidModel::erodeDebris() {
   for (const std::size_t t : debris_) {
     eroded_[t] = 1;
     for (int k = 0; k < 3; ++k) {
-      erodedNodes_.push_back(triangles_[t][k]);
-      const int face = edgeInterface_[triangleEdge_[t][k]];
+      erodedNodes_.push_back(topo_.triangles[t][k]);
+      const int face = topo_.edgeInterface[topo_.triangleEdge[t][k]];
       if (face >= 0) {
         interfaces_.handOver(static_cast<std::size_t>(face)); // the live side becomes free surface
       }
@@ -1021,7 +917,7 @@ void SolidModel::freezeErodedNodes() {
 // queries
 
 CorotationalTriangle SolidModel::corotational(std::size_t t) const {
-  const auto &tri = triangles_[t];
+  const auto &tri = topo_.triangles[t];
   const double x0 = x_[2 * tri[0]], y0 = x_[2 * tri[0] + 1];
   const double hoop = settings_.analysis == Analysis::Axisymmetric
                           ? (x0 + x_[2 * tri[1]] + x_[2 * tri[2]]) * inverseRadius3_[t]
@@ -1036,8 +932,8 @@ double SolidModel::elementStrainEnergy(std::size_t t) const {
 }
 
 std::vector<std::array<double, 4>> SolidModel::stresses() const {
-  std::vector<std::array<double, 4>> out(triangles_.size());
-  for (std::size_t t = 0; t < triangles_.size(); ++t) {
+  std::vector<std::array<double, 4>> out(topo_.triangles.size());
+  for (std::size_t t = 0; t < topo_.triangles.size(); ++t) {
     if (eroded_[t] != 0) {
       continue;
     }
@@ -1065,18 +961,14 @@ std::array<double, 2> SolidModel::endWeights(int a, int b, double length0) const
   return weight;
 }
 
-MeshEdges SolidModel::meshEdges() const {
-  return {triangles_, triangleEdge_, edgeTriangle_, edgeLocal_, edgeInterface_};
-}
-
 std::vector<double> SolidModel::triangleDamage() const {
-  std::vector<double> damage(triangles_.size(), 0.0);
+  std::vector<double> damage(topo_.triangles.size(), 0.0);
   if (interfaces_.empty()) {
     return damage;
   }
   for (const auto &face : interfaces_) {
     const double d = interfaces_.damage(face);
-    for (int t : edgeTriangle_[face.edge]) {
+    for (int t : topo_.edgeTriangle[face.edge]) {
       damage[t] = std::max(damage[t], d);
     }
   }
@@ -1093,7 +985,7 @@ EnergyBalance SolidModel::energies() const {
     kinetic += 0.5 * mass_[i] * (v_[2 * i] * v_[2 * i] + v_[2 * i + 1] * v_[2 * i + 1]);
     gravityWork += mass_[i] * (gx * (x_[2 * i] - X_[2 * i]) + gy * (x_[2 * i + 1] - X_[2 * i + 1]));
   }
-  const auto nt = static_cast<long>(triangles_.size());
+  const auto nt = static_cast<long>(topo_.triangles.size());
   double strain = 0.0;
 #pragma omp parallel for reduction(+ : strain) schedule(static) num_threads(threads_) if (threads_ > 1 && nt > 20000)
   for (long t = 0; t < nt; ++t) {
@@ -1124,7 +1016,7 @@ std::vector<std::array<int, 2>> SolidModel::boundaryFaces(const std::string &nam
   if (group < 0) {
     return faces;
   }
-  for (const auto &[t, local] : groupFaces_[group]) {
+  for (const auto &[t, local] : topo_.groupFaces[group]) {
     faces.push_back(edgeNodes(t, local));
   }
   return faces;
@@ -1188,7 +1080,7 @@ std::vector<PressureWork> SolidModel::pressureWork(const std::string &boundary) 
   if (group < 0) {
     throw Error("solid: no boundary named '" + boundary + "'");
   }
-  std::vector<PressureWork> work(groupFaces_[group].size());
+  std::vector<PressureWork> work(topo_.groupFaces[group].size());
   for (const auto &lf : loadFaces_) {
     if (loads_[lf.loadIndex].group == group && loads_[lf.loadIndex].pressure) {
       const auto [a, b] = edgeNodes(lf.triangle, lf.local);
@@ -1205,9 +1097,9 @@ std::vector<PressureWork> SolidModel::crackPressureWork() const {
   std::vector<PressureWork> work(interfaces_.size());
   for (std::size_t i = 0; i < interfaces_.size(); ++i) {
     const auto &face = interfaces_[i];
-    const auto &tri = edgeTriangle_[face.edge];
-    const std::array<std::array<int, 2>, 2> sides{edgeNodes(tri[0], edgeLocal_[face.edge][0]),
-                                                  edgeNodes(tri[1], edgeLocal_[face.edge][1])};
+    const auto &tri = topo_.edgeTriangle[face.edge];
+    const std::array<std::array<int, 2>, 2> sides{edgeNodes(tri[0], topo_.edgeLocal[face.edge][0]),
+                                                  edgeNodes(tri[1], topo_.edgeLocal[face.edge][1])};
     for (std::size_t side = 0; side < 2; ++side) {
       const auto &account = crackLoads_[i][side];
       work[i].work += account.total.work;
@@ -1229,22 +1121,21 @@ CrackNetwork SolidModel::crackNetwork() const {
   }
   // Which faces form which crack changes only when an edge fails or a node splits: the rest is
   // the faces' state, read afresh each time.
-  if (crackTopologyVersion_ != topologyVersion_ || crackTopology_.faces.size() != interfaces_.size()) {
+  if (crackTopologyVersion_ != topo_.version || crackTopology_.faces.size() != interfaces_.size()) {
     std::vector<int> failed;
     failed.reserve(interfaces_.size());
     for (const auto &face : interfaces_) {
       failed.push_back(face.edge);
     }
     crackTopology_ =
-        crackTopology(failed, {triangles_, triangleEdge_, edgeTriangle_, edgeLocal_, edgeInterface_},
-                      meshNode_, meshNodeGroups_, crackOrigins_);
-    crackTopologyVersion_ = topologyVersion_;
+        crackTopology(failed, topo_.edges(), topo_.meshNode, topo_.meshNodeGroups, crackOrigins_);
+    crackTopologyVersion_ = topo_.version;
   }
   CrackNetwork network = crackTopology_;
   std::vector<CrackFaceState> state(interfaces_.size());
   for (std::size_t i = 0; i < interfaces_.size(); ++i) {
     const auto &face = interfaces_[i];
-    const auto &tri = edgeTriangle_[face.edge];
+    const auto &tri = topo_.edgeTriangle[face.edge];
     state[i].separated = face.separated;
     state[i].damage = interfaces_.damage(face);
     // A face of eroded debris holds no gap: it is reported closed (the frozen debris would
@@ -1262,9 +1153,9 @@ std::vector<FragmentSummary> SolidModel::fragments() const {
   }
   std::vector<FragmentSummary> out(static_cast<std::size_t>(count));
   std::vector<int> nodeFragment(mass_.size(), -1);
-  for (std::size_t t = 0; t < triangles_.size(); ++t) {
+  for (std::size_t t = 0; t < topo_.triangles.size(); ++t) {
     out[triangleFragment_[t]].triangles++;
-    for (int node : triangles_[t]) {
+    for (int node : topo_.triangles[t]) {
       nodeFragment[node] = triangleFragment_[t];
     }
   }
@@ -1291,7 +1182,7 @@ void SolidModel::saveState(io::RestartWriter &out, const std::string &prefix) co
   out.putIntegers(prefix + ".counters",
                   std::vector<std::int64_t>{steps_, started_ ? 1 : 0, surfaceDirty_ ? 1 : 0,
                                             nodesDuplicated_ ? 1 : 0, fragmentsDirty_ ? 1 : 0, threads_,
-                                            static_cast<std::int64_t>(topologyVersion_)});
+                                            static_cast<std::int64_t>(topo_.version)});
   out.put(prefix + ".energies",
           std::vector<double>{externalWork_, dampingDissipated_, initialEnergy_, constraintWork_,
                               interfaces_.insertionEnergy(), erodedEnergy_});
@@ -1301,21 +1192,21 @@ void SolidModel::saveState(io::RestartWriter &out, const std::string &prefix) co
   out.put(prefix + ".forces", force_);
   out.put(prefix + ".masses", mass_);
   out.put(prefix + ".inverse_masses", invMass_);
-  out.putRecords(prefix + ".mesh_node", meshNode_);
+  out.putRecords(prefix + ".mesh_node", topo_.meshNode);
   out.putRecords(prefix + ".constrained_dof", constrainedDof_);
-  out.putRecords(prefix + ".triangles", triangles_);
+  out.putRecords(prefix + ".triangles", topo_.triangles);
   out.putRecords(prefix + ".inverse_shape", inverseShape_);
   out.put(prefix + ".volume", volume_);
   out.put(prefix + ".inverse_radius3", inverseRadius3_);
   out.putRecords(prefix + ".material", material_);
   out.putRecords(prefix + ".lame", lame_);
   out.putRecords(prefix + ".stress", stress_);
-  out.putRecords(prefix + ".edge_triangle", edgeTriangle_);
-  out.putRecords(prefix + ".edge_local", edgeLocal_);
-  out.putRecords(prefix + ".triangle_edge", triangleEdge_);
-  out.putRecords(prefix + ".edge_interface", edgeInterface_);
-  out.putNested(prefix + ".node_triangles", nodeTriangles_);
-  out.putRecords(prefix + ".boundary_edge_group", boundaryEdgeGroup_);
+  out.putRecords(prefix + ".edge_triangle", topo_.edgeTriangle);
+  out.putRecords(prefix + ".edge_local", topo_.edgeLocal);
+  out.putRecords(prefix + ".triangle_edge", topo_.triangleEdge);
+  out.putRecords(prefix + ".edge_interface", topo_.edgeInterface);
+  out.putNested(prefix + ".node_triangles", topo_.nodeTriangles);
+  out.putRecords(prefix + ".boundary_edge_group", topo_.boundaryEdgeGroup);
   out.putRecords(prefix + ".interfaces", interfaces_.faces());
   out.putRecords(prefix + ".crack_loads", crackLoads_);
   out.putRecords(prefix + ".triangle_fragment", triangleFragment_);
@@ -1326,8 +1217,8 @@ void SolidModel::saveState(io::RestartWriter &out, const std::string &prefix) co
   out.putRecords(prefix + ".load_resultants", resultants);
   out.putRecords(prefix + ".load_faces", loadFaces_);
   out.putRecords(prefix + ".constraints", constraints_);
-  out.putNested(prefix + ".group_faces", groupFaces_);
-  out.putNested(prefix + ".mesh_node_groups", meshNodeGroups_);
+  out.putNested(prefix + ".group_faces", topo_.groupFaces);
+  out.putNested(prefix + ".mesh_node_groups", topo_.meshNodeGroups);
   out.putRecords(prefix + ".eroded", eroded_);
   out.putRecords(prefix + ".eroded_nodes", erodedNodes_);
   out.putInteger(prefix + ".has_contact", contact_ ? 1 : 0);
@@ -1365,7 +1256,7 @@ void SolidModel::restoreState(const io::RestartReader &in, const std::string &pr
   std::vector<LoadFace> loadFaces = in.records<LoadFace>(prefix + ".load_faces");
   in.expectCount(prefix + ".load_faces", loadFaces_.size(), loadFaces.size());
   std::vector<std::array<int, 3>> triangles = in.records<std::array<int, 3>>(prefix + ".triangles");
-  in.expectCount(prefix + ".triangles", triangles_.size(), triangles.size());
+  in.expectCount(prefix + ".triangles", topo_.triangles.size(), triangles.size());
 
   time_ = times[0];
   fixedTimeStep_ = times[1];
@@ -1379,7 +1270,7 @@ void SolidModel::restoreState(const io::RestartReader &in, const std::string &pr
   surfaceDirty_ = counters[2] != 0;
   nodesDuplicated_ = counters[3] != 0;
   fragmentsDirty_ = counters[4] != 0;
-  topologyVersion_ = static_cast<std::uint64_t>(counters[6]);
+  topo_.version = static_cast<std::uint64_t>(counters[6]);
   crackTopologyVersion_ = ~std::uint64_t{0}; // the crack graph is rebuilt from the topology
   externalWork_ = energies[0];
   dampingDissipated_ = energies[1];
@@ -1422,19 +1313,19 @@ void SolidModel::restoreState(const io::RestartReader &in, const std::string &pr
   same("material", material_);
   same("lame", lame_);
   same("stress", stress_);
-  same("edge_triangle", edgeTriangle_);
-  same("edge_local", edgeLocal_);
-  same("triangle_edge", triangleEdge_);
-  same("edge_interface", edgeInterface_);
-  same("boundary_edge_group", boundaryEdgeGroup_);
+  same("edge_triangle", topo_.edgeTriangle);
+  same("edge_local", topo_.edgeLocal);
+  same("triangle_edge", topo_.triangleEdge);
+  same("edge_interface", topo_.edgeInterface);
+  same("boundary_edge_group", topo_.boundaryEdgeGroup);
   same("triangle_fragment", triangleFragment_);
   same("eroded", eroded_);
-  sameNested("group_faces", groupFaces_);
-  sameNested("mesh_node_groups", meshNodeGroups_);
-  meshNode_ = in.records<int>(prefix + ".mesh_node");
+  sameNested("group_faces", topo_.groupFaces);
+  sameNested("mesh_node_groups", topo_.meshNodeGroups);
+  topo_.meshNode = in.records<int>(prefix + ".mesh_node");
   constrainedDof_ = in.records<char>(prefix + ".constrained_dof");
-  triangles_ = std::move(triangles);
-  nodeTriangles_ = in.nested<int>(prefix + ".node_triangles");
+  topo_.triangles = std::move(triangles);
+  topo_.nodeTriangles = in.nested<int>(prefix + ".node_triangles");
   interfaces_.restore(in.records<CohesiveInterface>(prefix + ".interfaces"), energies[4]);
   crackLoads_ = in.records<std::array<LoadAccount, 2>>(prefix + ".crack_loads");
   in.expectCount(prefix + ".crack_loads", interfaces_.size(), crackLoads_.size());
@@ -1445,9 +1336,9 @@ void SolidModel::restoreState(const io::RestartReader &in, const std::string &pr
   loadFaces_ = std::move(loadFaces);
   constraints_ = std::move(constraints);
   const std::size_t nodes = mass_.size();
-  in.expectCount(prefix + ".mesh_node", nodes, meshNode_.size());
+  in.expectCount(prefix + ".mesh_node", nodes, topo_.meshNode.size());
   in.expectCount(prefix + ".constrained_dof", dofs, constrainedDof_.size());
-  in.expectCount(prefix + ".node_triangles", nodes, nodeTriangles_.size());
+  in.expectCount(prefix + ".node_triangles", nodes, topo_.nodeTriangles.size());
   // Indices that the steps follow must point inside the arrays they index.
   const auto inside = [&](const std::string &name, long long value, std::size_t size) {
     if (value < 0 || static_cast<std::size_t>(value) >= size) {
@@ -1455,23 +1346,23 @@ void SolidModel::restoreState(const io::RestartReader &in, const std::string &pr
               "an index " + std::to_string(value) + " outside [0, " + std::to_string(size) + ")");
     }
   };
-  for (const auto &tri : triangles_) {
+  for (const auto &tri : topo_.triangles) {
     for (const int n : tri) {
       inside("triangles", n, nodes);
     }
   }
-  for (const int m : meshNode_) {
-    inside("mesh_node", m, meshNodeGroups_.size());
+  for (const int m : topo_.meshNode) {
+    inside("mesh_node", m, topo_.meshNodeGroups.size());
   }
-  for (const auto &fan : nodeTriangles_) {
+  for (const auto &fan : topo_.nodeTriangles) {
     for (const int t : fan) {
-      inside("node_triangles", t, triangles_.size());
+      inside("node_triangles", t, topo_.triangles.size());
     }
   }
   for (const auto &face : interfaces_) {
-    inside("interfaces", face.edge, edgeTriangle_.size());
+    inside("interfaces", face.edge, topo_.edgeTriangle.size());
   }
-  for (const int i : edgeInterface_) {
+  for (const int i : topo_.edgeInterface) {
     if (i >= 0) {
       inside("edge_interface", i, interfaces_.size());
     }
@@ -1483,7 +1374,7 @@ void SolidModel::restoreState(const io::RestartReader &in, const std::string &pr
     inside("constraints", c.dof, dofs);
   }
   for (const auto &face : loadFaces_) {
-    inside("load_faces", face.triangle, triangles_.size());
+    inside("load_faces", face.triangle, topo_.triangles.size());
   }
   for (auto &buffer : threadForces_) {
     buffer.assign(x_.size(), 0.0);

@@ -21,6 +21,7 @@
 #include "blast/solid/EnergyBalance.h"
 #include "blast/solid/Mesh.h"
 #include "blast/solid/SolidSettings.h"
+#include "blast/solid/Topology.h"
 
 #include <array>
 #include <cstddef>
@@ -100,15 +101,15 @@ public:
 
   // --- state ---
   [[nodiscard]] std::size_t nodeCount() const { return mass_.size(); }
-  [[nodiscard]] std::size_t triangleCount() const { return triangles_.size(); }
+  [[nodiscard]] std::size_t triangleCount() const { return topo_.triangles.size(); }
   [[nodiscard]] std::span<const double> positions() const { return x_; }  // x0, y0, ...
   [[nodiscard]] std::span<const double> velocities() const { return v_; } // at time()
   [[nodiscard]] std::span<const double> referencePositions() const { return X_; }
   [[nodiscard]] std::span<const double> masses() const { return mass_; }  // lumped, kg
   [[nodiscard]] std::span<const double> forces() const { return force_; } // last nodal forces, N
-  [[nodiscard]] std::span<const std::array<int, 3>> triangles() const { return triangles_; }
+  [[nodiscard]] std::span<const std::array<int, 3>> triangles() const { return topo_.triangles; }
   // The mesh node each current node was duplicated from.
-  [[nodiscard]] std::span<const int> meshNodes() const { return meshNode_; }
+  [[nodiscard]] std::span<const int> meshNodes() const { return topo_.meshNode; }
   [[nodiscard]] const Mesh &mesh() const { return mesh_; }
   [[nodiscard]] const SolidSettings &settings() const { return settings_; }
   // Cauchy stress of each triangle (xx, yy, xy, zz), Pa; zz is the out-of-plane / hoop stress.
@@ -188,7 +189,6 @@ private:
   };
 
   double stepWith(double dt);
-  void buildTopology();
   void computeReferenceGeometry();
   void recomputeMasses();
   void computeForces(bool accumulateWork);
@@ -206,7 +206,6 @@ private:
   void cutJoints();
   // Each end's tributary area of a new interface between nodes a and b (reference length0).
   [[nodiscard]] std::array<double, 2> endWeights(int a, int b, double length0) const;
-  [[nodiscard]] MeshEdges meshEdges() const;
   void duplicateNode(int node);
   void updateFragments();
   void updateContactSurface();
@@ -237,23 +236,16 @@ private:
 
   // nodes (interleaved x, y)
   std::vector<double> X_, x_, v_, force_, mass_, invMass_;
-  std::vector<int> meshNode_;
   std::vector<std::vector<double>> threadForces_;
   std::vector<char> constrainedDof_;
   // triangles
-  std::vector<std::array<int, 3>> triangles_;
   std::vector<std::array<double, 4>> inverseShape_; // reference edge matrix inverse
   std::vector<double> volume_;                      // reference volume (area x thickness or 2 pi R area)
   std::vector<double> inverseRadius3_;              // 1 / (3 R_centroid) (axisymmetric)
   std::vector<int> material_;
   std::vector<std::array<double, 3>> lame_;   // lambda, mu, rho per material
   std::vector<std::array<double, 3>> stress_; // Cauchy xx, yy, xy (when fracture is on)
-  // topology (edges of the mesh; interior edges have two triangles)
-  std::vector<std::array<int, 2>> edgeTriangle_, edgeLocal_;
-  std::vector<std::array<int, 3>> triangleEdge_;
-  std::vector<int> edgeInterface_; // -1 intact, else index into interfaces_
-  std::vector<std::vector<int>> nodeTriangles_;
-  std::vector<int> boundaryEdgeGroup_;                 // group of an edge on a named boundary, else -1
+  Topology topo_;
   CohesiveInterfaces interfaces_{FractureSettings{}};  // set once the fracture settings are checked
   std::vector<std::array<LoadAccount, 2>> crackLoads_; // per interface: the crack pressure on its sides
   std::vector<int> triangleFragment_;
@@ -265,8 +257,7 @@ private:
   std::vector<Constraint> constraints_;
   std::unique_ptr<ContactModel> contact_;
   // Which faces form which crack (crackNetwork's topology), rebuilt when an edge fails or a node
-  // splits (topologyVersion_ counts both).
-  std::uint64_t topologyVersion_ = 0;
+  // splits (topo_.version counts both).
   mutable std::uint64_t crackTopologyVersion_ = ~std::uint64_t{0};
   mutable CrackNetwork crackTopology_;
   std::vector<int> crackOrigins_;
@@ -278,8 +269,6 @@ private:
   bool nodesDuplicated_ = false;
   bool fragmentsDirty_ = false;
   int threads_ = 1;
-  std::vector<std::vector<std::array<int, 2>>> groupFaces_; // per group: (triangle, local edge)
-  std::vector<std::vector<int>> meshNodeGroups_;            // boundary groups of each mesh node
   double minimumMass_ = 0.0;
   std::vector<char> flagged_; // insertion candidates (scratch)
   std::vector<char> eroded_;  // per triangle
