@@ -183,13 +183,6 @@ std::array<int, 2> SolidModel::edgeNodes(int triangle, int local) const {
   return {topo_.triangles[triangle][local], topo_.triangles[triangle][(local + 1) % 3]};
 }
 
-double SolidModel::faceWeight(int a, int b) const {
-  if (settings_.analysis == Analysis::Axisymmetric) {
-    return pi * (x_[2 * a] + x_[2 * b]); // 2 pi r at the face's midpoint
-  }
-  return settings_.thickness;
-}
-
 // ----------------------------------------------------------------------------------------------
 // set-up
 
@@ -239,14 +232,7 @@ void SolidModel::addPressure(const PressureCondition &condition) {
   if (!condition.pressure) {
     throw Error("solid: the pressure on '" + condition.boundary + "' has no function");
   }
-  Load load;
-  load.group = group;
-  load.pressure = condition.pressure;
-  loads_.push_back(std::move(load));
-  int index = 0;
-  for (const auto &[t, local] : topo_.groupFaces[group]) {
-    loadFaces_.push_back({t, local, static_cast<int>(loads_.size()) - 1, index++, {}});
-  }
+  surfaceLoads_.addPressure(group, condition.pressure, topo_.groupFaces[group]);
   started_ = false;
 }
 
@@ -255,20 +241,14 @@ void SolidModel::addTraction(const TractionCondition &condition) {
   if (group < 0 || topo_.groupFaces[group].empty()) {
     throw Error("solid: no boundary named '" + condition.boundary + "' for a traction");
   }
-  Load load;
-  load.group = group;
-  load.tractionX = condition.tractionX ? condition.tractionX : [](double) { return 0.0; };
-  load.tractionY = condition.tractionY ? condition.tractionY : [](double) { return 0.0; };
-  loads_.push_back(std::move(load));
-  int index = 0;
-  for (const auto &[t, local] : topo_.groupFaces[group]) {
-    loadFaces_.push_back({t, local, static_cast<int>(loads_.size()) - 1, index++, {}});
-  }
+  const TimeFunction none = [](double) { return 0.0; };
+  surfaceLoads_.addTraction(group, condition.tractionX ? condition.tractionX : none,
+                            condition.tractionY ? condition.tractionY : none, topo_.groupFaces[group]);
   started_ = false;
 }
 
 void SolidModel::setCrackPressure(FacePressure pressure) {
-  crackPressure_ = std::move(pressure);
+  surfaceLoads_.setCrackPressure(std::move(pressure));
   started_ = false;
 }
 
@@ -442,7 +422,7 @@ void SolidModel::computeForces(bool accumulateWork) {
     fragmentsDirty_ = fragmentsDirty_ || changes.separated;
     surfaceDirty_ = surfaceDirty_ || changes.handedOver;
   }
-  if (!loadFaces_.empty() || (crackPressure_ && !interfaces_.empty())) {
+  if (surfaceLoads_.active(!interfaces_.empty())) {
     loadForces(accumulateWork, false);
   }
   if (contact_) {
@@ -458,80 +438,19 @@ void SolidModel::reloadPressures() {
 }
 
 void SolidModel::loadForces(bool accumulateWork, bool replace) {
-  const double dt = lastTimeStep_;
-  for (auto &load : loads_) {
-    load.resultant = {0.0, 0.0};
-  }
-  // Force (fx, fy) on each node of face a-b; (ax, ay) the area vector per node it acts on when a
-  // pressure loads it (else zero).
-  const auto push = [&](int a, int b, double fx, double fy, double ax, double ay, LoadAccount &account) {
-    if (replace) {
-      for (int node : {a, b}) {
-        force_[2 * node] -= account.previousForce[0];
-        force_[2 * node + 1] -= account.previousForce[1];
-      }
-    }
-    force_[2 * a] += fx;
-    force_[2 * a + 1] += fy;
-    force_[2 * b] += fx;
-    force_[2 * b + 1] += fy;
-    if (accumulateWork) {
-      // Trapezoidal work over the drift x_{n+1} - x_n = dt v_{n+1/2}.
-      const double ux = v_[2 * a] + v_[2 * b], uy = v_[2 * a + 1] + v_[2 * b + 1];
-      const double work =
-          0.5 * dt * ((account.previousForce[0] + fx) * ux + (account.previousForce[1] + fy) * uy);
-      externalWork_ += work;
-      account.total.work += work;
-      account.total.sweptVolume +=
-          0.5 * dt * ((account.previousArea[0] + ax) * ux + (account.previousArea[1] + ay) * uy);
-    }
-    account.previousForce = {fx, fy};
-    account.previousArea = {ax, ay};
-  };
-  for (auto &lf : loadFaces_) {
-    auto &load = loads_[lf.loadIndex];
-    const auto [a, b] = edgeNodes(lf.triangle, lf.local);
-    const double dx = x_[2 * b] - x_[2 * a], dy = x_[2 * b + 1] - x_[2 * a + 1];
-    const double half = 0.5 * faceWeight(a, b);
-    double fx = 0.0, fy = 0.0, ax = 0.0, ay = 0.0;
-    if (load.pressure) {
-      // Pressure acts against the outward normal (dy, -dx)/L over the length L.
-      const double p = load.pressure(time_, lf.faceIndex);
-      fx = -p * dy * half;
-      fy = p * dx * half;
-      if (p != 0.0) {
-        ax = -dy * half;
-        ay = dx * half;
-      }
-    } else {
-      const double length = std::hypot(dx, dy);
-      fx = load.tractionX(time_) * length * half;
-      fy = load.tractionY(time_) * length * half;
-    }
-    load.resultant[0] += 2.0 * fx;
-    load.resultant[1] += 2.0 * fy;
-    push(a, b, fx, fy, ax, ay, lf.account);
-  }
-  if (crackPressure_) {
-    for (std::size_t i = 0; i < interfaces_.size(); ++i) {
-      const auto &face = interfaces_[i];
-      const auto &tri = topo_.edgeTriangle[face.edge];
-      if (eroded_[tri[0]] != 0 || eroded_[tri[1]] != 0) {
-        continue; // no crack left there: the network reports it closed
-      }
-      const double p = crackPressure_(time_, static_cast<int>(i));
-      const auto sideA = edgeNodes(tri[0], topo_.edgeLocal[face.edge][0]);
-      const auto sideB = edgeNodes(tri[1], topo_.edgeLocal[face.edge][1]);
-      for (int side = 0; side < 2; ++side) {
-        const auto &s = side == 0 ? sideA : sideB;
-        const double dx = x_[2 * s[1]] - x_[2 * s[0]], dy = x_[2 * s[1] + 1] - x_[2 * s[0] + 1];
-        const double half = 0.5 * faceWeight(s[0], s[1]);
-        const double loaded = p != 0.0 ? 1.0 : 0.0;
-        push(s[0], s[1], -p * dy * half, p * dx * half, -loaded * dy * half, loaded * dx * half,
-             crackLoads_[i][static_cast<std::size_t>(side)]);
-      }
-    }
-  }
+  surfaceLoads_.addForces(loadState(), accumulateWork, replace, force_, externalWork_);
+}
+
+SurfaceLoads::State SolidModel::loadState() const {
+  return {topo_,
+          interfaces_,
+          eroded_,
+          x_,
+          v_,
+          time_,
+          lastTimeStep_,
+          settings_.analysis == Analysis::Axisymmetric,
+          settings_.thickness};
 }
 
 // ----------------------------------------------------------------------------------------------
@@ -689,7 +608,7 @@ bool SolidModel::insertCracks() {
     const double modulus = std::max(lame_[material_[topo_.edgeTriangle[e][0]]][1],
                                     lame_[material_[topo_.edgeTriangle[e][1]]][1]);
     topo_.edgeInterface[e] = interfaces_.insert(e, length0, modulus, endWeights(ma, mb, length0));
-    crackLoads_.emplace_back();
+    surfaceLoads_.addCrackFaces();
     ++topo_.version;
     ends.push_back({t, local});
     ends.push_back({t, (local + 1) % 3});
@@ -725,7 +644,7 @@ void SolidModel::cutJoints() {
       const double modulus = std::max(lame_[material_[topo_.edgeTriangle[e][0]]][1],
                                       lame_[material_[topo_.edgeTriangle[e][1]]][1]);
       topo_.edgeInterface[e] = interfaces_.addJoint(e, length0, modulus, endWeights(ma, mb, length0));
-      crackLoads_.emplace_back();
+      surfaceLoads_.addCrackFaces();
       ++topo_.version;
       ends.push_back({t, local});
       ends.push_back({t, (local + 1) % 3});
@@ -1064,15 +983,7 @@ std::array<double, 2> SolidModel::reactionForce(const std::string &name) const {
 }
 
 std::array<double, 2> SolidModel::appliedLoad(const std::string &name) const {
-  const int group = mesh_.groupId(name);
-  std::array<double, 2> total{0.0, 0.0};
-  for (const auto &load : loads_) {
-    if (load.group == group) {
-      total[0] += load.resultant[0];
-      total[1] += load.resultant[1];
-    }
-  }
-  return total;
+  return surfaceLoads_.resultant(mesh_.groupId(name));
 }
 
 std::vector<PressureWork> SolidModel::pressureWork(const std::string &boundary) const {
@@ -1080,39 +991,11 @@ std::vector<PressureWork> SolidModel::pressureWork(const std::string &boundary) 
   if (group < 0) {
     throw Error("solid: no boundary named '" + boundary + "'");
   }
-  std::vector<PressureWork> work(topo_.groupFaces[group].size());
-  for (const auto &lf : loadFaces_) {
-    if (loads_[lf.loadIndex].group == group && loads_[lf.loadIndex].pressure) {
-      const auto [a, b] = edgeNodes(lf.triangle, lf.local);
-      auto &face = work[lf.faceIndex];
-      face.work += lf.account.total.work;
-      face.sweptVolume += lf.account.total.sweptVolume;
-      face.sweptRate += sweptRate(lf.account, a, b);
-    }
-  }
-  return work;
+  return surfaceLoads_.pressureWork(loadState(), group, topo_.groupFaces[group].size());
 }
 
 std::vector<PressureWork> SolidModel::crackPressureWork() const {
-  std::vector<PressureWork> work(interfaces_.size());
-  for (std::size_t i = 0; i < interfaces_.size(); ++i) {
-    const auto &face = interfaces_[i];
-    const auto &tri = topo_.edgeTriangle[face.edge];
-    const std::array<std::array<int, 2>, 2> sides{edgeNodes(tri[0], topo_.edgeLocal[face.edge][0]),
-                                                  edgeNodes(tri[1], topo_.edgeLocal[face.edge][1])};
-    for (std::size_t side = 0; side < 2; ++side) {
-      const auto &account = crackLoads_[i][side];
-      work[i].work += account.total.work;
-      work[i].sweptVolume += account.total.sweptVolume;
-      work[i].sweptRate += sweptRate(account, sides[side][0], sides[side][1]);
-    }
-  }
-  return work;
-}
-
-double SolidModel::sweptRate(const LoadAccount &account, int a, int b) const {
-  return account.previousArea[0] * (v_[2 * a] + v_[2 * b]) +
-         account.previousArea[1] * (v_[2 * a + 1] + v_[2 * b + 1]);
+  return surfaceLoads_.crackPressureWork(loadState());
 }
 
 CrackNetwork SolidModel::crackNetwork() const {
@@ -1208,14 +1091,8 @@ void SolidModel::saveState(io::RestartWriter &out, const std::string &prefix) co
   out.putNested(prefix + ".node_triangles", topo_.nodeTriangles);
   out.putRecords(prefix + ".boundary_edge_group", topo_.boundaryEdgeGroup);
   out.putRecords(prefix + ".interfaces", interfaces_.faces());
-  out.putRecords(prefix + ".crack_loads", crackLoads_);
   out.putRecords(prefix + ".triangle_fragment", triangleFragment_);
-  std::vector<std::array<double, 2>> resultants;
-  for (const auto &load : loads_) {
-    resultants.push_back(load.resultant);
-  }
-  out.putRecords(prefix + ".load_resultants", resultants);
-  out.putRecords(prefix + ".load_faces", loadFaces_);
+  surfaceLoads_.saveState(out, prefix);
   out.putRecords(prefix + ".constraints", constraints_);
   out.putNested(prefix + ".group_faces", topo_.groupFaces);
   out.putNested(prefix + ".mesh_node_groups", topo_.meshNodeGroups);
@@ -1242,9 +1119,6 @@ void SolidModel::restoreState(const io::RestartReader &in, const std::string &pr
   if ((in.integer(prefix + ".has_contact") != 0) != static_cast<bool>(contact_)) {
     in.fail(prefix + ".has_contact", "contact is on in one of the two runs only");
   }
-  std::vector<std::array<double, 2>> resultants =
-      in.records<std::array<double, 2>>(prefix + ".load_resultants");
-  in.expectCount(prefix + ".load_resultants", loads_.size(), resultants.size());
   // Nodes duplicated on a constrained boundary brought constraints of their own.
   std::vector<Constraint> constraints = in.records<Constraint>(prefix + ".constraints");
   for (const auto &c : constraints) {
@@ -1253,8 +1127,6 @@ void SolidModel::restoreState(const io::RestartReader &in, const std::string &pr
                                            " of " + std::to_string(velocityFunctions_.size()));
     }
   }
-  std::vector<LoadFace> loadFaces = in.records<LoadFace>(prefix + ".load_faces");
-  in.expectCount(prefix + ".load_faces", loadFaces_.size(), loadFaces.size());
   std::vector<std::array<int, 3>> triangles = in.records<std::array<int, 3>>(prefix + ".triangles");
   in.expectCount(prefix + ".triangles", topo_.triangles.size(), triangles.size());
 
@@ -1327,13 +1199,7 @@ void SolidModel::restoreState(const io::RestartReader &in, const std::string &pr
   topo_.triangles = std::move(triangles);
   topo_.nodeTriangles = in.nested<int>(prefix + ".node_triangles");
   interfaces_.restore(in.records<CohesiveInterface>(prefix + ".interfaces"), energies[4]);
-  crackLoads_ = in.records<std::array<LoadAccount, 2>>(prefix + ".crack_loads");
-  in.expectCount(prefix + ".crack_loads", interfaces_.size(), crackLoads_.size());
   erodedNodes_ = in.records<int>(prefix + ".eroded_nodes");
-  for (std::size_t i = 0; i < loads_.size(); ++i) {
-    loads_[i].resultant = resultants[i];
-  }
-  loadFaces_ = std::move(loadFaces);
   constraints_ = std::move(constraints);
   const std::size_t nodes = mass_.size();
   in.expectCount(prefix + ".mesh_node", nodes, topo_.meshNode.size());
@@ -1373,9 +1239,7 @@ void SolidModel::restoreState(const io::RestartReader &in, const std::string &pr
   for (const auto &c : constraints_) {
     inside("constraints", c.dof, dofs);
   }
-  for (const auto &face : loadFaces_) {
-    inside("load_faces", face.triangle, topo_.triangles.size());
-  }
+  surfaceLoads_.restoreState(in, prefix, topo_.triangles.size(), interfaces_.size());
   for (auto &buffer : threadForces_) {
     buffer.assign(x_.size(), 0.0);
   }

@@ -21,6 +21,7 @@
 #include "blast/solid/EnergyBalance.h"
 #include "blast/solid/Mesh.h"
 #include "blast/solid/SolidSettings.h"
+#include "blast/solid/SurfaceLoads.h"
 #include "blast/solid/Topology.h"
 
 #include <array>
@@ -43,15 +44,6 @@ struct FragmentSummary {
   std::array<double, 2> center{};   // m
   std::array<double, 2> velocity{}; // m/s, of the centre of mass
   std::size_t triangles = 0;
-};
-
-// What a pressure has done on one face so far: its work on the solid (J), and the volume the face
-// swept while loaded (m^3, positive into the solid; both trapezoidal over the steps, as the
-// solid's energy balance counts them); and the rate it sweeps at now, if still loaded (m^3/s).
-struct PressureWork {
-  double work = 0.0;
-  double sweptVolume = 0.0;
-  double sweptRate = 0.0;
 };
 
 class SolidModel {
@@ -160,26 +152,6 @@ public:
   void restoreState(const io::RestartReader &in, const std::string &prefix);
 
 private:
-  // The trapezoidal work of a face's load, and for a pressure the volume the face swept while
-  // loaded (the same trapezoid of its area vector, so that work = p x swept for a constant p).
-  struct LoadAccount {
-    std::array<double, 2> previousForce{}; // per node, N
-    std::array<double, 2> previousArea{};  // per node, m^2 (zero while unloaded)
-    PressureWork total;
-  };
-  struct LoadFace {
-    int triangle = -1;
-    int local = 0;
-    int loadIndex = -1;
-    int faceIndex = 0; // index within its boundary
-    LoadAccount account;
-  };
-  struct Load {
-    int group = -1;
-    FacePressure pressure;             // set for a pressure
-    TimeFunction tractionX, tractionY; // set for a traction
-    std::array<double, 2> resultant{};
-  };
   struct Constraint {
     int dof = -1;               // 2 * node + component
     int function = -1;          // index into velocityFunctions_
@@ -221,8 +193,7 @@ private:
   [[nodiscard]] CorotationalTriangle corotational(std::size_t t) const; // of triangle t now
   [[nodiscard]] double elementStrainEnergy(std::size_t t) const;
   [[nodiscard]] std::array<int, 2> edgeNodes(int triangle, int local) const;
-  [[nodiscard]] double faceWeight(int a, int b) const;
-  [[nodiscard]] double sweptRate(const LoadAccount &account, int a, int b) const;
+  [[nodiscard]] SurfaceLoads::State loadState() const;
 
   Mesh mesh_;
   SolidSettings settings_;
@@ -246,13 +217,10 @@ private:
   std::vector<std::array<double, 3>> lame_;   // lambda, mu, rho per material
   std::vector<std::array<double, 3>> stress_; // Cauchy xx, yy, xy (when fracture is on)
   Topology topo_;
-  CohesiveInterfaces interfaces_{FractureSettings{}};  // set once the fracture settings are checked
-  std::vector<std::array<LoadAccount, 2>> crackLoads_; // per interface: the crack pressure on its sides
+  CohesiveInterfaces interfaces_{FractureSettings{}}; // set once the fracture settings are checked
   std::vector<int> triangleFragment_;
   // loads and constraints
-  std::vector<Load> loads_;
-  std::vector<LoadFace> loadFaces_;
-  FacePressure crackPressure_;
+  SurfaceLoads surfaceLoads_;
   std::vector<TimeFunction> velocityFunctions_;
   std::vector<Constraint> constraints_;
   std::unique_ptr<ContactModel> contact_;
