@@ -1,5 +1,7 @@
 #include "blast/solid/ContactModel.h"
 
+#include "ContactGeometry.h"
+
 #include <blast/core/Error.h>
 
 #include <algorithm>
@@ -17,42 +19,6 @@ namespace blast::solid {
 
 namespace {
 
-// Depth (of the face length) beyond which a pair coming into contact is taken as hidden until now,
-// not as a penetration made in one step: see Candidate::initialDepth.
-constexpr double hiddenDepthRatio = 0.002;
-
-struct Vec2 {
-  double x = 0.0;
-  double y = 0.0;
-};
-
-Vec2 at(std::span<const double> values, int node) {
-  const auto i = 2 * static_cast<std::size_t>(node);
-  return {values[i], values[i + 1]};
-}
-
-double dot(Vec2 a, Vec2 b) {
-  return a.x * b.x + a.y * b.y;
-}
-
-// The distance within which a node may reach face [a, b] before the next search, when the two may
-// move `reach` (m) towards each other and the face grow by as much: contact needs a distance of at
-// most `ratio` x the face's length (ContactParameters::maxPenetrationRatio).
-double searchRadius(Vec2 a, Vec2 b, double reach, double ratio) {
-  const double length = std::sqrt((b.x - a.x) * (b.x - a.x) + (b.y - a.y) * (b.y - a.y));
-  return reach + ratio * (length + reach);
-}
-
-// Squared distance from p to the segment [a, b].
-double squaredDistanceToSegment(Vec2 p, Vec2 a, Vec2 b) {
-  const Vec2 d{b.x - a.x, b.y - a.y};
-  const Vec2 ap{p.x - a.x, p.y - a.y};
-  const double lengthSquared = dot(d, d);
-  const double s = lengthSquared > 0.0 ? std::clamp(dot(ap, d) / lengthSquared, 0.0, 1.0) : 0.0;
-  const Vec2 r{ap.x - s * d.x, ap.y - s * d.y};
-  return dot(r, r);
-}
-
 void require(bool condition, const std::string &message) {
   if (!condition) {
     throw Error("contact: " + message);
@@ -60,6 +26,8 @@ void require(bool condition, const std::string &message) {
 }
 
 } // namespace
+
+using namespace contact;
 
 ContactModel::ContactModel(ContactParameters parameters) : parameters_(parameters) {
   require(std::isfinite(parameters_.penaltyStiffness) && parameters_.penaltyStiffness >= 0.0,
@@ -410,141 +378,6 @@ double ContactModel::nodeStiffnessBound(std::size_t slot, std::span<const double
     return 0.0;
   }
   return 4.0 * parameters_.penaltyStiffness * tributary[slot] / shortestFace[slot];
-}
-
-Box ContactModel::searchBox(std::span<const double> positions, std::size_t f, double reach) const {
-  const Vec2 a = at(positions, faces_[f][0]);
-  const Vec2 b = at(positions, faces_[f][1]);
-  const double radius = searchRadius(a, b, reach, parameters_.maxPenetrationRatio);
-  return Box{std::min(a.x, b.x) - radius, std::min(a.y, b.y) - radius, std::max(a.x, b.x) + radius,
-             std::max(a.y, b.y) + radius};
-}
-
-void ContactModel::addCandidate(std::span<const double> positions, std::size_t slot, std::size_t f,
-                                double reach) {
-  const int restriction = pairing(static_cast<int>(slot), static_cast<int>(f));
-  if (restriction == excluded) {
-    return;
-  }
-  const Vec2 p = at(positions, surfaceNodes_[slot]);
-  const Vec2 a = at(positions, faces_[f][0]);
-  const Vec2 b = at(positions, faces_[f][1]);
-  const double radius = searchRadius(a, b, reach, parameters_.maxPenetrationRatio);
-  if (squaredDistanceToSegment(p, a, b) <= radius * radius) {
-    Candidate c;
-    c.node = surfaceNodes_[slot];
-    c.face = static_cast<int>(f);
-    c.slot = static_cast<int>(slot);
-    c.ownFace = restriction;
-    newCandidates_.push_back(c);
-  }
-}
-
-void ContactModel::search(std::span<const double> positions) {
-  // Until the next search every node moves at most a buffer: distances change by at most 2.
-  const double reach = 2.0 * parameters_.searchBuffer;
-  boxes_.resize(faces_.size());
-  for (std::size_t f = 0; f < faces_.size(); ++f) {
-    boxes_[f] = searchBox(positions, f, reach);
-  }
-  grid_.build(boxes_);
-
-  newCandidates_.clear();
-  for (std::size_t slot = 0; slot < surfaceNodes_.size(); ++slot) {
-    const Vec2 p = at(positions, surfaceNodes_[slot]);
-    const std::size_t first = newCandidates_.size();
-    grid_.forEachBoxContaining(p.x, p.y, [&](std::size_t f) { addCandidate(positions, slot, f, reach); });
-    std::sort(newCandidates_.begin() + static_cast<std::ptrdiff_t>(first), newCandidates_.end(),
-              [](const Candidate &x, const Candidate &y) { return x.face < y.face; });
-    searchPositions_[2 * slot] = p.x;
-    searchPositions_[2 * slot + 1] = p.y;
-  }
-  searched_.assign(surfaceNodes_.size(), 1);
-  incrementalPending_ = false;
-
-  // Merge the friction state of pairs found again (both lists are sorted by node, then face). A
-  // pair in contact is always found again: its distance is below the search radius.
-  std::size_t j = 0;
-  for (Candidate &c : newCandidates_) {
-    while (j < candidates_.size() &&
-           std::tie(candidates_[j].node, candidates_[j].face) < std::tie(c.node, c.face)) {
-      ++j;
-    }
-    if (j < candidates_.size() && candidates_[j].node == c.node && candidates_[j].face == c.face) {
-      const int slot = c.slot;
-      const int ownFace = c.ownFace;
-      c = candidates_[j];
-      c.slot = slot;
-      c.ownFace = ownFace;
-    }
-  }
-  std::swap(candidates_, newCandidates_);
-  groupByNode();
-  searchNeeded_ = false;
-  ++searches_;
-}
-
-void ContactModel::searchChanges(std::span<const double> positions) {
-  // Until the next full search a node moves at most 2 buffers from where it is now (its old search
-  // point may lie a buffer behind), and so may each end of a face: pairs found within 4 buffers
-  // (plus the penetration cap) stay complete until then.
-  const double reach = 4.0 * parameters_.searchBuffer;
-  newCandidates_.clear();
-  // The nodes whose own faces changed, or that are new on the surface, against every face.
-  if (!pendingSlots_.empty()) {
-    boxes_.resize(faces_.size());
-    for (std::size_t f = 0; f < faces_.size(); ++f) {
-      boxes_[f] = searchBox(positions, f, reach);
-    }
-    grid_.build(boxes_);
-    for (const int slot : pendingSlots_) {
-      const Vec2 p = at(positions, surfaceNodes_[static_cast<std::size_t>(slot)]);
-      grid_.forEachBoxContaining(p.x, p.y, [&](std::size_t f) {
-        addCandidate(positions, static_cast<std::size_t>(slot), f, reach);
-      });
-    }
-  }
-  // Every node against the new faces.
-  if (!pendingFaces_.empty()) {
-    boxes_.resize(pendingFaces_.size());
-    for (std::size_t k = 0; k < pendingFaces_.size(); ++k) {
-      boxes_[k] = searchBox(positions, static_cast<std::size_t>(pendingFaces_[k]), reach);
-    }
-    grid_.build(boxes_);
-    for (std::size_t slot = 0; slot < surfaceNodes_.size(); ++slot) {
-      const Vec2 p = at(positions, surfaceNodes_[slot]);
-      grid_.forEachBoxContaining(p.x, p.y, [&](std::size_t k) {
-        addCandidate(positions, slot, static_cast<std::size_t>(pendingFaces_[k]), reach);
-      });
-    }
-  }
-  // The new pairs join those kept from the last search (restricted afresh by setSurface), the kept
-  // state first where both found a pair.
-  const auto kept = static_cast<std::ptrdiff_t>(candidates_.size());
-  candidates_.insert(candidates_.end(), newCandidates_.begin(), newCandidates_.end());
-  const auto byPair = [](const Candidate &x, const Candidate &y) {
-    return std::tie(x.node, x.face) < std::tie(y.node, y.face);
-  };
-  std::sort(candidates_.begin() + kept, candidates_.end(), byPair);
-  std::inplace_merge(candidates_.begin(), candidates_.begin() + kept, candidates_.end(), byPair);
-  candidates_.erase(std::unique(candidates_.begin(), candidates_.end(),
-                                [](const Candidate &x, const Candidate &y) {
-                                  return x.node == y.node && x.face == y.face;
-                                }),
-                    candidates_.end());
-  groupByNode();
-  for (std::size_t slot = 0; slot < surfaceNodes_.size(); ++slot) {
-    if (searched_[slot] == 0) {
-      const Vec2 p = at(positions, surfaceNodes_[slot]);
-      searchPositions_[2 * slot] = p.x;
-      searchPositions_[2 * slot + 1] = p.y;
-      searched_[slot] = 1;
-    }
-  }
-  pendingFaces_.clear();
-  pendingSlots_.clear();
-  incrementalPending_ = false;
-  ++partialSearches_;
 }
 
 void ContactModel::addForces(std::span<const double> positions, std::span<const double> velocities, double dt,
@@ -948,122 +781,6 @@ std::size_t ContactModel::partialSearches() const {
 }
 std::size_t ContactModel::candidatePairs() const {
   return candidates_.size();
-}
-
-void ContactModel::saveState(io::RestartWriter &out, const std::string &prefix) const {
-  out.putRecords(prefix + ".faces", faces_);
-  std::vector<std::array<int, 3>> byNodes;
-  for (const auto &[a, b, f] : facesByNodes_) {
-    byNodes.push_back({a, b, f});
-  }
-  out.putRecords(prefix + ".faces_by_nodes", byNodes);
-  out.putRecords(prefix + ".face_fragment", faceFragment_);
-  out.putRecords(prefix + ".original_node", originalNode_);
-  out.putRecords(prefix + ".surface_nodes", surfaceNodes_);
-  out.putRecords(prefix + ".node_slot", nodeSlot_);
-  out.putRecords(prefix + ".node_face_start", nodeFaceStart_);
-  out.putRecords(prefix + ".node_faces", nodeFaces_);
-  out.put(prefix + ".search_positions", searchPositions_);
-  out.put(prefix + ".previous_positions", previousPositions_);
-  out.putRecords(prefix + ".has_previous", hasPrevious_);
-  out.putRecords(prefix + ".searched", searched_);
-  out.putRecords(prefix + ".pending_faces", pendingFaces_);
-  out.putRecords(prefix + ".pending_slots", pendingSlots_);
-  out.putRecords(prefix + ".boxes", boxes_);
-  out.putRecords(prefix + ".candidates", candidates_);
-  out.put(prefix + ".tributary", tributary_);
-  out.put(prefix + ".shortest_face", shortestFace_);
-  out.putRecords(prefix + ".group_start", groupStart_);
-  out.putIntegers(prefix + ".counts",
-                  std::vector<std::int64_t>{
-                      static_cast<std::int64_t>(nodeCount_), called_ ? 1 : 0, searchNeeded_ ? 1 : 0,
-                      incrementalPending_ ? 1 : 0, static_cast<std::int64_t>(activeContacts_),
-                      static_cast<std::int64_t>(searches_), static_cast<std::int64_t>(partialSearches_)});
-  out.put(prefix + ".totals", std::vector<double>{frictionDissipated_, penaltyEnergy_, maxNodalStiffness_});
-}
-
-void ContactModel::restoreState(const io::RestartReader &in, const std::string &prefix) {
-  faces_ = in.records<Face>(prefix + ".faces");
-  facesByNodes_.clear();
-  for (const auto &[a, b, f] : in.records<std::array<int, 3>>(prefix + ".faces_by_nodes")) {
-    facesByNodes_.emplace_back(a, b, f);
-  }
-  faceFragment_ = in.records<int>(prefix + ".face_fragment");
-  originalNode_ = in.records<int>(prefix + ".original_node");
-  surfaceNodes_ = in.records<int>(prefix + ".surface_nodes");
-  nodeSlot_ = in.records<int>(prefix + ".node_slot");
-  nodeFaceStart_ = in.records<int>(prefix + ".node_face_start");
-  nodeFaces_ = in.records<int>(prefix + ".node_faces");
-  searchPositions_ = in.reals(prefix + ".search_positions");
-  previousPositions_ = in.reals(prefix + ".previous_positions");
-  hasPrevious_ = in.records<char>(prefix + ".has_previous");
-  searched_ = in.records<char>(prefix + ".searched");
-  pendingFaces_ = in.records<int>(prefix + ".pending_faces");
-  pendingSlots_ = in.records<int>(prefix + ".pending_slots");
-  boxes_ = in.records<Box>(prefix + ".boxes");
-  candidates_ = in.records<Candidate>(prefix + ".candidates");
-  tributary_ = in.reals(prefix + ".tributary");
-  shortestFace_ = in.reals(prefix + ".shortest_face");
-  groupStart_ = in.records<std::size_t>(prefix + ".group_start");
-  const auto counts = in.integers(prefix + ".counts");
-  in.expectCount(prefix + ".counts", 7, counts.size());
-  nodeCount_ = static_cast<std::size_t>(counts[0]);
-  called_ = counts[1] != 0;
-  searchNeeded_ = counts[2] != 0;
-  incrementalPending_ = counts[3] != 0;
-  activeContacts_ = static_cast<std::size_t>(counts[4]);
-  searches_ = static_cast<std::size_t>(counts[5]);
-  partialSearches_ = static_cast<std::size_t>(counts[6]);
-  const auto totals = in.reals(prefix + ".totals");
-  in.expectCount(prefix + ".totals", 3, totals.size());
-  frictionDissipated_ = totals[0];
-  penaltyEnergy_ = totals[1];
-  maxNodalStiffness_ = totals[2];
-  // Sizes and indices must fit together: the contact loops index by them without checks.
-  const std::size_t slots = surfaceNodes_.size();
-  bool fits = faceFragment_.size() == faces_.size() && nodeSlot_.size() == nodeCount_ &&
-              nodeFaceStart_.size() == slots + 1 && searchPositions_.size() == 2 * slots &&
-              previousPositions_.size() == 2 * slots && hasPrevious_.size() == slots &&
-              searched_.size() == slots && tributary_.size() == slots && shortestFace_.size() == slots &&
-              (originalNode_.empty() || originalNode_.size() == nodeCount_);
-  const auto within = [](long long value, std::size_t size) {
-    return value >= 0 && static_cast<std::size_t>(value) < size;
-  };
-  for (const auto &face : faces_) {
-    fits = fits && within(face[0], nodeCount_) && within(face[1], nodeCount_);
-  }
-  for (const auto &[a, b, f] : facesByNodes_) {
-    fits = fits && within(f, faces_.size());
-  }
-  for (const int node : surfaceNodes_) {
-    fits = fits && within(node, nodeCount_);
-  }
-  for (const int slot : nodeSlot_) {
-    fits = fits && slot >= -1 && slot < static_cast<int>(slots);
-  }
-  for (std::size_t i = 0; fits && i < nodeFaceStart_.size(); ++i) {
-    fits = nodeFaceStart_[i] >= 0 && static_cast<std::size_t>(nodeFaceStart_[i]) <= nodeFaces_.size() &&
-           (i == 0 || nodeFaceStart_[i] >= nodeFaceStart_[i - 1]);
-  }
-  for (const int f : nodeFaces_) {
-    fits = fits && within(f, faces_.size());
-  }
-  for (const int f : pendingFaces_) {
-    fits = fits && within(f, faces_.size());
-  }
-  for (const int slot : pendingSlots_) {
-    fits = fits && within(slot, slots);
-  }
-  for (const auto &c : candidates_) {
-    fits = fits && within(c.node, nodeCount_) && within(c.face, faces_.size()) && within(c.slot, slots) &&
-           c.ownFace >= excluded && c.ownFace < static_cast<int>(faces_.size());
-  }
-  for (const std::size_t start : groupStart_) {
-    fits = fits && start <= candidates_.size();
-  }
-  if (!fits) {
-    in.fail(prefix, "its contact surface and candidate pairs do not fit together (a damaged file)");
-  }
 }
 
 } // namespace blast::solid

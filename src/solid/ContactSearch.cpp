@@ -1,0 +1,149 @@
+// The contact's broad phase: which surface nodes may reach which faces before the next search (a
+// box around each face, grown by what the two may move towards each other, in a uniform grid),
+// searched over the whole surface or only where nodes moved beyond the buffer.
+#include "ContactGeometry.h"
+#include "blast/solid/ContactModel.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace blast::solid {
+
+using namespace contact;
+
+Box ContactModel::searchBox(std::span<const double> positions, std::size_t f, double reach) const {
+  const Vec2 a = at(positions, faces_[f][0]);
+  const Vec2 b = at(positions, faces_[f][1]);
+  const double radius = searchRadius(a, b, reach, parameters_.maxPenetrationRatio);
+  return Box{std::min(a.x, b.x) - radius, std::min(a.y, b.y) - radius, std::max(a.x, b.x) + radius,
+             std::max(a.y, b.y) + radius};
+}
+
+void ContactModel::addCandidate(std::span<const double> positions, std::size_t slot, std::size_t f,
+                                double reach) {
+  const int restriction = pairing(static_cast<int>(slot), static_cast<int>(f));
+  if (restriction == excluded) {
+    return;
+  }
+  const Vec2 p = at(positions, surfaceNodes_[slot]);
+  const Vec2 a = at(positions, faces_[f][0]);
+  const Vec2 b = at(positions, faces_[f][1]);
+  const double radius = searchRadius(a, b, reach, parameters_.maxPenetrationRatio);
+  if (squaredDistanceToSegment(p, a, b) <= radius * radius) {
+    Candidate c;
+    c.node = surfaceNodes_[slot];
+    c.face = static_cast<int>(f);
+    c.slot = static_cast<int>(slot);
+    c.ownFace = restriction;
+    newCandidates_.push_back(c);
+  }
+}
+
+void ContactModel::search(std::span<const double> positions) {
+  // Until the next search every node moves at most a buffer: distances change by at most 2.
+  const double reach = 2.0 * parameters_.searchBuffer;
+  boxes_.resize(faces_.size());
+  for (std::size_t f = 0; f < faces_.size(); ++f) {
+    boxes_[f] = searchBox(positions, f, reach);
+  }
+  grid_.build(boxes_);
+
+  newCandidates_.clear();
+  for (std::size_t slot = 0; slot < surfaceNodes_.size(); ++slot) {
+    const Vec2 p = at(positions, surfaceNodes_[slot]);
+    const std::size_t first = newCandidates_.size();
+    grid_.forEachBoxContaining(p.x, p.y, [&](std::size_t f) { addCandidate(positions, slot, f, reach); });
+    std::sort(newCandidates_.begin() + static_cast<std::ptrdiff_t>(first), newCandidates_.end(),
+              [](const Candidate &x, const Candidate &y) { return x.face < y.face; });
+    searchPositions_[2 * slot] = p.x;
+    searchPositions_[2 * slot + 1] = p.y;
+  }
+  searched_.assign(surfaceNodes_.size(), 1);
+  incrementalPending_ = false;
+
+  // Merge the friction state of pairs found again (both lists are sorted by node, then face). A
+  // pair in contact is always found again: its distance is below the search radius.
+  std::size_t j = 0;
+  for (Candidate &c : newCandidates_) {
+    while (j < candidates_.size() &&
+           std::tie(candidates_[j].node, candidates_[j].face) < std::tie(c.node, c.face)) {
+      ++j;
+    }
+    if (j < candidates_.size() && candidates_[j].node == c.node && candidates_[j].face == c.face) {
+      const int slot = c.slot;
+      const int ownFace = c.ownFace;
+      c = candidates_[j];
+      c.slot = slot;
+      c.ownFace = ownFace;
+    }
+  }
+  std::swap(candidates_, newCandidates_);
+  groupByNode();
+  searchNeeded_ = false;
+  ++searches_;
+}
+
+void ContactModel::searchChanges(std::span<const double> positions) {
+  // Until the next full search a node moves at most 2 buffers from where it is now (its old search
+  // point may lie a buffer behind), and so may each end of a face: pairs found within 4 buffers
+  // (plus the penetration cap) stay complete until then.
+  const double reach = 4.0 * parameters_.searchBuffer;
+  newCandidates_.clear();
+  // The nodes whose own faces changed, or that are new on the surface, against every face.
+  if (!pendingSlots_.empty()) {
+    boxes_.resize(faces_.size());
+    for (std::size_t f = 0; f < faces_.size(); ++f) {
+      boxes_[f] = searchBox(positions, f, reach);
+    }
+    grid_.build(boxes_);
+    for (const int slot : pendingSlots_) {
+      const Vec2 p = at(positions, surfaceNodes_[static_cast<std::size_t>(slot)]);
+      grid_.forEachBoxContaining(p.x, p.y, [&](std::size_t f) {
+        addCandidate(positions, static_cast<std::size_t>(slot), f, reach);
+      });
+    }
+  }
+  // Every node against the new faces.
+  if (!pendingFaces_.empty()) {
+    boxes_.resize(pendingFaces_.size());
+    for (std::size_t k = 0; k < pendingFaces_.size(); ++k) {
+      boxes_[k] = searchBox(positions, static_cast<std::size_t>(pendingFaces_[k]), reach);
+    }
+    grid_.build(boxes_);
+    for (std::size_t slot = 0; slot < surfaceNodes_.size(); ++slot) {
+      const Vec2 p = at(positions, surfaceNodes_[slot]);
+      grid_.forEachBoxContaining(p.x, p.y, [&](std::size_t k) {
+        addCandidate(positions, slot, static_cast<std::size_t>(pendingFaces_[k]), reach);
+      });
+    }
+  }
+  // The new pairs join those kept from the last search (restricted afresh by setSurface), the kept
+  // state first where both found a pair.
+  const auto kept = static_cast<std::ptrdiff_t>(candidates_.size());
+  candidates_.insert(candidates_.end(), newCandidates_.begin(), newCandidates_.end());
+  const auto byPair = [](const Candidate &x, const Candidate &y) {
+    return std::tie(x.node, x.face) < std::tie(y.node, y.face);
+  };
+  std::sort(candidates_.begin() + kept, candidates_.end(), byPair);
+  std::inplace_merge(candidates_.begin(), candidates_.begin() + kept, candidates_.end(), byPair);
+  candidates_.erase(std::unique(candidates_.begin(), candidates_.end(),
+                                [](const Candidate &x, const Candidate &y) {
+                                  return x.node == y.node && x.face == y.face;
+                                }),
+                    candidates_.end());
+  groupByNode();
+  for (std::size_t slot = 0; slot < surfaceNodes_.size(); ++slot) {
+    if (searched_[slot] == 0) {
+      const Vec2 p = at(positions, surfaceNodes_[slot]);
+      searchPositions_[2 * slot] = p.x;
+      searchPositions_[2 * slot + 1] = p.y;
+      searched_[slot] = 1;
+    }
+  }
+  pendingFaces_.clear();
+  pendingSlots_.clear();
+  incrementalPending_ = false;
+  ++partialSearches_;
+}
+
+} // namespace blast::solid
