@@ -49,11 +49,18 @@ int CohesiveInterfaces::addJoint(int edge, double length0, double shearModulus,
 
 CohesiveInterfaces::Changes CohesiveInterfaces::addForces(const MeshEdges &edges, std::span<const double> x,
                                                           std::span<double> force) {
+  return addForces(edges, x, force, 0, faces_.size());
+}
+
+CohesiveInterfaces::Changes CohesiveInterfaces::addForces(const MeshEdges &edges, std::span<const double> x,
+                                                          std::span<double> force, std::size_t begin,
+                                                          std::size_t end) {
   Changes changes;
   const double beta2 = 1.0; // shear opening weight of the effective opening (Camacho & Ortiz)
   const double critical = law_ ? law_->criticalOpening() : 0.0;
   const double handOverGap = 0.1; // of the face length
-  for (auto &face : faces_) {
+  for (std::size_t i = begin; i < end; ++i) {
+    auto &face = faces_[i];
     if (face.handedOver) {
       continue;
     }
@@ -61,9 +68,11 @@ CohesiveInterfaces::Changes CohesiveInterfaces::addForces(const MeshEdges &edges
     const auto sideA = edges.nodes(tri[0], edges.edgeLocal[face.edge][0]);
     const auto sideB = edges.nodes(tri[1], edges.edgeLocal[face.edge][1]);
     const std::array<std::array<int, 2>, 2> ends{{{sideA[0], sideB[1]}, {sideA[1], sideB[0]}}};
-    // A zipped end (node not yet duplicated) holds the insertion preload and no force.
+    // A zipped end (node not yet duplicated) holds the insertion preload and no force (evaluated
+    // only there: most faces have both ends open).
+    const bool zipped = ends[0][0] == ends[0][1] || ends[1][0] == ends[1][1];
     const double preload =
-        !law_ || !(face.initialOpening > 0.0) // a joint: no initial branch
+        !zipped || !law_ || !(face.initialOpening > 0.0) // a joint: no initial branch
             ? 0.0
             : law_->respond(face.initialOpening, face.initialOpening, face.initialOpening).storedEnergy;
     if (ends[0][0] == ends[0][1] && ends[1][0] == ends[1][1]) {
@@ -73,7 +82,7 @@ CohesiveInterfaces::Changes CohesiveInterfaces::addForces(const MeshEdges &edges
     // Mid-plane tangent of the two faces; normal out of side A.
     double tx = (x[2 * sideA[1]] - x[2 * sideA[0]]) + (x[2 * sideB[0]] - x[2 * sideB[1]]);
     double ty = (x[2 * sideA[1] + 1] - x[2 * sideA[0] + 1]) + (x[2 * sideB[0] + 1] - x[2 * sideB[1] + 1]);
-    const double length = std::hypot(tx, ty);
+    const double length = std::sqrt(tx * tx + ty * ty); // (no overflow at these scales: hypot costs 3x)
     tx /= length;
     ty /= length;
     const double nx = ty, ny = -tx;
@@ -98,7 +107,8 @@ CohesiveInterfaces::Changes CohesiveInterfaces::addForces(const MeshEdges &edges
         fx = dn < 0.0 ? face.penalty * dn * nx : 0.0;
         fy = dn < 0.0 ? face.penalty * dn * ny : 0.0;
         stored = dn < 0.0 ? 0.5 * face.penalty * dn * dn : 0.0;
-        apart = apart && std::hypot(gx, gy) > handOverGap * face.length0;
+        const double gap = handOverGap * face.length0;
+        apart = apart && gx * gx + gy * gy > gap * gap;
       } else {
         const double dnPositive = std::max(dn, 0.0);
         const double effective = std::sqrt(dnPositive * dnPositive + beta2 * ds * ds);

@@ -387,15 +387,28 @@ void SolidModel::computeForces(bool accumulateWork) {
 #ifdef _OPENMP
     const int threads = static_cast<int>(threadForces_.size());
     const auto dofs = static_cast<long>(force_.size());
+    const std::size_t ni = interfaces_.size();
+    const MeshEdges edges = topo_.edges();
+    CohesiveInterfaces::Changes changes;
 #pragma omp parallel num_threads(threads)
     {
       const auto id = static_cast<std::size_t>(omp_get_thread_num());
       const std::size_t chunk = (nt + threadForces_.size() - 1) / threadForces_.size();
       const std::size_t begin = std::min(nt, id * chunk), end = std::min(nt, begin + chunk);
       const Inversion local = kernel(begin, end, threadForces_[id].data());
+      // The interfaces in the same pass, each thread its share into its own buffer.
+      const std::size_t faceChunk = (ni + threadForces_.size() - 1) / threadForces_.size();
+      const std::size_t faceBegin = std::min(ni, id * faceChunk), faceEnd = std::min(ni, faceBegin + faceChunk);
+      const auto faces = faceBegin < faceEnd
+                             ? interfaces_.addForces(edges, x_, threadForces_[id], faceBegin, faceEnd)
+                             : CohesiveInterfaces::Changes{};
 #pragma omp critical(blast_solid_inversion)
-      if (local.jacobian < worst.jacobian) {
-        worst = local;
+      {
+        if (local.jacobian < worst.jacobian) {
+          worst = local;
+        }
+        changes.separated = changes.separated || faces.separated;
+        changes.handedOver = changes.handedOver || faces.handedOver;
       }
 #pragma omp barrier
       // Race-free scatter: each thread filled its own buffer; sum and clear them here.
@@ -409,6 +422,8 @@ void SolidModel::computeForces(bool accumulateWork) {
         force_[i] = sum;
       }
     }
+    fragmentsDirty_ = fragmentsDirty_ || changes.separated;
+    surfaceDirty_ = surfaceDirty_ || changes.handedOver;
 #endif
   }
   if (settings_.erosionJacobian > 0.0 && !(worst.jacobian > settings_.erosionJacobian)) {
@@ -417,7 +432,7 @@ void SolidModel::computeForces(bool accumulateWork) {
     // A triangle turned inside out (J <= 0): its forces are meaningless and the run cannot go on.
     throw SolverError(invertedMessage(worst.triangle, worst.jacobian, ""));
   }
-  if (!interfaces_.empty()) {
+  if (threadForces_.empty() && !interfaces_.empty()) {
     const auto changes = interfaces_.addForces(topo_.edges(), x_, force_);
     fragmentsDirty_ = fragmentsDirty_ || changes.separated;
     surfaceDirty_ = surfaceDirty_ || changes.handedOver;

@@ -50,6 +50,10 @@ public:
   // Adds the interfaces' nodal forces at positions x to `force` and updates their stored and
   // dissipated energy.
   Changes addForces(const MeshEdges &edges, std::span<const double> x, std::span<double> force);
+  // The same for interfaces [begin, end) only: threads may run disjoint ranges at once (each into
+  // a force buffer of its own).
+  Changes addForces(const MeshEdges &edges, std::span<const double> x, std::span<double> force,
+                    std::size_t begin, std::size_t end);
   // Adds each spring's stiffness (penalty x tributary area) to its two nodes (StableTimeStep.h);
   // false when no spring acts.
   bool addSpringStiffness(const MeshEdges &edges, std::span<double> stiffness) const;
