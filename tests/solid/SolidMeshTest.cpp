@@ -158,3 +158,19 @@ TEST_CASE("structured rectangle and multi-body meshes", "[solid][mesh]") {
   REQUIRE(model.fragments()[0].mass == Approx(0.5 * 2400.0));
   REQUIRE_THROWS_AS(model.addPressure({"nowhere", [](double, int) { return 1.0; }}), blast::Error);
 }
+
+// Gmsh sets the process's OpenMP thread count to its own General.NumThreads (1) when it starts: a
+// solid meshed by Gmsh must still get the default thread count, as one on a structured mesh does.
+// (ctest runs each case in a process of its own, where the structured model sees the default.)
+TEST_CASE("a Gmsh mesh leaves the OpenMP thread count as it was", "[solid][mesh]") {
+  SolidSettings s;
+  s.material = {2400.0, 2.0e10, 0.1};
+  const SolidModel structured(Mesh::rectangle(0.0, 0.0, 1.0, 0.5, 100, 50), s); // 10 000 triangles
+  BlockGeometry g;
+  g.width = 1.0;
+  g.height = 0.5;
+  g.size = 0.01;
+  const SolidModel meshed(MeshGenerator::block(g), s);
+  REQUIRE(meshed.triangleCount() >= 4000);
+  CHECK(meshed.threads() == structured.threads());
+}

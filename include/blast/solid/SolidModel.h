@@ -104,6 +104,9 @@ public:
   [[nodiscard]] std::span<const int> meshNodes() const { return topo_.meshNode; }
   [[nodiscard]] const Mesh &mesh() const { return mesh_; }
   [[nodiscard]] const SolidSettings &settings() const { return settings_; }
+  // OpenMP threads the steps use (SolidSettings::threads, or the OpenMP default; 1 below 4000
+  // triangles).
+  [[nodiscard]] int threads() const { return threads_; }
   // Cauchy stress of each triangle (xx, yy, xy, zz), Pa; zz is the out-of-plane / hoop stress.
   [[nodiscard]] std::vector<std::array<double, 4>> stresses() const;
   // Damage of each triangle: the largest damage of its failed edges (0 intact, 1 separated).
