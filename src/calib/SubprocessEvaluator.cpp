@@ -15,10 +15,12 @@
 #include <cmath>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <string>
 #include <thread>
 
 namespace blast::calib {
@@ -140,6 +142,17 @@ SubprocessEvaluator::SubprocessEvaluator(std::string executable, std::string mod
     : executable_(std::move(executable)), modelPath_(std::move(modelPath)), scratch_(std::move(scratch)),
       runSeconds_(runSeconds) {}
 
+void SubprocessEvaluator::setRunThreads(int threads) {
+  environment_.clear();
+  if (threads <= 0 || std::getenv("OMP_NUM_THREADS") != nullptr) {
+    return;
+  }
+  for (char **entry = environ; *entry != nullptr; ++entry) {
+    environment_.emplace_back(*entry);
+  }
+  environment_.push_back("OMP_NUM_THREADS=" + std::to_string(threads));
+}
+
 std::string SubprocessEvaluator::selfExecutable() {
   std::error_code error;
   const auto path = fs::read_symlink("/proc/self/exe", error);
@@ -178,7 +191,14 @@ RunResult SubprocessEvaluator::run(const Overrides &overrides, const std::vector
   posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
   pid_t pid = -1;
-  const int spawned = posix_spawn(&pid, executable_.c_str(), &actions, nullptr, argv.data(), environ);
+  std::vector<char *> envp;
+  for (auto &entry : environment_) {
+    envp.push_back(entry.data());
+  }
+  envp.push_back(nullptr);
+  char **const childEnvironment = environment_.empty() ? environ : envp.data();
+  const int spawned =
+      posix_spawn(&pid, executable_.c_str(), &actions, nullptr, argv.data(), childEnvironment);
   posix_spawn_file_actions_destroy(&actions);
 
   if (spawned != 0) {

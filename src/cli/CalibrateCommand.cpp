@@ -15,7 +15,9 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
+#include <thread>
 #include <vector>
 #endif
 
@@ -75,6 +77,9 @@ int runCalibrate(const CalibrateOptions &options) {
       options.output.empty() ? fs::path(options.file).stem().string() + "-calibration" : options.output;
   calib::SubprocessEvaluator evaluator(calib::SubprocessEvaluator::selfExecutable(), spec.modelPath, "",
                                        spec.maxRunSeconds);
+  // The cores shared among the runs that go at once.
+  evaluator.setRunThreads(
+      std::max(1, static_cast<int>(std::thread::hardware_concurrency()) / std::max(1, spec.jobs)));
   calib::Calibration calibration(spec, evaluator, options.quiet ? nullptr : stderr);
   const calib::CalibrationResult result = calibration.run();
   calibration.writeOutputs(result, output);

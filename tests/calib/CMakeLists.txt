@@ -2,7 +2,7 @@
 # real `blastfdem` executable on models/vessel-blowdown.yaml.
 blast_add_catch_test(test_calib
   SOURCES CsvTableTest.cpp TargetsTest.cpp OptimizerTest.cpp SensitivityTest.cpp CalibrationSpecTest.cpp
-          CalibrationTest.cpp
+          CalibrationTest.cpp SubprocessEvaluatorTest.cpp
   LIBS blastfdem::calib LABELS calib)
 target_link_libraries(test_calib PRIVATE Eigen3::Eigen)
 target_include_directories(test_calib PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

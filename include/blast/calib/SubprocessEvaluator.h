@@ -19,6 +19,10 @@ public:
                       double runSeconds = 0.0);
 
   [[nodiscard]] RunResult run(const Overrides &overrides, const std::vector<SeriesKey> &wanted) override;
+  // Each run's OpenMP threads (OMP_NUM_THREADS in its environment), so that runs on `jobs`
+  // threads at once do not oversubscribe the cores; left alone when the caller's environment sets
+  // OMP_NUM_THREADS, or for threads <= 0.
+  void setRunThreads(int threads);
 
   // The path of the running program, for evaluating models with this very executable.
   static std::string selfExecutable();
@@ -28,7 +32,8 @@ private:
   std::string modelPath_;
   std::string scratch_;
   double runSeconds_ = 0.0;
-  std::mutex netcdfMutex_; // the netCDF C library is not thread-safe
+  std::vector<std::string> environment_; // the runs' environment ("NAME=value"); empty: ours
+  std::mutex netcdfMutex_;               // the netCDF C library is not thread-safe
 };
 
 } // namespace blast::calib
