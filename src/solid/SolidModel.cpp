@@ -619,24 +619,30 @@ bool SolidModel::insertCracks() {
   }
   std::vector<std::array<int, 2>> ends; // (triangle, local vertex) of each failing edge's end nodes
   for (int e : failing) {
-    const int t = topo_.edgeTriangle[e][0], local = topo_.edgeLocal[e][0];
-    const int ma = topo_.meshNode[topo_.triangles[t][local]],
-              mb = topo_.meshNode[topo_.triangles[t][(local + 1) % 3]];
-    const double length0 = std::hypot(mesh_.nodes[2 * mb] - mesh_.nodes[2 * ma],
-                                      mesh_.nodes[2 * mb + 1] - mesh_.nodes[2 * ma + 1]);
-    const double modulus = std::max(lame_[material_[topo_.edgeTriangle[e][0]]][1],
-                                    lame_[material_[topo_.edgeTriangle[e][1]]][1]);
-    topo_.edgeInterface[e] = interfaces_.insert(e, length0, modulus, endWeights(ma, mb, length0));
-    surfaceLoads_.addCrackFaces();
-    ++topo_.version;
-    ends.push_back({t, local});
-    ends.push_back({t, (local + 1) % 3});
+    openInterface(e, false, ends);
   }
   for (const auto &[t, local] : ends) {
     duplicateNode(topo_.triangles[t][local]);
   }
   surfaceDirty_ = true;
   return true;
+}
+
+void SolidModel::openInterface(int e, bool joint, std::vector<std::array<int, 2>> &ends) {
+  const int t = topo_.edgeTriangle[e][0], local = topo_.edgeLocal[e][0];
+  const int ma = topo_.meshNode[topo_.triangles[t][local]],
+            mb = topo_.meshNode[topo_.triangles[t][(local + 1) % 3]];
+  const double length0 = std::hypot(mesh_.nodes[2 * mb] - mesh_.nodes[2 * ma],
+                                    mesh_.nodes[2 * mb + 1] - mesh_.nodes[2 * ma + 1]);
+  const double modulus =
+      std::max(lame_[material_[topo_.edgeTriangle[e][0]]][1], lame_[material_[topo_.edgeTriangle[e][1]]][1]);
+  const auto weight = endWeights(ma, mb, length0);
+  topo_.edgeInterface[e] = joint ? interfaces_.addJoint(e, length0, modulus, weight)
+                                 : interfaces_.insert(e, length0, modulus, weight);
+  surfaceLoads_.addCrackFaces();
+  ++topo_.version;
+  ends.push_back({t, local});
+  ends.push_back({t, (local + 1) % 3});
 }
 
 void SolidModel::cutJoints() {
@@ -657,16 +663,7 @@ void SolidModel::cutJoints() {
       if (topo_.edgeInterface[e] >= 0) {
         continue; // crossing joints share the edge
       }
-      const int t = topo_.edgeTriangle[e][0], local = topo_.edgeLocal[e][0];
-      const int ma = topo_.triangles[t][local], mb = topo_.triangles[t][(local + 1) % 3];
-      const double length0 = std::hypot(X_[2 * mb] - X_[2 * ma], X_[2 * mb + 1] - X_[2 * ma + 1]);
-      const double modulus = std::max(lame_[material_[topo_.edgeTriangle[e][0]]][1],
-                                      lame_[material_[topo_.edgeTriangle[e][1]]][1]);
-      topo_.edgeInterface[e] = interfaces_.addJoint(e, length0, modulus, endWeights(ma, mb, length0));
-      surfaceLoads_.addCrackFaces();
-      ++topo_.version;
-      ends.push_back({t, local});
-      ends.push_back({t, (local + 1) % 3});
+      openInterface(e, true, ends);
     }
   }
   for (const auto &[t, local] : ends) {

@@ -178,6 +178,8 @@ private:
   void applyConstraints(double time);
   void kick(double halfStep);
   bool insertCracks();
+  // An interface on edge e (a failing edge, or a joint's); its end nodes, to be copied, go to `ends`.
+  void openInterface(int e, bool joint, std::vector<std::array<int, 2>> &ends);
   void cutJoints();
   // Each end's tributary area of a new interface between nodes a and b (reference length0).
   [[nodiscard]] std::array<double, 2> endWeights(int a, int b, double length0) const;
