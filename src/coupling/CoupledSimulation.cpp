@@ -320,8 +320,8 @@ void CoupledSimulation::updateCracks(double t) {
     // it reached before keeps the volume its walls' work gave it.
     std::map<int, double> reached;
     double joined = 0.0;
-    for (std::size_t i = 0; i < gas.reached.size(); ++i) {
-      if (gas.reached[i] == 0 || loads_->faceChamber[i] >= 0) {
+    for (std::size_t i = 0; i < gas.share.size(); ++i) {
+      if (!(gas.share[i] > 0.0) || loads_->faceChamber[i] >= 0) {
         continue;
       }
       loads_->faceChamber[i] = coupling.chamber;

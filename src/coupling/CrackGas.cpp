@@ -9,7 +9,6 @@ namespace blast::coupling {
 CrackGasState crackGas(const solid::SolidModel &solid, const solid::CrackNetwork &network, int chamberGroup,
                        const BoundaryPart &part, const EffectiveZone &zone, double ventRamp) {
   CrackGasState state;
-  state.reached.assign(network.faces.size(), 0);
   state.faceVolume.assign(network.faces.size(), 0.0);
   state.share.assign(network.faces.size(), 0.0);
   const auto x = solid.positions();
@@ -52,7 +51,6 @@ CrackGasState crackGas(const solid::SolidModel &solid, const solid::CrackNetwork
       if (!(in.share > 0.0)) {
         continue;
       }
-      state.reached[i] = 1;
       state.share[i] = in.share;
       inside += in.share * face.length;
       state.faceVolume[i] = aperture * in.share * face.length * width(in.middleX);

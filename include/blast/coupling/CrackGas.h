@@ -25,8 +25,8 @@ struct CrackVent {
 };
 
 struct CrackGasState {
-  std::vector<char> reached;      // per CrackNetwork face: the chamber's gas loads it
-  std::vector<double> share;      // per CrackNetwork face: the share of a reached face in the zone
+  std::vector<double> share;      // per CrackNetwork face: the share of it the chamber's gas reaches and
+                                  // loads (in the zone; 0: not reached)
   std::vector<double> faceVolume; // per CrackNetwork face: m^3 between its sides (reached share)
   double volume = 0.0;            // m^3 of the reached crack space inside the zone
   double length = 0.0;            // m, reached crack length
