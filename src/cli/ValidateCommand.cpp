@@ -78,10 +78,7 @@ CaseResult runCase(const fs::path &caseDir, const fs::path &outDir, const Valida
     run.name = node.text("name");
     run.model = (caseDir / node.text("model")).lexically_normal().string();
     if (node.has("set")) {
-      for (const auto &item : node.yaml()["set"]) {
-        run.overrides.push_back(item.as<std::string>());
-      }
-      node.markRead("set");
+      run.overrides = node.texts("set");
     }
     runs.push_back(run);
   }

@@ -1,22 +1,22 @@
 #include "blast/io/InputNode.h"
 
+#include "InputValue.h"
+#include "YamlReader.h"
 #include "blast/core/Error.h"
 #include "blast/core/NumberText.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <deque>
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <set>
 #include <sstream>
 
 namespace blast::io {
 namespace {
-int lineOf(const YAML::Node &node) {
-  const auto mark = node.Mark();
-  return mark.line >= 0 ? mark.line + 1 : 0;
-}
-
 std::string joinChoices(const std::vector<std::string> &choices) {
   std::string out;
   for (const auto &choice : choices) {
@@ -51,59 +51,10 @@ std::size_t editDistance(const std::string &a, const std::string &b) {
   return row[b.size()];
 }
 
-// YAML that yaml-cpp reads leniently but a model file must not contain: a key written twice (the
-// first would win silently), a key that is not a plain name, an empty value (it would take the
-// default silently), a tag. Thrown as an InputError at the offending line.
-// Aliases share nodes, so a small file can expand to billions of them: the walk counts what it
-// visits and refuses a document past kMaxNodes.
-constexpr long kMaxNodes = 2'000'000;
-// yaml-cpp holds ~160 bytes per byte of text while it parses (a 9 MB list: 8 s and 1.4 GB before the
-// walk above can refuse it), so a file past this size is refused before it is read. The largest
-// model in models/ is 7 kB; 4 MiB leaves room for long polygons and tables.
+// yaml-cpp holds ~160 bytes per byte of text while it parses (a 9 MB list: 8 s and 1.4 GB), so a
+// file past this size is refused before it is read. The largest model in models/ is 7 kB; 4 MiB
+// leaves room for long polygons and tables.
 constexpr std::uintmax_t kMaxFileBytes = 4U << 20U;
-
-void checkStrict(const YAML::Node &node, const std::string &path, const std::string &file, long &visited) {
-  if (++visited > kMaxNodes) {
-    throw InputError(file, lineOf(node), path,
-                     "the document expands to more than " + std::to_string(kMaxNodes) +
-                         " values (aliases repeating blocks?); a model file is far smaller");
-  }
-  const auto where = [&](const std::string &key) { return path.empty() ? key : path + "." + key; };
-  const std::string &tag = node.Tag();
-  if (!tag.empty() && tag != "?" && tag != "!") {
-    throw InputError(file, lineOf(node), path,
-                     "YAML tags ('" + tag + "') are not read; write the plain value");
-  }
-  if (node.IsMap()) {
-    std::map<std::string, int> seen;
-    for (const auto &entry : node) {
-      if (!entry.first.IsScalar()) {
-        throw InputError(file, lineOf(entry.first), path,
-                         "a key must be a plain name, not a list or a mapping");
-      }
-      const std::string &key = entry.first.Scalar();
-      const auto [first, inserted] = seen.emplace(key, lineOf(entry.first));
-      if (!inserted) {
-        throw InputError(file, lineOf(entry.first), where(key),
-                         "duplicate key (first written at line " + std::to_string(first->second) +
-                             "); write each key once");
-      }
-      if (entry.second.IsNull()) {
-        throw InputError(file, lineOf(entry.first), where(key),
-                         "empty value; write a value or leave the key out for its default");
-      }
-      checkStrict(entry.second, where(key), file, visited);
-    }
-  } else if (node.IsSequence()) {
-    for (std::size_t i = 0; i < node.size(); ++i) {
-      const std::string item = path + "[" + std::to_string(i) + "]";
-      if (node[i].IsNull()) {
-        throw InputError(file, lineOf(node[i]), item, "empty list entry");
-      }
-      checkStrict(node[i], item, file, visited);
-    }
-  }
-}
 
 std::string formatNumber(double value) {
   std::ostringstream out;
@@ -112,7 +63,59 @@ std::string formatNumber(double value) {
 }
 } // namespace
 
-InputNode::InputNode(const YAML::Node &node, std::shared_ptr<Document> document, std::string path)
+// One typed read, kept as asked: its text (range, default) is made only when keysRead() is called.
+struct InputNode::Read {
+  enum class Kind { Number, Integer, Numbers, Flag, Text, Choice };
+  Kind kind = Kind::Number;
+  const InputValue *node = nullptr; // the mapping read from
+  std::string nodePath;
+  std::string key;
+  Range range;
+  bool hasFallback = false;
+  double fallbackNumber = 0.0;
+  std::string fallbackText; // Flag, Text, Choice
+  std::string allowed;      // Choice
+  std::string unit;
+
+  static Read of(Kind kind, const std::string &key) {
+    Read read;
+    read.kind = kind;
+    read.key = key;
+    return read;
+  }
+  Read &&withRange(const Range &value) && {
+    range = value;
+    return std::move(*this);
+  }
+  Read &&withUnit(const std::string &value) && {
+    unit = value;
+    return std::move(*this);
+  }
+  Read &&withFallbackNumber(double value) && {
+    hasFallback = true;
+    fallbackNumber = value;
+    return std::move(*this);
+  }
+  Read &&withFallbackText(std::string value) && {
+    hasFallback = true;
+    fallbackText = std::move(value);
+    return std::move(*this);
+  }
+  Read &&withAllowed(std::string value) && {
+    allowed = std::move(value);
+    return std::move(*this);
+  }
+};
+
+struct InputNode::Document {
+  std::string file;
+  InputValue root;
+  std::map<std::string, std::string> added; // key path -> the --set that added it
+  std::deque<Read>
+      reads; // every typed read, in order; keysRead() describes them (a deque: no moves as it grows)
+};
+
+InputNode::InputNode(const InputValue *node, std::shared_ptr<Document> document, std::string path)
     : node_(node), document_(std::move(document)), path_(std::move(path)) {}
 
 InputNode InputNode::loadFile(const std::string &path) {
@@ -160,88 +163,76 @@ void InputNode::applyOverride(const std::string &assignment) {
   for (std::string part; std::getline(stream, part, '.');) {
     parts.push_back(part);
   }
-  // yaml-cpp nodes are references: rebind with reset(), since operator= would write into the tree.
-  YAML::Node current;
-  current.reset(node_);
+  const auto isIndex = [](const std::string &part) {
+    return part.find_first_not_of("0123456789") == std::string::npos;
+  };
+  // Overrides are applied before anything reads the tree, so it may still change here.
+  InputValue *current = &document_->root;
   std::string walked;
   std::string readerPath; // the path as the readers name it: "conduits[0].friction"
   for (std::size_t i = 0; i < parts.size(); ++i) {
     const std::string &part = parts[i];
+    const bool last = i + 1 == parts.size();
     walked += (walked.empty() ? "" : ".") + part;
-    YAML::Node next;
-    if (current.IsMap()) {
+    InputValue *next = nullptr;
+    if (current->isMap()) {
       readerPath += (readerPath.empty() ? "" : ".") + part;
-      const YAML::Node &constCurrent = current;
-      const YAML::Node found = constCurrent[part];
-      if (found.IsDefined()) {
-        next.reset(found);
-      } else if (part.find_first_not_of("0123456789") == std::string::npos ||
-                 (i + 1 < parts.size() &&
-                  parts[i + 1].find_first_not_of("0123456789") == std::string::npos)) {
+      if (InputEntry *found = current->find(part)) {
+        next = &found->value;
+      } else if (isIndex(part) || (!last && isIndex(parts[i + 1]))) {
         // A list entry is never added: `--set charges.0.mass=...` needs the charge in the file.
-        throw InputError(document_->file, lineOf(current), walked,
+        throw InputError(document_->file, current->line, walked,
                          "no such list in the model, and --set adds no list entries (--set " + assignment +
                              ")");
       } else {
         // A key the file leaves at its default (or a block it leaves out) is added here; the
         // readers then take it as if written, and a key no reader asks for is refused by
         // checkUnknownKeys as unknown, with the keys allowed there.
-        current[part] = i + 1 == parts.size() ? YAML::Node(value) : YAML::Node(YAML::NodeType::Map);
+        InputEntry added;
+        added.key = part;
+        added.value.kind = last ? InputValue::Kind::Scalar : InputValue::Kind::Map;
+        added.value.scalar = last ? value : std::string();
+        current->entries.push_back(std::move(added));
         document_->added[readerPath] = assignment;
-        next.reset(current[part]);
-        if (i + 1 == parts.size()) {
+        if (last) {
           return;
         }
+        next = &current->entries.back().value;
       }
-    } else if (current.IsSequence()) {
-      bool found = false;
-      for (std::size_t k = 0; k < current.size() && !found; ++k) {
-        const YAML::Node entry = current[k];
-        if ((entry.IsMap() && entry["name"] && entry["name"].IsScalar() && entry["name"].Scalar() == part) ||
+    } else if (current->isSequence()) {
+      for (std::size_t k = 0; k < current->items.size() && next == nullptr; ++k) {
+        InputValue &entry = current->items[k];
+        const InputEntry *name = entry.isMap() ? entry.find("name") : nullptr;
+        if ((name != nullptr && name->value.isScalar() && name->value.scalar == part) ||
             std::to_string(k) == part) {
-          next.reset(entry);
+          next = &entry;
           readerPath.append("[").append(std::to_string(k)).append("]");
-          found = true;
         }
       }
-      if (!found) {
-        throw InputError(document_->file, lineOf(current), walked,
+      if (next == nullptr) {
+        throw InputError(document_->file, current->line, walked,
                          "no list entry with that name or index (--set " + assignment + ")");
       }
     } else {
-      throw InputError(document_->file, lineOf(current), walked, "override path goes through a plain value");
+      throw InputError(document_->file, current->line, walked, "override path goes through a plain value");
     }
-    if (i + 1 == parts.size()) {
-      if (!next.IsScalar()) {
-        throw InputError(document_->file, lineOf(next), walked,
+    if (last) {
+      if (!next->isScalar()) {
+        throw InputError(document_->file, next->line, walked,
                          "override must name a plain value, not a block");
       }
-      next = value;
+      next->scalar = value;
     }
-    current.reset(next);
+    current = next;
   }
 }
 
 InputNode InputNode::fromString(const std::string &text, const std::string &sourceName) {
   auto document = std::make_shared<Document>();
   document->file = sourceName;
-  try {
-    const std::vector<YAML::Node> documents = YAML::LoadAll(text);
-    if (documents.size() > 1) {
-      throw InputError(sourceName, lineOf(documents[1]), "",
-                       "a second YAML document (after '---' or '...') would not be read; a model file is "
-                       "one document");
-    }
-    YAML::Node root = documents.empty() ? YAML::Node() : documents.front();
-    if (!root.IsMap()) {
-      throw InputError(sourceName, 1, "", "the document must be a mapping of keys to values");
-    }
-    long visited = 0;
-    checkStrict(root, "", sourceName, visited);
-    return {root, document, ""};
-  } catch (const YAML::Exception &e) {
-    throw InputError(sourceName, e.mark.line >= 0 ? e.mark.line + 1 : 0, "", "YAML syntax error: " + e.msg);
-  }
+  document->root = readYamlDocument(text, sourceName);
+  const InputValue *root = &document->root;
+  return {root, std::move(document), ""};
 }
 
 std::string InputNode::keyPath(const std::string &key) const {
@@ -258,59 +249,66 @@ const std::string &InputNode::file() const {
   return document_->file;
 }
 int InputNode::line() const {
-  return lineOf(node_);
+  return node_->line;
 }
 
-void InputNode::failAt(const YAML::Node &where, const std::string &key, const std::string &message) const {
-  const int line = where.IsDefined() ? lineOf(where) : lineOf(node_);
-  throw InputError(document_->file, line, keyPath(key), message);
+void InputNode::failAt(const InputValue *where, const std::string &key, const std::string &message) const {
+  throw InputError(document_->file, where != nullptr ? where->line : node_->line, keyPath(key), message);
 }
 
 void InputNode::fail(const std::string &key, const std::string &message) const {
   failAt(key.empty() ? node_ : lookup(key), key, message);
 }
 
-YAML::Node InputNode::lookup(const std::string &key) const {
-  document_->askedKeys[path_].insert(key);
-  if (!node_.IsMap()) {
-    return YAML::Node(YAML::NodeType::Undefined);
+const InputValue *InputNode::lookup(const std::string &key) const {
+  if (!node_->isMap()) {
+    return nullptr;
   }
-  // const access: never inserts a key into the document.
-  const YAML::Node &constNode = node_;
-  return constNode[key];
+  if (const InputEntry *entry = node_->find(key)) {
+    entry->asked = true;
+    return &entry->value;
+  }
+  auto &absent = node_->askedAbsent;
+  if (std::find(absent.begin(), absent.end(), key) == absent.end()) {
+    absent.push_back(key);
+  }
+  return nullptr;
 }
 
 bool InputNode::has(const std::string &key) const {
-  const YAML::Node value = lookup(key);
-  return value.IsDefined() && !value.IsNull();
+  const InputValue *value = lookup(key);
+  return value != nullptr && !value->isNull();
 }
 
-YAML::Node InputNode::require(const std::string &key) const {
-  if (!node_.IsMap()) {
+bool InputNode::isMapping(const std::string &key) const {
+  const InputEntry *entry = node_->isMap() ? node_->find(key) : nullptr;
+  return entry != nullptr && entry->value.isMap();
+}
+
+const InputValue &InputNode::require(const std::string &key) const {
+  if (!node_->isMap()) {
     failAt(node_, "", "expected a mapping with key '" + key + "'");
   }
-  YAML::Node value = lookup(key);
-  if (!value.IsDefined() || value.IsNull()) {
+  const InputValue *value = lookup(key);
+  if (value == nullptr || value->isNull()) {
     std::string hint;
-    for (const auto &entry : node_) {
-      const auto present = entry.first.as<std::string>();
-      if (present != key && editDistance(present, key) <= 2) {
-        hint =
-            " (did you mean it for '" + present + "' at line " + std::to_string(lineOf(entry.first)) + "?)";
+    for (const auto &entry : node_->entries) {
+      if (entry.key != key && editDistance(entry.key, key) <= 2) {
+        hint = " (did you mean it for '" + entry.key + "' at line " + std::to_string(entry.line) + "?)";
       }
     }
     failAt(node_, key, "required key is missing" + hint);
   }
-  return value;
+  return *value;
 }
 
-double InputNode::toNumber(const YAML::Node &value, const std::string &key, const Range &range,
+double InputNode::toNumber(const InputValue &value, const std::string &key, const Range &range,
                            const std::string &unit) const {
-  if (!value.IsScalar()) {
-    failAt(value, key, "expected a number in " + range.describe() + " [" + unit + "]");
+  if (!value.isScalar()) {
+    failAt(&value, key, "expected a number in " + range.describe() + " [" + unit + "]");
   }
   double number = 0.0;
-  const std::string &raw = value.Scalar();
+  const std::string &raw = value.scalar;
   std::size_t used = 0;
   try {
     number = std::stod(raw, &used);
@@ -319,12 +317,12 @@ double InputNode::toNumber(const YAML::Node &value, const std::string &key, cons
   }
   // std::stod would also read hexadecimal ("0x1p4"): a model file states decimal numbers.
   if (used == 0 || used != raw.size() || raw.find_first_of("xX") != std::string::npos) {
-    failAt(value, key,
+    failAt(&value, key,
            "'" + raw + "' is not a number (in decimal); expected a value in " + range.describe() + " [" +
                unit + "]");
   }
   if (!std::isfinite(number) || !range.contains(number)) {
-    failAt(value, key,
+    failAt(&value, key,
            "value " + formatNumber(number) + " is out of range; allowed " + range.describe() + " [" + unit +
                "]");
   }
@@ -332,81 +330,100 @@ double InputNode::toNumber(const YAML::Node &value, const std::string &key, cons
 }
 
 double InputNode::number(const std::string &key, const Range &range, const std::string &unit) const {
-  describe(key, "(none)", range.describe(), unit);
+  describe(Read::of(Read::Kind::Number, key).withRange(range).withUnit(unit));
   return toNumber(require(key), key, range, unit);
 }
 
 double InputNode::number(const std::string &key, double fallback, const Range &range,
                          const std::string &unit) const {
-  describe(key, numberText(fallback), range.describe(), unit);
-  return has(key) ? toNumber(lookup(key), key, range, unit) : fallback;
+  describe(Read::of(Read::Kind::Number, key).withRange(range).withFallbackNumber(fallback).withUnit(unit));
+  const InputValue *value = lookup(key);
+  return value != nullptr ? toNumber(*value, key, range, unit) : fallback;
 }
 
 long InputNode::integer(const std::string &key, const Range &range) const {
-  describe(key, "(none)", range.describe() + ", whole", "1");
-  const YAML::Node value = require(key);
+  describe(Read::of(Read::Kind::Integer, key).withRange(range));
+  const InputValue &value = require(key);
   const double number = toNumber(value, key, range, "1");
   if (std::floor(number) != number || std::fabs(number) > 1e15) {
-    failAt(value, key, "expected a whole number in " + range.describe());
+    failAt(&value, key, "expected a whole number in " + range.describe());
   }
   return static_cast<long>(number);
 }
 
 long InputNode::integer(const std::string &key, long fallback, const Range &range) const {
   const long value = has(key) ? integer(key, range) : fallback;
-  describe(key, std::to_string(fallback), range.describe() + ", whole", "1"); // over the one without
+  describe(Read::of(Read::Kind::Integer, key)
+               .withRange(range)
+               .withFallbackNumber(static_cast<double>(fallback))); // over the one without
   return value;
 }
 
 std::vector<double> InputNode::numbers(const std::string &key, const Range &range,
                                        const std::string &unit) const {
-  describe(key, "(none)", "a list in " + range.describe(), unit);
-  const YAML::Node value = require(key);
-  if (!value.IsSequence()) {
-    failAt(value, key, "expected a list of numbers in " + range.describe() + " [" + unit + "]");
+  describe(Read::of(Read::Kind::Numbers, key).withRange(range).withUnit(unit));
+  const InputValue &value = require(key);
+  if (!value.isSequence()) {
+    failAt(&value, key, "expected a list of numbers in " + range.describe() + " [" + unit + "]");
   }
   std::vector<double> out;
-  out.reserve(value.size());
-  for (std::size_t i = 0; i < value.size(); ++i) {
-    out.push_back(toNumber(value[i], key + "[" + std::to_string(i) + "]", range, unit));
+  out.reserve(value.items.size());
+  for (std::size_t i = 0; i < value.items.size(); ++i) {
+    out.push_back(toNumber(value.items[i], key + "[" + std::to_string(i) + "]", range, unit));
   }
   return out;
 }
 
 bool InputNode::flag(const std::string &key) const {
-  describe(key, "(none)", "true | false", "");
-  const YAML::Node value = require(key);
+  describe(Read::of(Read::Kind::Flag, key));
+  const InputValue &value = require(key);
   bool result = false;
-  if (!value.IsScalar() || !YAML::convert<bool>::decode(value, result)) {
-    failAt(value, key, "expected true or false");
+  if (!value.isScalar() || !yamlFlag(value.scalar, result)) {
+    failAt(&value, key, "expected true or false");
   }
   return result;
 }
 
 bool InputNode::flag(const std::string &key, bool fallback) const {
   const bool value = has(key) ? flag(key) : fallback;
-  describe(key, fallback ? "true" : "false", "true | false", "");
+  describe(Read::of(Read::Kind::Flag, key).withFallbackText(fallback ? "true" : "false"));
   return value;
 }
 
 std::string InputNode::text(const std::string &key) const {
-  describe(key, "(none)", "text", "");
-  const YAML::Node value = require(key);
-  if (!value.IsScalar()) {
-    failAt(value, key, "expected a text value");
+  describe(Read::of(Read::Kind::Text, key));
+  const InputValue &value = require(key);
+  if (!value.isScalar()) {
+    failAt(&value, key, "expected a text value");
   }
-  return value.Scalar();
+  return value.scalar;
 }
 
 std::string InputNode::text(const std::string &key, const std::string &fallback) const {
   std::string value = has(key) ? text(key) : fallback;
-  describe(key, "'" + fallback + "'", "text", "");
+  describe(Read::of(Read::Kind::Text, key).withFallbackText("'" + fallback + "'"));
   return value;
+}
+
+std::vector<std::string> InputNode::texts(const std::string &key) const {
+  describe(Read::of(Read::Kind::Text, key));
+  const InputValue &value = require(key);
+  if (!value.isSequence()) {
+    failAt(&value, key, "expected a list of text values");
+  }
+  std::vector<std::string> out;
+  for (const auto &item : value.items) {
+    if (!item.isScalar()) {
+      failAt(&item, key, "expected a list of text values");
+    }
+    out.push_back(item.scalar);
+  }
+  return out;
 }
 
 std::string InputNode::choice(const std::string &key, const std::vector<std::string> &allowed) const {
   std::string value = text(key);
-  describe(key, "(none)", joinChoices(allowed), "");
+  describe(Read::of(Read::Kind::Choice, key).withAllowed(joinChoices(allowed)));
   if (std::find(allowed.begin(), allowed.end(), value) != allowed.end()) {
     return value;
   }
@@ -420,39 +437,71 @@ std::string InputNode::choice(const std::string &key, const std::vector<std::str
 std::string InputNode::choice(const std::string &key, const std::string &fallback,
                               const std::vector<std::string> &allowed) const {
   std::string value = has(key) ? choice(key, allowed) : fallback;
-  describe(key, fallback, joinChoices(allowed), "");
+  describe(Read::of(Read::Kind::Choice, key).withFallbackText(fallback).withAllowed(joinChoices(allowed)));
   return value;
 }
 
-void InputNode::describe(const std::string &key, const std::string &fallback, const std::string &allowed,
-                         const std::string &unit) const {
-  KeyDescription &entry = document_->catalogue[keyPath(key)];
-  entry.path = keyPath(key);
-  entry.fallback = fallback;
-  entry.allowed = allowed;
-  entry.unit = unit;
-  const YAML::Node value = node_.IsMap() ? static_cast<const YAML::Node &>(node_)[key] : YAML::Node();
-  entry.value = value.IsDefined() && value.IsScalar() ? value.Scalar() : std::string();
-  if (value.IsDefined() && value.IsSequence()) {
-    entry.value = "[" + std::to_string(value.size()) + " values]";
-  }
+void InputNode::describe(Read read) const {
+  read.node = node_;
+  read.nodePath = path_;
+  document_->reads.push_back(std::move(read));
 }
 
 std::vector<InputNode::KeyDescription> InputNode::keysRead() const {
+  std::map<std::string, KeyDescription> catalogue; // key path -> what its last reader takes
+  for (const Read &read : document_->reads) {
+    KeyDescription entry;
+    entry.path = read.nodePath.empty() ? read.key : read.nodePath + "." + read.key;
+    entry.unit = read.unit;
+    switch (read.kind) {
+    case Read::Kind::Number:
+      entry.fallback = read.hasFallback ? numberText(read.fallbackNumber) : "(none)";
+      entry.allowed = read.range.describe();
+      break;
+    case Read::Kind::Integer:
+      entry.fallback = read.hasFallback ? std::to_string(static_cast<long>(read.fallbackNumber)) : "(none)";
+      entry.allowed = read.range.describe() + ", whole";
+      entry.unit = "1";
+      break;
+    case Read::Kind::Numbers:
+      entry.fallback = "(none)";
+      entry.allowed = "a list in " + read.range.describe();
+      break;
+    case Read::Kind::Flag:
+      entry.fallback = read.hasFallback ? read.fallbackText : "(none)";
+      entry.allowed = "true | false";
+      break;
+    case Read::Kind::Text:
+      entry.fallback = read.hasFallback ? read.fallbackText : "(none)";
+      entry.allowed = "text";
+      break;
+    case Read::Kind::Choice:
+      entry.fallback = read.hasFallback ? read.fallbackText : "(none)";
+      entry.allowed = read.allowed;
+      break;
+    }
+    const InputEntry *value = read.node->isMap() ? read.node->find(read.key) : nullptr;
+    if (value != nullptr && value->value.isScalar()) {
+      entry.value = value->value.scalar;
+    } else if (value != nullptr && value->value.isSequence()) {
+      entry.value = "[" + std::to_string(value->value.items.size()) + " values]";
+    }
+    catalogue[entry.path] = std::move(entry);
+  }
   std::vector<KeyDescription> out;
-  out.reserve(document_->catalogue.size());
-  for (const auto &[path, entry] : document_->catalogue) {
-    out.push_back(entry);
+  out.reserve(catalogue.size());
+  for (auto &[path, entry] : catalogue) {
+    out.push_back(std::move(entry));
   }
   return out;
 }
 
 InputNode InputNode::child(const std::string &key) const {
-  const YAML::Node value = require(key);
-  if (!value.IsMap()) {
-    failAt(value, key, "expected a mapping of keys to values");
+  const InputValue &value = require(key);
+  if (!value.isMap()) {
+    failAt(&value, key, "expected a mapping of keys to values");
   }
-  return {value, document_, keyPath(key)};
+  return {&value, document_, keyPath(key)};
 }
 
 std::optional<InputNode> InputNode::optionalChild(const std::string &key) const {
@@ -463,17 +512,20 @@ std::optional<InputNode> InputNode::optionalChild(const std::string &key) const 
 }
 
 std::vector<InputNode> InputNode::list(const std::string &key) const {
-  const YAML::Node value = require(key);
-  if (!value.IsSequence()) {
-    failAt(value, key, "expected a list");
+  const InputValue &value = require(key);
+  if (!value.isSequence()) {
+    failAt(&value, key, "expected a list");
   }
   std::vector<InputNode> out;
-  for (std::size_t i = 0; i < value.size(); ++i) {
-    const std::string itemPath = keyPath(key) + "[" + std::to_string(i) + "]";
-    if (!value[i].IsMap()) {
-      throw InputError(document_->file, lineOf(value[i]), itemPath, "expected a mapping of keys to values");
+  out.reserve(value.items.size());
+  const std::string listPath = keyPath(key);
+  for (std::size_t i = 0; i < value.items.size(); ++i) {
+    std::string itemPath = listPath + "[" + std::to_string(i) + "]";
+    if (!value.items[i].isMap()) {
+      throw InputError(document_->file, value.items[i].line, itemPath,
+                       "expected a mapping of keys to values");
     }
-    out.push_back(InputNode(value[i], document_, itemPath));
+    out.push_back(InputNode(&value.items[i], document_, std::move(itemPath)));
   }
   return out;
 }
@@ -484,63 +536,66 @@ std::vector<InputNode> InputNode::optionalList(const std::string &key) const {
 
 std::vector<std::string> InputNode::keys() const {
   std::vector<std::string> out;
-  if (node_.IsMap()) {
-    for (const auto &entry : node_) {
-      out.push_back(entry.first.as<std::string>());
-    }
+  for (const auto &entry : node_->entries) {
+    out.push_back(entry.key);
   }
   return out;
 }
 
 double InputNode::asNumber(const Range &range, const std::string &unit) const {
-  return toNumber(node_, "", range, unit);
+  return toNumber(*node_, "", range, unit);
 }
 
 std::string InputNode::asText() const {
-  if (!node_.IsScalar()) {
+  if (!node_->isScalar()) {
     failAt(node_, "", "expected a text value");
   }
-  return node_.Scalar();
+  return node_->scalar;
 }
 
 void InputNode::markRead(const std::string &key) const {
-  document_->askedKeys[path_].insert(key);
-  document_->opaque.insert(keyPath(key));
+  if (const InputValue *value = lookup(key)) {
+    value->opaque = true;
+  }
 }
 
 void InputNode::checkUnknownKeys() const {
-  checkUnknownKeys(node_, path_);
+  checkUnknownKeys(*node_, path_);
 }
 
-void InputNode::checkUnknownKeys(const YAML::Node &node, const std::string &path) const {
-  if (document_->opaque.count(path) != 0) {
+void InputNode::checkUnknownKeys(const InputValue &node, const std::string &path) const {
+  if (node.opaque) {
     return;
   }
-  if (node.IsSequence()) {
-    for (std::size_t i = 0; i < node.size(); ++i) {
-      checkUnknownKeys(node[i], path + "[" + std::to_string(i) + "]");
+  if (node.isSequence()) {
+    for (std::size_t i = 0; i < node.items.size(); ++i) {
+      checkUnknownKeys(node.items[i], path + "[" + std::to_string(i) + "]");
     }
     return;
   }
-  if (!node.IsMap()) {
+  if (!node.isMap()) {
     return;
   }
-  const auto asked = document_->askedKeys.find(path);
-  for (const auto &entry : node) {
-    const auto key = entry.first.as<std::string>();
-    const std::string childPath = path.empty() ? key : path + "." + key;
-    if (asked == document_->askedKeys.end() || asked->second.count(key) == 0) {
-      const std::string allowed =
-          asked == document_->askedKeys.end() ? std::string("none") : joinKeys(asked->second);
-      const auto added = document_->added.find(childPath);
+  for (const auto &entry : node.entries) {
+    const auto childPath = [&] { return path.empty() ? entry.key : path + "." + entry.key; };
+    if (!entry.asked) {
+      std::set<std::string> asked(node.askedAbsent.begin(), node.askedAbsent.end());
+      for (const auto &other : node.entries) {
+        if (other.asked) {
+          asked.insert(other.key);
+        }
+      }
+      const std::string allowed = asked.empty() ? std::string("none") : joinKeys(asked);
+      const auto added = document_->added.find(childPath());
       if (added != document_->added.end()) {
-        throw InputError(document_->file, lineOf(node), childPath,
+        throw InputError(document_->file, node.line, childPath(),
                          "no such key in the model (--set " + added->second + "); allowed here: " + allowed);
       }
-      throw InputError(document_->file, lineOf(entry.first), childPath,
-                       "unknown key; allowed here: " + allowed);
+      throw InputError(document_->file, entry.line, childPath(), "unknown key; allowed here: " + allowed);
     }
-    checkUnknownKeys(entry.second, childPath);
+    if (entry.value.isMap() || entry.value.isSequence()) {
+      checkUnknownKeys(entry.value, childPath());
+    }
   }
 }
 

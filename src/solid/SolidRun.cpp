@@ -23,8 +23,7 @@ constexpr long kStepsBeforeInstabilityCheck = 50;
 // A key that is either a number (constant) or a table {time: [s], value: [unit]}.
 TimeTable readTimeFunction(const io::InputNode &node, const std::string &key, const Range &range,
                            const std::string &unit) {
-  const YAML::Node value = node.yaml()[key];
-  if (value && value.IsMap()) {
+  if (node.isMapping(key)) {
     const auto table = node.child(key);
     const auto times = table.numbers("time", Range::any(), "s");
     const auto values = table.numbers("value", range, unit);

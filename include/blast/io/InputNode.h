@@ -4,16 +4,14 @@
 // Keys that were never asked for are reported by checkUnknownKeys() on the document root.
 #include "blast/core/Range.h"
 
-#include <yaml-cpp/yaml.h>
-
-#include <map>
 #include <memory>
 #include <optional>
-#include <set>
 #include <string>
 #include <vector>
 
 namespace blast::io {
+
+struct InputValue;
 
 class InputNode {
 public:
@@ -40,6 +38,7 @@ public:
   [[nodiscard]] bool flag(const std::string &key, bool fallback) const;
   [[nodiscard]] std::string text(const std::string &key) const;
   [[nodiscard]] std::string text(const std::string &key, const std::string &fallback) const;
+  [[nodiscard]] std::vector<std::string> texts(const std::string &key) const;
   [[nodiscard]] std::string choice(const std::string &key, const std::vector<std::string> &allowed) const;
   [[nodiscard]] std::string choice(const std::string &key, const std::string &fallback,
                                    const std::vector<std::string> &allowed) const;
@@ -51,6 +50,8 @@ public:
   [[nodiscard]] std::vector<InputNode> optionalList(const std::string &key) const;
   // Keys of this mapping (e.g. a map of named items); marks none of them as read.
   [[nodiscard]] std::vector<std::string> keys() const;
+  // Whether `key` holds a mapping (e.g. a table where a number may stand); marks nothing as read.
+  [[nodiscard]] bool isMapping(const std::string &key) const;
 
   // The value of this node itself, when it is a scalar.
   [[nodiscard]] double asNumber(const Range &range, const std::string &unit) const;
@@ -81,29 +82,22 @@ public:
   [[nodiscard]] int line() const;
   [[nodiscard]] const std::string &file() const;
   [[nodiscard]] const std::string &path() const { return path_; }
-  [[nodiscard]] const YAML::Node &yaml() const { return node_; }
   [[nodiscard]] std::string keyPath(const std::string &key) const;
 
 private:
-  struct Document {
-    std::string file;
-    std::map<std::string, std::set<std::string>> askedKeys; // mapping path -> keys asked for
-    std::set<std::string> opaque;                           // subtrees read elsewhere
-    std::map<std::string, std::string> added;               // key path -> the --set that added it
-    std::map<std::string, KeyDescription> catalogue;        // key path -> what its reader takes
-  };
-  InputNode(const YAML::Node &node, std::shared_ptr<Document> document, std::string path);
+  struct Document;
+  InputNode(const InputValue *node, std::shared_ptr<Document> document, std::string path);
   void applyOverride(const std::string &assignment);
-  [[nodiscard]] YAML::Node lookup(const std::string &key) const;
-  [[nodiscard]] YAML::Node require(const std::string &key) const;
-  [[nodiscard]] double toNumber(const YAML::Node &value, const std::string &key, const Range &range,
+  [[nodiscard]] const InputValue *lookup(const std::string &key) const;
+  [[nodiscard]] const InputValue &require(const std::string &key) const;
+  [[nodiscard]] double toNumber(const InputValue &value, const std::string &key, const Range &range,
                                 const std::string &unit) const;
-  [[noreturn]] void failAt(const YAML::Node &where, const std::string &key, const std::string &message) const;
-  void checkUnknownKeys(const YAML::Node &node, const std::string &path) const;
-  void describe(const std::string &key, const std::string &fallback, const std::string &allowed,
-                const std::string &unit) const;
+  [[noreturn]] void failAt(const InputValue *where, const std::string &key, const std::string &message) const;
+  void checkUnknownKeys(const InputValue &node, const std::string &path) const;
+  struct Read;
+  void describe(Read read) const;
 
-  YAML::Node node_;
+  const InputValue *node_;
   std::shared_ptr<Document> document_;
   std::string path_;
 };
