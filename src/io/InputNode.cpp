@@ -1,6 +1,7 @@
 #include "blast/io/InputNode.h"
 
 #include "InputValue.h"
+#include "TableReader.h"
 #include "YamlReader.h"
 #include "blast/core/Error.h"
 #include "blast/core/NumberText.h"
@@ -111,12 +112,41 @@ struct InputNode::Document {
   std::string file;
   InputValue root;
   std::map<std::string, std::string> added; // key path -> the --set that added it
-  std::deque<Read>
-      reads; // every typed read, in order; keysRead() describes them (a deque: no moves as it grows)
+  // Every typed read, in order; keysRead() describes them. A deque: nothing moves as it grows.
+  std::deque<Read> reads;
+  struct Table {
+    std::string file;
+    InputValue rows;
+  };
+  std::map<std::string, Table> tables; // path of a {table: FILE} list -> its entries
 };
 
-InputNode::InputNode(const InputValue *node, std::shared_ptr<Document> document, std::string path)
-    : node_(node), document_(std::move(document)), path_(std::move(path)) {}
+InputNode::InputNode(const InputValue *node, std::shared_ptr<Document> document, std::string path,
+                     const std::string *file)
+    : node_(node), document_(std::move(document)), path_(std::move(path)),
+      file_(file != nullptr ? file : &document_->file) {}
+
+const InputValue &InputNode::tableRows(const InputValue &block, const std::string &path,
+                                       const std::string *&file) const {
+  auto found = document_->tables.find(path);
+  if (found == document_->tables.end()) {
+    const InputEntry *name = block.find("table");
+    if (name == nullptr || !name->value.isScalar() || block.entries.size() != 1) {
+      throw InputError(*file, block.line, path, "expected a list, or {table: FILE.csv} alone");
+    }
+    name->asked = true;
+    std::filesystem::path table(name->value.scalar);
+    if (table.is_relative()) {
+      table = std::filesystem::path(*file).parent_path() / table;
+    }
+    Document::Table loaded;
+    loaded.file = table.lexically_normal().string();
+    loaded.rows = readTableRows(loaded.file, path + ".table");
+    found = document_->tables.emplace(path, std::move(loaded)).first;
+  }
+  file = &found->second.file;
+  return found->second.rows;
+}
 
 InputNode InputNode::loadFile(const std::string &path) {
   std::ifstream in(path);
@@ -133,10 +163,16 @@ InputNode InputNode::loadFile(const std::string &path) {
   if (!error && bytes > kMaxFileBytes) {
     throw tooLarge(std::to_string(bytes));
   }
-  // Read with the same bound: a pipe or a special file has no size to ask for beforehand.
-  std::string text(kMaxFileBytes + 1, '\0');
-  in.read(text.data(), static_cast<std::streamsize>(text.size()));
-  text.resize(static_cast<std::size_t>(in.gcount()));
+  // Read with the same bound: a pipe or a special file has no size to ask for beforehand, so it
+  // is read in pieces; a plain file in one piece of its size (one byte more shows it grew).
+  std::string text;
+  const std::size_t piece = error ? std::size_t{1} << 16U : static_cast<std::size_t>(bytes) + 1;
+  while (in && text.size() <= kMaxFileBytes) {
+    const std::size_t start = text.size();
+    text.resize(start + piece);
+    in.read(text.data() + start, static_cast<std::streamsize>(piece));
+    text.resize(start + static_cast<std::size_t>(in.gcount()));
+  }
   if (text.size() > kMaxFileBytes) {
     throw tooLarge("more than " + std::to_string(kMaxFileBytes));
   }
@@ -168,6 +204,7 @@ void InputNode::applyOverride(const std::string &assignment) {
   };
   // Overrides are applied before anything reads the tree, so it may still change here.
   InputValue *current = &document_->root;
+  const std::string *file = &document_->file;
   std::string walked;
   std::string readerPath; // the path as the readers name it: "conduits[0].friction"
   for (std::size_t i = 0; i < parts.size(); ++i) {
@@ -175,13 +212,18 @@ void InputNode::applyOverride(const std::string &assignment) {
     const bool last = i + 1 == parts.size();
     walked += (walked.empty() ? "" : ".") + part;
     InputValue *next = nullptr;
+    if (current->isMap() && current->find("table") != nullptr && part != "table") {
+      // A list written as a table: the entry is one of its lines.
+      (void)tableRows(*current, readerPath, file);
+      current = &document_->tables.at(readerPath).rows;
+    }
     if (current->isMap()) {
       readerPath += (readerPath.empty() ? "" : ".") + part;
       if (InputEntry *found = current->find(part)) {
         next = &found->value;
       } else if (isIndex(part) || (!last && isIndex(parts[i + 1]))) {
         // A list entry is never added: `--set charges.0.mass=...` needs the charge in the file.
-        throw InputError(document_->file, current->line, walked,
+        throw InputError(*file, current->line, walked,
                          "no such list in the model, and --set adds no list entries (--set " + assignment +
                              ")");
       } else {
@@ -210,16 +252,15 @@ void InputNode::applyOverride(const std::string &assignment) {
         }
       }
       if (next == nullptr) {
-        throw InputError(document_->file, current->line, walked,
+        throw InputError(*file, current->line, walked,
                          "no list entry with that name or index (--set " + assignment + ")");
       }
     } else {
-      throw InputError(document_->file, current->line, walked, "override path goes through a plain value");
+      throw InputError(*file, current->line, walked, "override path goes through a plain value");
     }
     if (last) {
       if (!next->isScalar()) {
-        throw InputError(document_->file, next->line, walked,
-                         "override must name a plain value, not a block");
+        throw InputError(*file, next->line, walked, "override must name a plain value, not a block");
       }
       next->scalar = value;
     }
@@ -232,7 +273,7 @@ InputNode InputNode::fromString(const std::string &text, const std::string &sour
   document->file = sourceName;
   document->root = readYamlDocument(text, sourceName);
   const InputValue *root = &document->root;
-  return {root, std::move(document), ""};
+  return {root, std::move(document), "", nullptr};
 }
 
 std::string InputNode::keyPath(const std::string &key) const {
@@ -246,14 +287,14 @@ std::string InputNode::keyPath(const std::string &key) const {
 }
 
 const std::string &InputNode::file() const {
-  return document_->file;
+  return *file_;
 }
 int InputNode::line() const {
   return node_->line;
 }
 
 void InputNode::failAt(const InputValue *where, const std::string &key, const std::string &message) const {
-  throw InputError(document_->file, where != nullptr ? where->line : node_->line, keyPath(key), message);
+  throw InputError(*file_, where != nullptr ? where->line : node_->line, keyPath(key), message);
 }
 
 void InputNode::fail(const std::string &key, const std::string &message) const {
@@ -501,7 +542,7 @@ InputNode InputNode::child(const std::string &key) const {
   if (!value.isMap()) {
     failAt(&value, key, "expected a mapping of keys to values");
   }
-  return {&value, document_, keyPath(key)};
+  return {&value, document_, keyPath(key), file_};
 }
 
 std::optional<InputNode> InputNode::optionalChild(const std::string &key) const {
@@ -512,20 +553,24 @@ std::optional<InputNode> InputNode::optionalChild(const std::string &key) const 
 }
 
 std::vector<InputNode> InputNode::list(const std::string &key) const {
-  const InputValue &value = require(key);
-  if (!value.isSequence()) {
-    failAt(&value, key, "expected a list");
+  const InputValue *list = &require(key);
+  const std::string listPath = keyPath(key);
+  const std::string *file = file_;
+  if (list->isMap()) {
+    list = &tableRows(*list, listPath, file);
   }
+  if (!list->isSequence()) {
+    failAt(list, key, "expected a list, or {table: FILE.csv}");
+  }
+  const InputValue &value = *list;
   std::vector<InputNode> out;
   out.reserve(value.items.size());
-  const std::string listPath = keyPath(key);
   for (std::size_t i = 0; i < value.items.size(); ++i) {
     std::string itemPath = listPath + "[" + std::to_string(i) + "]";
     if (!value.items[i].isMap()) {
-      throw InputError(document_->file, value.items[i].line, itemPath,
-                       "expected a mapping of keys to values");
+      throw InputError(*file, value.items[i].line, itemPath, "expected a mapping of keys to values");
     }
-    out.push_back(InputNode(&value.items[i], document_, std::move(itemPath)));
+    out.push_back(InputNode(&value.items[i], document_, std::move(itemPath), file));
   }
   return out;
 }
@@ -560,16 +605,17 @@ void InputNode::markRead(const std::string &key) const {
 }
 
 void InputNode::checkUnknownKeys() const {
-  checkUnknownKeys(*node_, path_);
+  checkUnknownKeys(*node_, path_, *file_);
 }
 
-void InputNode::checkUnknownKeys(const InputValue &node, const std::string &path) const {
+void InputNode::checkUnknownKeys(const InputValue &node, const std::string &path,
+                                 const std::string &file) const {
   if (node.opaque) {
     return;
   }
   if (node.isSequence()) {
     for (std::size_t i = 0; i < node.items.size(); ++i) {
-      checkUnknownKeys(node.items[i], path + "[" + std::to_string(i) + "]");
+      checkUnknownKeys(node.items[i], path + "[" + std::to_string(i) + "]", file);
     }
     return;
   }
@@ -588,14 +634,18 @@ void InputNode::checkUnknownKeys(const InputValue &node, const std::string &path
       const std::string allowed = asked.empty() ? std::string("none") : joinKeys(asked);
       const auto added = document_->added.find(childPath());
       if (added != document_->added.end()) {
-        throw InputError(document_->file, node.line, childPath(),
+        throw InputError(file, node.line, childPath(),
                          "no such key in the model (--set " + added->second + "); allowed here: " + allowed);
       }
-      throw InputError(document_->file, entry.line, childPath(), "unknown key; allowed here: " + allowed);
+      throw InputError(file, entry.line, childPath(), "unknown key; allowed here: " + allowed);
     }
     if (entry.value.isMap() || entry.value.isSequence()) {
-      checkUnknownKeys(entry.value, childPath());
+      checkUnknownKeys(entry.value, childPath(), file);
     }
+  }
+  const auto table = document_->tables.find(path);
+  if (table != document_->tables.end()) {
+    checkUnknownKeys(table->second.rows, path, table->second.file);
   }
 }
 

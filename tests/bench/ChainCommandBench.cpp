@@ -3,6 +3,10 @@
 // to the integration. Target: the whole process at most 1.5x the integration alone, flat in N
 // and in the number of history records (each record is one network evaluation).
 //
+// The chain is written as YAML lists, or as the tables a model may name instead
+// (`chambers: {table: chambers.csv}`): yaml-cpp's scanner alone takes ~0.4 s for the 2 MB of YAML
+// of 10 000 chambers, about the whole integration's time, so only tables leave room for 1.5x.
+//
 // Counters (seconds of CPU time, the machine being shared; wall times alongside):
 //   command_cpu    the whole `blastfdem run` process (child CPU time)
 //   read_cpu       in-process: YAML file read and network built (conduit tables included)
@@ -32,26 +36,51 @@ namespace {
 constexpr double kEndTime = 0.02; // s, as BM_ChainRun
 
 // The chain of NetworkBench.cpp: chamber 0 at 10 bar, the others at 1-2 bar, 1500 K, each joined
-// to the next by a crack-like duct with friction; the last vents to the atmosphere.
-void writeChainModel(const std::filesystem::path &path, int chambers, int records) {
+// to the next by a crack-like duct with friction; the last vents to the atmosphere. Written as YAML
+// lists, or (tables = true) as the two tables the lists name: `chambers: {table: chambers.csv}`.
+void writeChainModel(const std::filesystem::path &path, int chambers, int records, bool tables) {
+  const std::filesystem::path folder = path.parent_path();
   std::ofstream out(path);
+  std::ofstream chamberTable;
+  std::ofstream conduitTable;
   out.precision(17);
   out << "title: chain of " << chambers << " chambers\n"
-      << "eos: {model: ideal-gas, gamma: 1.25, gas_constant: 300.0}\n"
-      << "chambers:\n";
+      << "eos: {model: ideal-gas, gamma: 1.25, gas_constant: 300.0}\n";
+  if (tables) {
+    out << "chambers: {table: chambers.csv}\nconduits: {table: conduits.csv}\n";
+    chamberTable.open(folder / "chambers.csv");
+    chamberTable.precision(17);
+    chamberTable << "name,volume,pressure,temperature,reservoir\n";
+    conduitTable.open(folder / "conduits.csv");
+    conduitTable << "name,from,to,inlet_area,length,hydraulic_diameter,friction\n";
+  } else {
+    out << "chambers:\n";
+  }
   for (int i = 0; i < chambers; ++i) {
     const double pressure = i == 0 ? 1e6 : 1e5 * (2.0 - static_cast<double>(i) / chambers);
-    out << "  - {name: c" << i << ", volume: 1.0e-3, pressure: " << pressure << ", temperature: 1500.0}\n";
+    if (tables) {
+      chamberTable << 'c' << i << ",1.0e-3," << pressure << ",1500.0,\n";
+    } else {
+      out << "  - {name: c" << i << ", volume: 1.0e-3, pressure: " << pressure << ", temperature: 1500.0}\n";
+    }
   }
-  out << "  - {name: atmosphere, reservoir: true}\nconduits:\n";
+  if (tables) {
+    chamberTable << "atmosphere,,,,true\n";
+  } else {
+    out << "  - {name: atmosphere, reservoir: true}\nconduits:\n";
+  }
   for (int i = 0; i < chambers; ++i) {
-    out << "  - {name: k" << i << ", from: c" << i
-        << ", to: " << (i + 1 < chambers ? "c" + std::to_string(i + 1) : std::string("atmosphere"))
-        << ", inlet_area: 2.0e-5, length: 0.05, hydraulic_diameter: 2.0e-3, friction: 0.03}\n";
+    const std::string to = i + 1 < chambers ? "c" + std::to_string(i + 1) : std::string("atmosphere");
+    if (tables) {
+      conduitTable << 'k' << i << ",c" << i << ',' << to << ",2.0e-5,0.05,2.0e-3,0.03\n";
+    } else {
+      out << "  - {name: k" << i << ", from: c" << i << ", to: " << to
+          << ", inlet_area: 2.0e-5, length: 0.05, hydraulic_diameter: 2.0e-3, friction: 0.03}\n";
+    }
   }
   out << "solver: {end_time: " << kEndTime << ", relative_tolerance: 1.0e-6, absolute_tolerance: 1.0e-8}\n"
       << "output: {interval: " << kEndTime / records << "}\n";
-  if (!out) {
+  if (!out || (tables && (!chamberTable || !conduitTable))) {
     throw std::runtime_error("could not write " + path.string());
   }
 }
@@ -78,11 +107,12 @@ double wallNow() {
 void BM_ChainCommand(benchmark::State &state) {
   const auto chambers = static_cast<int>(state.range(0));
   const auto records = static_cast<int>(state.range(1));
+  const bool tables = state.range(2) != 0;
   const std::filesystem::path directory =
       std::filesystem::temp_directory_path() / ("blast-chain-bench-" + std::to_string(getpid()));
   std::filesystem::create_directories(directory);
   const std::filesystem::path model = directory / "chain.yaml";
-  writeChainModel(model, chambers, records);
+  writeChainModel(model, chambers, records, tables);
   const std::string command =
       std::string(BLAST_PROGRAM) + " run " + model.string() + " -o " + (directory / "out").string() + " -q";
   double commandCpu = 0.0, commandWall = 0.0, readCpu = 0.0, integrateCpu = 0.0, integrateWall = 0.0;
@@ -122,10 +152,15 @@ void BM_ChainCommand(benchmark::State &state) {
 }
 } // namespace
 
+// Arguments: chambers, history records, lists as tables (1) or YAML (0).
 BENCHMARK(BM_ChainCommand)
-    ->Args({1000, 2})
-    ->Args({1000, 1000})
-    ->Args({10000, 2})
-    ->Args({10000, 100})
+    ->Args({1000, 2, 0})
+    ->Args({1000, 1000, 0})
+    ->Args({10000, 2, 0})
+    ->Args({10000, 100, 0})
+    ->Args({1000, 2, 1})
+    ->Args({1000, 1000, 1})
+    ->Args({10000, 2, 1})
+    ->Args({10000, 100, 1})
     ->Unit(benchmark::kMillisecond)
     ->Iterations(1);

@@ -189,3 +189,110 @@ TEST_CASE("InputNode refuses a file past 4 MiB before parsing it", "[io][input]"
   CHECK_THAT(message,
              Catch::Contains("blast_input_oversized.yaml") && Catch::Contains("at most 4194304 bytes"));
 }
+
+namespace {
+// A model file and the tables it names, in a fresh folder.
+std::filesystem::path writeFiles(const std::string &folder,
+                                 const std::vector<std::pair<std::string, std::string>> &files) {
+  const auto directory = std::filesystem::temp_directory_path() / folder;
+  std::filesystem::remove_all(directory);
+  std::filesystem::create_directories(directory);
+  for (const auto &[name, text] : files) {
+    std::ofstream(directory / name) << text;
+  }
+  return directory;
+}
+} // namespace
+
+TEST_CASE("A list written as a table reads as the same list in YAML", "[io][input][table]") {
+  const std::string yamlList = "items:\n"
+                               "  - {name: a, volume: 1.5, flag: true}\n"
+                               "  - {name: 'b, c', volume: 2.5}\n";
+  const auto directory =
+      writeFiles("blast_table_test", {{"list.yaml", yamlList},
+                                      {"table.yaml", "# the same list\nitems: {table: items.csv}\n"},
+                                      {"items.csv", "# two items\nname, volume, flag\n\n"
+                                                    "a, 1.5, true\n\"b, c\", 2.5,\n"}});
+  std::vector<std::string> described;
+  for (const char *file : {"list.yaml", "table.yaml"}) {
+    INFO(file);
+    const auto root = InputNode::loadFile((directory / file).string());
+    const auto items = root.list("items");
+    REQUIRE(items.size() == 2);
+    CHECK(items[0].text("name") == "a");
+    CHECK(items[0].number("volume", Range::positive(), "m^3") == 1.5);
+    CHECK(items[0].flag("flag", false));
+    CHECK(items[1].text("name") == "b, c");
+    CHECK(items[1].number("volume", Range::positive(), "m^3") == 2.5);
+    // An empty cell leaves the key out: its default applies.
+    CHECK_FALSE(items[1].flag("flag", false));
+    CHECK_NOTHROW(root.checkUnknownKeys());
+    std::string text;
+    for (const auto &key : root.keysRead()) {
+      text += key.path + "=" + key.value + ";";
+    }
+    described.push_back(text);
+  }
+  // --keys and the restart check see the same keys and values either way.
+  CHECK(described[0] == described[1]);
+  std::filesystem::remove_all(directory);
+}
+
+TEST_CASE("A table's errors name the table file, its line and the key", "[io][input][table]") {
+  const auto directory = writeFiles("blast_table_errors", {{"m.yaml", "items: {table: items.csv}\n"},
+                                                           {"items.csv", "name,volume,speed\n"
+                                                                         "a,1.0,3\n"
+                                                                         "b,-2.0,4\n"}});
+  const std::string table = (directory / "items.csv").string();
+  const auto root = InputNode::loadFile((directory / "m.yaml").string());
+  const auto items = root.list("items");
+  CHECK_THAT(messageOf([&] { (void)items[1].number("volume", Range::positive(), "m^3"); }),
+             Catch::Contains(table + ":3: key 'items[1].volume'") && Catch::Contains("out of range") &&
+                 Catch::Contains("(0, inf) [m^3]"));
+  // A column no reader takes is an unknown key at its line of the table.
+  (void)items[0].number("volume", Range::positive(), "m^3");
+  CHECK_THAT(messageOf([&] { root.checkUnknownKeys(); }),
+             Catch::Contains(table + ":2: key 'items[0].name'") && Catch::Contains("unknown key"));
+  (void)items[0].text("name");
+  (void)items[1].text("name");
+  (void)items[1].number("volume", 1.0, Range::any(), "m^3");
+  CHECK_THAT(messageOf([&] { root.checkUnknownKeys(); }),
+             Catch::Contains(table + ":2: key 'items[0].speed'") &&
+                 Catch::Contains("allowed here: name, volume"));
+  // --set reaches an entry of a table by its name or index.
+  const auto changed =
+      InputNode::loadFile((directory / "m.yaml").string(), {"items.b.volume=7", "items.0.speed=9"});
+  CHECK(changed.list("items")[1].number("volume", Range::positive(), "m^3") == 7.0);
+  CHECK(changed.list("items")[0].number("speed", Range::any(), "m/s") == 9.0);
+  CHECK_THAT(
+      messageOf([&] { (void)InputNode::loadFile((directory / "m.yaml").string(), {"items.z.volume=1"}); }),
+      Catch::Contains(table) && Catch::Contains("no list entry"));
+
+  // Tables that cannot be read.
+  struct Case {
+    std::string csv;
+    std::string words;
+  };
+  const std::vector<Case> cases{
+      {"name,volume\na,1,2\n",
+       "items.csv:2: key 'items.table': the line has 3 values; the header names 2 keys"},
+      {"name,name\na,1\n", "items.csv:1: key 'items.table': the header names 'name' twice"},
+      {"name,vol ume\n",
+       "items.csv:1: key 'items.table': column 2 of the header: 'vol ume' is not a key name"},
+      {"name\n\"a\n", "items.csv:2: key 'items.table': a double quote is not closed"},
+      {"# only a comment\n", "items.csv: key 'items.table': the table has no header line"},
+  };
+  for (const auto &c : cases) {
+    INFO(c.csv);
+    std::ofstream(directory / "items.csv") << c.csv;
+    CHECK_THAT(messageOf([&] { (void)InputNode::loadFile((directory / "m.yaml").string()).list("items"); }),
+               Catch::Contains(c.words));
+  }
+  std::filesystem::remove(directory / "items.csv");
+  CHECK_THAT(messageOf([&] { (void)InputNode::loadFile((directory / "m.yaml").string()).list("items"); }),
+             Catch::Contains("items.csv") && Catch::Contains("cannot open the table file"));
+  const auto extra = InputNode::fromString("items: {table: x.csv, more: 1}\n", "m.yaml");
+  CHECK_THAT(messageOf([&] { (void)extra.list("items"); }),
+             Catch::Contains("m.yaml:1: key 'items'") && Catch::Contains("{table: FILE.csv} alone"));
+  std::filesystem::remove_all(directory);
+}

@@ -86,20 +86,25 @@ public:
 
 private:
   struct Document;
-  InputNode(const InputValue *node, std::shared_ptr<Document> document, std::string path);
+  InputNode(const InputValue *node, std::shared_ptr<Document> document, std::string path,
+            const std::string *file);
+  // The entries of a list written as {table: FILE}; read once, then kept. `file` becomes the table's.
+  const InputValue &tableRows(const InputValue &block, const std::string &path,
+                              const std::string *&file) const;
   void applyOverride(const std::string &assignment);
   [[nodiscard]] const InputValue *lookup(const std::string &key) const;
   [[nodiscard]] const InputValue &require(const std::string &key) const;
   [[nodiscard]] double toNumber(const InputValue &value, const std::string &key, const Range &range,
                                 const std::string &unit) const;
   [[noreturn]] void failAt(const InputValue *where, const std::string &key, const std::string &message) const;
-  void checkUnknownKeys(const InputValue &node, const std::string &path) const;
+  void checkUnknownKeys(const InputValue &node, const std::string &path, const std::string &file) const;
   struct Read;
   void describe(Read read) const;
 
   const InputValue *node_;
   std::shared_ptr<Document> document_;
   std::string path_;
+  const std::string *file_; // the file this node was read from: the model, or a table it names
 };
 
 } // namespace blast::io
