@@ -225,7 +225,8 @@ RealGasCharacteristic::RealGasCharacteristic(const ConduitGeometry &geometry,
                                              std::shared_ptr<const EquationOfState> eos, FlowMode mode,
                                              double spacing, int intervals)
     : geometry_(geometry), eos_(std::move(eos)), mode_(mode), closed_(geometry.closed()),
-      intervals_(intervals), spacing_(spacing), inverseSpacing_(1.0 / spacing) {
+      intervals_(intervals), spacing_(spacing), inverseSpacing_(1.0 / spacing),
+      nodeSpacing_(1.0 / static_cast<double>(intervals)) {
   if (!eos_) {
     throw Error("real-gas conduit characteristic: no equation of state");
   }
@@ -239,7 +240,7 @@ RealGasCharacteristic::RealGasCharacteristic(const ConduitGeometry &geometry, st
     : geometry_(geometry), eos_(firstCorner(corners).eos_), mode_(firstCorner(corners).mode_),
       closed_(geometry.closed()), intervals_(firstCorner(corners).intervals_),
       spacing_(firstCorner(corners).spacing_), inverseSpacing_(firstCorner(corners).inverseSpacing_),
-      corners_(std::move(corners)) {
+      nodeSpacing_(firstCorner(corners).nodeSpacing_), corners_(std::move(corners)) {
   double sum = 0.0;
   for (const auto &[table, weight] : corners_) {
     if (!table || table->intervals_ != intervals_ || table->spacing_ != spacing_ || table->eos_ != eos_ ||
@@ -329,10 +330,7 @@ RealGasCharacteristic::Column &RealGasCharacteristic::values(std::size_t j) cons
   return *slot;
 }
 
-const RealGasCharacteristic::Column &RealGasCharacteristic::column(std::size_t j) const {
-  if (j < ready_.size() && ready_[j] != nullptr) {
-    return *ready_[j]; // the hot path: built, with its slopes
-  }
+const RealGasCharacteristic::Column &RealGasCharacteristic::buildColumn(std::size_t j) const {
   Column &c = values(j);
   if (!c.hasNonIdealitySlopes()) {
     if (j == 0) {
@@ -404,10 +402,15 @@ double RealGasCharacteristic::massFlux(double backPressureRatio, double nonIdeal
   const HermiteValue across(position - static_cast<double>(j), spacing_);
   const double chokeRoot = across.value(a.chokeRoot(), a.chokeRootRate(), b.chokeRoot(), b.chokeRootRate());
   const double s = std::sqrt(1.0 - std::max(backPressureRatio, 0.0));
-  const std::size_t last = a.intervals();
+  const auto last = static_cast<std::size_t>(intervals_); // a.intervals(), without its loads
+  if (s >= chokeRoot) {
+    // Choked: u = 1, the columns' last nodes. The interpolation below gives exactly these there,
+    // and where s is just below s_c but s / s_c rounds to 1, it gives them too.
+    return across.value(a.node(last).flux, a.node(last).slope, b.node(last).flux, b.node(last).slope);
+  }
   const double positionU = (1.0 - std::sqrt(std::max(1.0 - s / chokeRoot, 0.0))) * static_cast<double>(last);
   const std::size_t i = std::min(static_cast<std::size_t>(positionU), last - 1);
-  const HermiteValue along(positionU - static_cast<double>(i), a.spacing());
+  const HermiteValue along(positionU - static_cast<double>(i), nodeSpacing_);
   double fluxA = 0.0, slopeA = 0.0, fluxB = 0.0, slopeB = 0.0;
   a.values(i, along, fluxA, slopeA);
   b.values(i, along, fluxB, slopeB);

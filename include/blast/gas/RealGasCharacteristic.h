@@ -73,8 +73,12 @@ private:
     double local = 0.0;
   };
   [[nodiscard]] static const RealGasCharacteristic &firstCorner(const std::vector<Corner> &corners);
-  [[nodiscard]] Column &values(std::size_t j) const;       // column j with its flux table
-  [[nodiscard]] const Column &column(std::size_t j) const; // ... and its dPhi/dv
+  [[nodiscard]] Column &values(std::size_t j) const; // column j with its flux table
+  // ... and its dPhi/dv; inline, as the right-hand side's hot path finds its built columns here.
+  [[nodiscard]] const Column &column(std::size_t j) const {
+    return j < ready_.size() && ready_[j] != nullptr ? *ready_[j] : buildColumn(j);
+  }
+  [[nodiscard]] const Column &buildColumn(std::size_t j) const;
   [[nodiscard]] Evaluation locate(double r, double v) const;
 
   ConduitGeometry geometry_;
@@ -84,6 +88,7 @@ private:
   int intervals_;
   double spacing_; // dv
   double inverseSpacing_;
+  double nodeSpacing_;          // in u: 1 / intervals, each column's
   std::vector<Corner> corners_; // a blend's tables (empty: columns built from the duct ODE)
   mutable std::vector<std::unique_ptr<Column>> columns_;
   mutable std::vector<const Column *> ready_; // columns_ whose dPhi/dv is built, by index
