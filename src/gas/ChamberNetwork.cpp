@@ -241,13 +241,16 @@ std::shared_ptr<const ConduitCharacteristic> ChamberNetwork::perfectGasTable(con
   // different paths differ in their last bits.
   const double ratio = roundedKey(geometry.outletArea / geometry.inletArea);
   const double friction = roundedKey(geometry.frictionParameter());
-  const auto shared = [&](double frictionParameter) {
+  const auto shared = [&](double frictionParameter) -> std::shared_ptr<const ConduitCharacteristic> {
+    const ConduitGeometry key = keyDuct(ratio, frictionParameter);
+    if (atlas_ && atlas_->serves(key)) {
+      // A blend of the atlas's shared node tables, the same for the key whoever asks: kept by its
+      // conduit only, since crack geometries rarely repeat (a map of them grew by one per update).
+      return atlas_->characteristic(key);
+    }
     auto &table = perfectGasTables_[{ratio, frictionParameter}];
     if (!table) {
-      const ConduitGeometry key = keyDuct(ratio, frictionParameter);
-      table = atlas_ && atlas_->serves(key)
-                  ? atlas_->characteristic(key)
-                  : std::make_unique<ConduitCharacteristic>(key, eos_->gamma(), mode_);
+      table = std::make_unique<ConduitCharacteristic>(key, eos_->gamma(), mode_);
     }
     return table;
   };

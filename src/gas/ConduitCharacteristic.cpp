@@ -79,6 +79,11 @@ ConduitCharacteristic::ConduitCharacteristic(const ConduitGeometry &geometry, do
     }
   }
   detail::limitMonotone(nodes_, spacing_, &Node::massFlux, &Node::massFluxSlope);
+  // What a blend of this table takes, once instead of at every blend (most of a blend's time).
+  logFlux_.resize(nodes_.size());
+  for (std::size_t i = 0; i < nodes_.size(); ++i) {
+    logFlux_[i] = std::log(i == 0 ? nodes_[0].massFluxSlope : nodes_[i].massFlux);
+  }
 }
 
 std::unique_ptr<ConduitCharacteristic>
@@ -130,10 +135,10 @@ ConduitCharacteristic::blended(const ConduitGeometry &geometry,
     for (std::size_t i = 0; i < count; ++i) {
       const Node &a = t.nodes_[i];
       Node &b = out->nodes_[i];
-      if (i == 0) {
-        logFlux[0] += w * std::log(a.massFluxSlope);
-      } else {
-        logFlux[i] += w * std::log(a.massFlux);
+      const double logOwn =
+          t.logFlux_.empty() ? std::log(i == 0 ? a.massFluxSlope : a.massFlux) : t.logFlux_[i];
+      logFlux[i] += w * logOwn;
+      if (i > 0) {
         logRate[i] += w * a.massFluxSlope / a.massFlux;
       }
       b.machIn += w * a.machIn;

@@ -63,6 +63,8 @@ private:
   double chokeRootSlope_ = 0.0; // dPhi/ds just above the choking back pressure
   double spacing_ = 1.0;        // table step in u
   std::vector<Node> nodes_;
+  // ln Phi'(0), then ln Phi at the other nodes: tables built from the duct (blends leave it empty).
+  std::vector<double> logFlux_;
 };
 
 } // namespace blast::gas
