@@ -15,6 +15,7 @@
 #include <map>
 #include <set>
 #include <sstream>
+#include <unordered_map>
 
 namespace blast::io {
 namespace {
@@ -68,8 +69,6 @@ std::string formatNumber(double value) {
 struct InputNode::Read {
   enum class Kind { Number, Integer, Numbers, Flag, Text, Choice };
   Kind kind = Kind::Number;
-  const InputValue *node = nullptr; // the mapping read from
-  std::string nodePath;
   std::string key;
   Range range;
   bool hasFallback = false;
@@ -112,8 +111,31 @@ struct InputNode::Document {
   std::string file;
   InputValue root;
   std::map<std::string, std::string> added; // key path -> the --set that added it
-  // Every typed read, in order; keysRead() describes them. A deque: nothing moves as it grows.
-  std::deque<Read> reads;
+  // Every typed read, in order, its texts interned: keysRead() describes them. Kept small, as a
+  // network of 10^4 entries makes 10^5 reads; a deque, so nothing moves as it grows.
+  struct StoredRead {
+    Read::Kind kind = Read::Kind::Number;
+    bool hasFallback = false;
+    int path = 0; // of the mapping read from
+    int key = 0;
+    int unit = 0;
+    int fallbackText = 0;
+    int allowed = 0;
+    const InputValue *node = nullptr;
+    Range range;
+    double fallbackNumber = 0.0;
+  };
+  std::deque<StoredRead> reads;
+  std::vector<std::string> texts;
+  std::unordered_map<std::string, int> textIds;
+
+  int intern(const std::string &text) {
+    const auto [found, inserted] = textIds.try_emplace(text, static_cast<int>(texts.size()));
+    if (inserted) {
+      texts.push_back(text);
+    }
+    return found->second;
+  }
   struct Table {
     std::string file;
     InputValue rows;
@@ -483,14 +505,44 @@ std::string InputNode::choice(const std::string &key, const std::string &fallbac
 }
 
 void InputNode::describe(Read read) const {
-  read.node = node_;
-  read.nodePath = path_;
-  document_->reads.push_back(std::move(read));
+  Document &document = *document_;
+  if (pathId_ < 0) {
+    pathId_ = document.intern(path_);
+  }
+  Document::StoredRead &stored = document.reads.emplace_back();
+  stored.kind = read.kind;
+  stored.hasFallback = read.hasFallback;
+  stored.path = pathId_;
+  stored.key = document.intern(read.key);
+  stored.unit = document.intern(read.unit);
+  stored.fallbackText = document.intern(read.fallbackText);
+  stored.allowed = document.intern(read.allowed);
+  stored.node = node_;
+  stored.range = read.range;
+  stored.fallbackNumber = read.fallbackNumber;
 }
 
 std::vector<InputNode::KeyDescription> InputNode::keysRead() const {
   std::map<std::string, KeyDescription> catalogue; // key path -> what its last reader takes
-  for (const Read &read : document_->reads) {
+  const auto &texts = document_->texts;
+  for (const Document::StoredRead &stored : document_->reads) {
+    struct {
+      Read::Kind kind;
+      bool hasFallback;
+      const std::string &nodePath, &key, &unit, &fallbackText, &allowed;
+      const InputValue *node;
+      const Range &range;
+      double fallbackNumber;
+    } read{stored.kind,
+           stored.hasFallback,
+           texts[static_cast<std::size_t>(stored.path)],
+           texts[static_cast<std::size_t>(stored.key)],
+           texts[static_cast<std::size_t>(stored.unit)],
+           texts[static_cast<std::size_t>(stored.fallbackText)],
+           texts[static_cast<std::size_t>(stored.allowed)],
+           stored.node,
+           stored.range,
+           stored.fallbackNumber};
     KeyDescription entry;
     entry.path = read.nodePath.empty() ? read.key : read.nodePath + "." + read.key;
     entry.unit = read.unit;

@@ -17,7 +17,6 @@ struct InputValue {
   Kind kind = Kind::Null;
   int line = 0; // 1-based; 0 when unknown
   std::string scalar;
-  std::string tag; // a YAML tag written in the file ("!foo"); empty for plain and quoted values
   std::vector<InputEntry> entries; // Kind::Map, in file order
   std::vector<InputValue> items;   // Kind::Sequence
   // What readers asked of a mapping: keys they asked for that it does not hold (defaults).

@@ -2,6 +2,7 @@
 
 #include "blast/core/Error.h"
 
+#include <algorithm>
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
@@ -83,18 +84,25 @@ InputValue readTableRows(const std::string &path, const std::string &where) {
                      "the table has " + std::to_string(bytes) + " bytes; at most " +
                          std::to_string(kMaxTableBytes) + " are read");
   }
-  std::ifstream in(path);
+  std::ifstream in(path, std::ios::binary);
   if (error || !in) {
     throw InputError(path, 0, where, "cannot open the table file");
   }
+  std::string text(static_cast<std::size_t>(bytes), '\0');
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
+  text.resize(static_cast<std::size_t>(in.gcount()));
   InputValue rows;
   rows.kind = InputValue::Kind::Sequence;
   rows.line = 1;
+  rows.items.reserve(static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')) + 1);
   std::vector<std::string> header;
   std::vector<std::string> cells;
   std::string line;
   int lineNumber = 0;
-  while (std::getline(in, line)) {
+  for (std::size_t start = 0; start < text.size();) {
+    const std::size_t end = std::min(text.find('\n', start), text.size());
+    line.assign(text, start, end - start);
+    start = end + 1;
     ++lineNumber;
     if (skipped(line)) {
       continue;

@@ -17,7 +17,9 @@
 #include "blast/gas/NetworkIntegrator.h"
 
 #include <benchmark/benchmark.h>
+#include <spawn.h>
 #include <sys/resource.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -29,6 +31,7 @@
 #include <fstream>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 using namespace blast::gas;
 
@@ -100,6 +103,24 @@ double childrenCpu() {
   return seconds(usage.ru_utime) + seconds(usage.ru_stime);
 }
 
+// Runs a program and waits for it; its exit status, or -1 when it could not run.
+int runProgram(const std::vector<std::string> &arguments) {
+  std::vector<char *> argv;
+  for (const auto &argument : arguments) {
+    argv.push_back(const_cast<char *>(argument.c_str()));
+  }
+  argv.push_back(nullptr);
+  pid_t child = 0;
+  if (posix_spawn(&child, argv[0], nullptr, nullptr, argv.data(), environ) != 0) {
+    return -1;
+  }
+  int status = 0;
+  if (waitpid(child, &status, 0) != child || !WIFEXITED(status)) {
+    return -1;
+  }
+  return WEXITSTATUS(status);
+}
+
 double wallNow() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
@@ -113,8 +134,10 @@ void BM_ChainCommand(benchmark::State &state) {
   std::filesystem::create_directories(directory);
   const std::filesystem::path model = directory / "chain.yaml";
   writeChainModel(model, chambers, records, tables);
-  const std::string command =
-      std::string(BLAST_PROGRAM) + " run " + model.string() + " -o " + (directory / "out").string() + " -q";
+  // Spawned directly, not through std::system: the shell's start is not `blastfdem run`'s.
+  const std::vector<std::string> arguments{
+      BLAST_PROGRAM, "run", model.string(), "-o", (directory / "out").string(), "-q"};
+  const std::string command = std::string(BLAST_PROGRAM) + " run " + model.string() + " -o out -q";
   double commandCpu = 0.0, commandWall = 0.0, readCpu = 0.0, integrateCpu = 0.0, integrateWall = 0.0;
   for (auto _ : state) {
     // In-process: the same model, the same output times, no history.
@@ -134,7 +157,7 @@ void BM_ChainCommand(benchmark::State &state) {
 
     cpu = childrenCpu();
     wall = wallNow();
-    if (std::system(command.c_str()) != 0) {
+    if (runProgram(arguments) != 0) {
       state.SkipWithError(("failed: " + command).c_str());
       break;
     }

@@ -105,6 +105,7 @@ private:
   std::shared_ptr<Document> document_;
   std::string path_;
   const std::string *file_; // the file this node was read from: the model, or a table it names
+  mutable int pathId_ = -1; // path_ interned in the document, once it is read from
 };
 
 } // namespace blast::io
