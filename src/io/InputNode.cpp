@@ -130,6 +130,9 @@ struct InputNode::Document {
   std::unordered_map<std::string, int> textIds;
 
   int intern(const std::string &text) {
+    if (text.empty()) {
+      return 0; // texts[0], put there first
+    }
     const auto [found, inserted] = textIds.try_emplace(text, static_cast<int>(texts.size()));
     if (inserted) {
       texts.push_back(text);
@@ -293,6 +296,7 @@ void InputNode::applyOverride(const std::string &assignment) {
 InputNode InputNode::fromString(const std::string &text, const std::string &sourceName) {
   auto document = std::make_shared<Document>();
   document->file = sourceName;
+  document->texts.emplace_back(); // id 0: the empty text
   document->root = readYamlDocument(text, sourceName);
   const InputValue *root = &document->root;
   return {root, std::move(document), "", nullptr};
@@ -509,11 +513,15 @@ void InputNode::describe(Read read) const {
   if (pathId_ < 0) {
     pathId_ = document.intern(path_);
   }
-  Document::StoredRead &stored = document.reads.emplace_back();
+  const int key = document.intern(read.key);
+  // A read with a default re-describes the key its plain read just described: it replaces it.
+  const bool again = !document.reads.empty() && document.reads.back().node == node_ &&
+                     document.reads.back().key == key && document.reads.back().path == pathId_;
+  Document::StoredRead &stored = again ? document.reads.back() : document.reads.emplace_back();
   stored.kind = read.kind;
   stored.hasFallback = read.hasFallback;
   stored.path = pathId_;
-  stored.key = document.intern(read.key);
+  stored.key = key;
   stored.unit = document.intern(read.unit);
   stored.fallbackText = document.intern(read.fallbackText);
   stored.allowed = document.intern(read.allowed);
