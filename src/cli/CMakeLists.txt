@@ -1,4 +1,4 @@
-add_executable(blastfdem main.cpp RunCommand.cpp FlowCommand.cpp ValidateCommand.cpp)
+add_executable(blastfdem main.cpp LargePages.cpp RunCommand.cpp FlowCommand.cpp ValidateCommand.cpp)
 target_compile_definitions(blastfdem PRIVATE BLAST_SOURCE_VALIDATION_DIR="${PROJECT_SOURCE_DIR}/validation")
 target_link_libraries(blastfdem PRIVATE blastfdem::io blastfdem::gas CLI11::CLI11 blast_warnings)
 if(TARGET blast_solid)

@@ -1,11 +1,13 @@
 // The `blastfdem` program: run, flow, validate, calibrate.
 #include "Commands.h"
+#include "LargePages.h"
 #include "blast/core/Error.h"
 
 #include <cstdio>
 #include <exception>
 
 int main(int argc, char **argv) {
+  blast::cli::preferLargePages();
   CLI::App app{"blastfdem: gas flow of explosions in fracturing solids", "blastfdem"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "blastfdem 0.1.0");
