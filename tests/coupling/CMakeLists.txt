@@ -14,3 +14,13 @@ blast_add_command_test(coupling "slow: coupled run: Example 3's first 0.2 ms kee
                        "interface: [^\n]*mismatch [0-9]\\.[0-9]+e-(0[4-9]|[1-9][0-9]) of the gas energy"
                        run ${PROJECT_SOURCE_DIR}/models/example3-coupled.yaml -o ${CMAKE_CURRENT_BINARY_DIR}/example3-coupled
                        --set solver.end_time=2.0e-4 --set output.interval=1.0e-5 --set output.snapshot_interval=1.0e-3)
+
+# `cracks: lumped` on the twin borehole (~2 s): two chambers and one vent, balances, the interface
+# work, the cracks' volume in the borehole's gas, venting, more work than crack conduits.
+if(TARGET blastfdem)
+  add_test(NAME "coupled run: lumped cracks hold the borehole's gas and vent it past the zone"
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/lumped_cracks.py $<TARGET_FILE:blastfdem>
+                   ${PROJECT_SOURCE_DIR}/models/borehole-twin.yaml ${CMAKE_CURRENT_BINARY_DIR}/lumped-cracks)
+  set_tests_properties("coupled run: lumped cracks hold the borehole's gas and vent it past the zone"
+                       PROPERTIES LABELS coupling)
+endif()
