@@ -5,6 +5,7 @@
 #include "blast/core/Progress.h"
 #include "blast/coupling/CoupledHistory.h"
 #include "blast/coupling/CoupledModel.h"
+#include "blast/io/OutputGrid.h"
 #include "blast/io/OutputLock.h"
 #include "blast/solid/ContactModel.h"
 #include "blast/solid/VtuWriter.h"
@@ -43,12 +44,11 @@ CoupledRunSummary runCoupledModel(const io::InputNode &root, const CoupledRunOpt
   CoupledHistory history((out / "history.nc").string(), sim, model.title);
   solid::VtuWriter snapshots(out.string());
   io::CheckpointSchedule checkpoints(options.checkpoint, out);
-  const double start = sim.time();
-  long nextRecord = 1, nextSnapshot = 1;
+  io::OutputGrid grid(sim.time(), model.endTime, model.outputInterval, model.snapshotInterval);
   if (restart) {
     sim.restoreState(*restart->reader, "coupled");
-    nextRecord = static_cast<long>(restart->reader->integer("coupled.next_record"));
-    nextSnapshot = static_cast<long>(restart->reader->integer("coupled.next_snapshot"));
+    grid.resume(static_cast<long>(restart->reader->integer("coupled.next_record")),
+                static_cast<long>(restart->reader->integer("coupled.next_snapshot")));
   }
   Progress progress("coupled", sim.time(), model.endTime, options.quiet ? nullptr : stderr);
   const bool resumable = checkpoints.enabled() || restart.has_value();
@@ -73,27 +73,12 @@ CoupledRunSummary runCoupledModel(const io::InputNode &root, const CoupledRunOpt
   const auto checkpoint = [&] {
     io::RestartWriter entries;
     sim.saveState(entries, "coupled");
-    entries.putInteger("coupled.next_record", nextRecord);
-    entries.putInteger("coupled.next_snapshot", nextSnapshot);
+    entries.putInteger("coupled.next_record", grid.nextRecord());
+    entries.putInteger("coupled.next_snapshot", grid.nextSnapshot());
     entries.put("coupled.snapshot_times", snapshots.times());
     checkpoints.write(entries, "coupled", root,
                       {sim.time(), history.records(), static_cast<std::size_t>(snapshots.snapshots()),
                        model.outputInterval, model.snapshotInterval});
-  };
-  // Records and snapshots on the grids start + k interval; an end time within round-off of a grid
-  // point counts as on it, and ends there (so that a run to T/2 stops where a run to T records,
-  // also when no snapshot is due there).
-  const double endTime = [&] {
-    const double k = std::round((model.endTime - start) / model.outputInterval);
-    const double grid = start + k * model.outputInterval;
-    return std::abs(grid - model.endTime) <= 1e-9 * model.outputInterval ? grid : model.endTime;
-  }();
-  const auto at = [&](long k, double interval) {
-    const double grid = start + static_cast<double>(k) * interval;
-    return grid <= endTime + 1e-9 * interval ? grid : endTime;
-  };
-  const auto atEnd = [&](long k, double interval) {
-    return start + static_cast<double>(k) * interval >= endTime - 1e-9 * interval;
   };
   if (restart) {
     history.continueFrom(previous->path(), restart->position.records);
@@ -108,30 +93,24 @@ CoupledRunSummary runCoupledModel(const io::InputNode &root, const CoupledRunOpt
       checkpoint();
     }
   }
-  // A last record or snapshot before its time on the grid is the end's: a run continued past it
-  // still takes the one on the grid.
-  const auto onGrid = [&](long k, double interval) {
-    return start + static_cast<double>(k) * interval <= endTime + 1e-9 * interval;
-  };
-  bool finished = restart.has_value() && sim.time() >= endTime * (1.0 - 1e-12);
+  bool finished = restart.has_value() && grid.finished(sim.time());
   while (!finished) {
-    const double target =
-        std::min(at(nextRecord, model.outputInterval), at(nextSnapshot, model.snapshotInterval));
+    const double target = grid.target();
     while (sim.time() < target * (1.0 - 1e-12)) {
       (void)sim.macroStep(target);
       progress.update(sim.time(), sim.solid().steps());
     }
     bool recorded = false;
     bool last = false;
-    if (sim.time() >= at(nextRecord, model.outputInterval) * (1.0 - 1e-12)) {
-      last = atEnd(nextRecord, model.outputInterval);
+    if (grid.recordDue(sim.time())) {
+      last = grid.recordIsLast();
       record();
       recorded = true;
-      nextRecord += onGrid(nextRecord, model.outputInterval) ? 1 : 0;
+      grid.advanceRecord();
     }
-    if (sim.time() >= at(nextSnapshot, model.snapshotInterval) * (1.0 - 1e-12)) {
+    if (grid.snapshotDue(sim.time())) {
       snapshots.write(sim.solid(), sim.crackFacePressures());
-      nextSnapshot += onGrid(nextSnapshot, model.snapshotInterval) ? 1 : 0;
+      grid.advanceSnapshot();
     }
     if (recorded && checkpoints.due(last)) {
       checkpoint();

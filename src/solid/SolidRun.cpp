@@ -4,6 +4,7 @@
 #include "blast/core/NumberText.h"
 #include "blast/core/Progress.h"
 #include "blast/io/HistoryFile.h"
+#include "blast/io/OutputGrid.h"
 #include "blast/io/OutputLock.h"
 #include "blast/io/RunLimits.h"
 #include "blast/solid/MeshGenerator.h"
@@ -286,15 +287,15 @@ int runSolidModel(const io::InputNode &root, const SolidRunOptions &options) {
   }
   const std::filesystem::path out = options.outputDirectory.empty() ? "." : options.outputDirectory;
   std::filesystem::create_directories(out);
-  double nextHistory = historyInterval, nextSnapshot = snapshotInterval;
+  io::OutputGrid grid(model->time(), endTime, historyInterval, snapshotInterval);
   std::optional<io::OpenedRestart> restart;
   std::optional<io::PreviousHistory> previous;
   if (!options.checkpoint.restartFrom.empty()) {
     restart = io::openRestart(options.checkpoint.restartFrom, "solid", root, historyInterval,
                               snapshotInterval, endTime);
     model->restoreState(*restart->reader, "solid");
-    nextHistory = restart->reader->real("solid.next_record");
-    nextSnapshot = restart->reader->real("solid.next_snapshot");
+    grid.resume(static_cast<long>(restart->reader->integer("solid.next_record")),
+                static_cast<long>(restart->reader->integer("solid.next_snapshot")));
     if (options.checkpoint.clearOutputs) {
       io::clearRunOutputs(out); // the restart file fits: what an earlier run left here goes
     }
@@ -326,8 +327,8 @@ int runSolidModel(const io::InputNode &root, const SolidRunOptions &options) {
   const auto checkpoint = [&] {
     io::RestartWriter entries;
     model->saveState(entries, "solid");
-    entries.put("solid.next_record", nextHistory);
-    entries.put("solid.next_snapshot", nextSnapshot);
+    entries.putInteger("solid.next_record", grid.nextRecord());
+    entries.putInteger("solid.next_snapshot", grid.nextSnapshot());
     entries.put("solid.snapshot_times", snapshots.times());
     checkpoints.write(entries, "solid", root,
                       {model->time(), history.records(), static_cast<std::size_t>(snapshots.snapshots()),
@@ -347,12 +348,9 @@ int runSolidModel(const io::InputNode &root, const SolidRunOptions &options) {
       checkpoint();
     }
   }
-  while (model->time() < endTime * (1.0 - 1e-12)) {
-    // An end time within round-off of the next record or snapshot is that time, so that a run to
-    // T/2 stops where a run to T records.
-    const double next = std::min(nextHistory, nextSnapshot);
-    const double end = std::abs(next - endTime) <= 1e-9 * historyInterval ? next : endTime;
-    const double target = std::min(next, end);
+  bool finished = restart.has_value() && grid.finished(model->time());
+  while (!finished) {
+    const double target = grid.target();
     while (model->time() < target * (1.0 - 1e-12)) {
       const double dt = model->timeStep();
       model->advanceTo(std::min(target, model->time() + 64.0 * dt));
@@ -360,25 +358,22 @@ int runSolidModel(const io::InputNode &root, const SolidRunOptions &options) {
         progress.update(model->time(), model->steps());
       }
     }
-    const bool last = model->time() >= end * (1.0 - 1e-12);
-    const bool recorded = model->time() >= nextHistory * (1.0 - 1e-12) || last;
-    // A last record or snapshot before its time on the grid is the end's: a run continued past it
-    // still takes the one on the grid.
-    if (recorded) {
+    bool recorded = false;
+    bool last = false;
+    if (grid.recordDue(model->time())) {
+      last = grid.recordIsLast();
       record();
-      if (model->time() >= nextHistory * (1.0 - 1e-12)) {
-        nextHistory += historyInterval;
-      }
+      recorded = true;
+      grid.advanceRecord();
     }
-    if (model->time() >= nextSnapshot * (1.0 - 1e-12) || last) {
+    if (grid.snapshotDue(model->time())) {
       snapshots.write(*model);
-      if (model->time() >= nextSnapshot * (1.0 - 1e-12)) {
-        nextSnapshot += snapshotInterval;
-      }
+      grid.advanceSnapshot();
     }
     if (recorded && checkpoints.due(last)) {
       checkpoint();
     }
+    finished = last;
   }
   if (!options.quiet) {
     progress.finish(model->time(), model->steps());

@@ -1,2 +1,2 @@
-blast_add_catch_test(test_core_io SOURCES InputNodeTest.cpp HistoryFileTest.cpp OutputLockTest.cpp RestartFileTest.cpp
+blast_add_catch_test(test_core_io SOURCES InputNodeTest.cpp OutputGridTest.cpp HistoryFileTest.cpp OutputLockTest.cpp RestartFileTest.cpp
                      LIBS blastfdem::io LABELS core)
