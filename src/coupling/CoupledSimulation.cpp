@@ -61,8 +61,7 @@ CoupledSimulation::CoupledSimulation(std::unique_ptr<solid::SolidModel> solid,
   const std::size_t n = couplings_.size();
   states_.resize(n);
   crackChambers_.resize(n);
-  lumpedFaces_.resize(n);
-  lumpedJoined_.assign(n, 0.0);
+  lumped_.resize(n);
   ownedFaces_.resize(n);
   loads_->chamber.assign(n, 0.0);
   loads_->loadedBelow.assign(n, std::numeric_limits<double>::infinity());
@@ -280,8 +279,7 @@ bool CoupledSimulation::faceHoldsGas(int face) const {
     if (crackChambers_[c] && crackChambers_[c]->holdsGas(face)) {
       return true;
     }
-    const auto lumped = lumpedFaces_[c].find(face);
-    if (lumped != lumpedFaces_[c].end() && lumped->second > 0.0) {
+    if (lumped_[c].holdsGas(face)) {
       return true;
     }
   }
@@ -316,36 +314,8 @@ void CoupledSimulation::updateCracks(double t) {
     }
     const auto gas =
         crackGas(*solid_, cracks, enclosures_[c].group(), coupling.part, coupling.zone, coupling.ventRamp);
-    // A face the gas reaches now joins with the space between its sides (a free expansion); a face
-    // it reached before keeps the volume its walls' work gave it.
-    std::map<int, double> reached;
-    double joined = 0.0;
-    for (std::size_t i = 0; i < gas.share.size(); ++i) {
-      if (!(gas.share[i] > 0.0) || loads_->faceChamber[i] >= 0) {
-        continue;
-      }
-      loads_->faceChamber[i] = coupling.chamber;
-      loads_->faceShare[i] = gas.share[i];
-      const auto last = lumpedFaces_[c].find(static_cast<int>(i));
-      const bool known = last != lumpedFaces_[c].end();
-      const bool kept = known && last->second > 0.0; // a face pressed shut joins anew
-      const double volume = kept ? last->second : gas.faceVolume[i];
-      joined += kept ? 0.0 : volume - (known ? last->second : 0.0);
-      reached.emplace(static_cast<int>(i), volume);
-    }
-    // A face it lost leaves its volume with the chamber (and the gas in it); one pressed shut has
-    // none left.
-    for (const auto &[face, volume] : lumpedFaces_[c]) {
-      if (volume < 0.0 && reached.find(face) == reached.end()) {
-        joined -= volume;
-      }
-    }
-    lumpedFaces_[c] = std::move(reached);
-    lumpedJoined_[c] += joined;
-    state.crackVolume = 0.0;
-    for (const auto &[face, volume] : lumpedFaces_[c]) {
-      state.crackVolume += volume;
-    }
+    lumped_[c].update(gas, coupling.chamber, loads_->faceChamber, loads_->faceShare);
+    state.crackVolume = lumped_[c].volume();
     state.crackLength = gas.length;
     state.cracks = gas.cracks;
     if (state.ventConduit < 0) {
@@ -404,10 +374,12 @@ void CoupledSimulation::updateCracks(double t) {
 }
 
 void CoupledSimulation::joinCracks(double t) {
-  std::fill(lumpedJoined_.begin(), lumpedJoined_.end(), 0.0);
+  for (auto &lumped : lumped_) {
+    lumped.resetJoined();
+  }
   updateCracks(t);
   for (std::size_t c = 0; c < couplings_.size(); ++c) {
-    volumes_[c] += lumpedJoined_[c];
+    volumes_[c] += lumped_[c].joined();
   }
   takeCrackVolumes(volumes_); // with what they joined; chambers added now start at theirs
   for (std::size_t d = 0; d < driven_.size(); ++d) {
@@ -613,12 +585,7 @@ double CoupledSimulation::macroStep(double limit) {
       if (crackChambers_[c]) {
         crackChambers_[c]->moveWalls(swept.crackFace);
       }
-      for (auto &[face, volume] : lumpedFaces_[c]) {
-        // Past zero the face holds no gas (faceHoldsGas), as a crack chamber's does.
-        if (static_cast<std::size_t>(face) < swept.crackFace.size()) {
-          volume += swept.crackFace[static_cast<std::size_t>(face)];
-        }
-      }
+      lumped_[c].moveWalls(swept.crackFace);
       if (!(end[c] > 0.0) && !holding(t1)) {
         throw SolverError("coupling: the gas volume of chamber '" +
                           network_->chamber(couplings_[c].chamber).name + "' is " + numberText(end[c]) +
@@ -736,14 +703,16 @@ void CoupledSimulation::saveState(io::RestartWriter &out, const std::string &pre
   out.putRecords(prefix + ".wall_work_chamber", wallWork_.chamber);
   out.putRecords(prefix + ".wall_work_crack_face", wallWork_.crackFace);
   std::vector<std::vector<FaceVolume>> lumped;
-  for (const auto &faces : lumpedFaces_) {
+  std::vector<double> joined;
+  for (const auto &cracks : lumped_) {
     auto &list = lumped.emplace_back();
-    for (const auto &[face, volume] : faces) {
+    for (const auto &[face, volume] : cracks.faces()) {
       list.push_back({face, volume});
     }
+    joined.push_back(cracks.joined());
   }
   out.putNested(prefix + ".lumped_faces", lumped);
-  out.put(prefix + ".lumped_joined", lumpedJoined_);
+  out.put(prefix + ".lumped_joined", joined);
   out.put(prefix + ".held_volumes", heldVolumes_);
   for (std::size_t c = 0; c < crackChambers_.size(); ++c) {
     if (crackChambers_[c]) {
@@ -789,13 +758,15 @@ void CoupledSimulation::restoreState(const io::RestartReader &in, const std::str
   pressures_ = in.reals(prefix + ".pressures");
   wallWork_.chamber = in.records<solid::PressureWork>(prefix + ".wall_work_chamber");
   wallWork_.crackFace = in.records<solid::PressureWork>(prefix + ".wall_work_crack_face");
+  const auto joined = in.reals(prefix + ".lumped_joined");
+  in.expectCount(prefix + ".lumped_joined", n, joined.size());
   for (std::size_t c = 0; c < n; ++c) {
-    lumpedFaces_[c].clear();
+    std::map<int, double> faces;
     for (const auto &[face, volume] : lumped[c]) {
-      lumpedFaces_[c].emplace(face, volume);
+      faces.emplace(face, volume);
     }
+    lumped_[c].restore(std::move(faces), joined[c]);
   }
-  lumpedJoined_ = in.reals(prefix + ".lumped_joined");
   heldVolumes_ = in.reals(prefix + ".held_volumes");
   in.expectCount(prefix + ".load_chamber", n, loads_->chamber.size());
   in.expectCount(prefix + ".volumes", driven_.size(), volumes_.size());
@@ -805,7 +776,6 @@ void CoupledSimulation::restoreState(const io::RestartReader &in, const std::str
       crackChambers_[c]->restoreState(in, prefix + ".cracks" + std::to_string(c));
     }
   }
-  in.expectCount(prefix + ".lumped_joined", n, lumpedJoined_.size());
   in.expectCount(prefix + ".pressures", static_cast<std::size_t>(network_->chamberCount()),
                  pressures_.size());
   in.expectCount(prefix + ".load_face", loads_->faceChamber.size(), loads_->face.size());

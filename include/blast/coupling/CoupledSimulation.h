@@ -37,6 +37,7 @@
 #include "blast/coupling/CrackChambers.h"
 #include "blast/coupling/CrackGas.h"
 #include "blast/coupling/EffectiveZone.h"
+#include "blast/coupling/LumpedCracks.h"
 #include "blast/gas/ChamberNetwork.h"
 #include "blast/gas/NetworkIntegrator.h"
 #include "blast/solid/SolidModel.h"
@@ -226,9 +227,8 @@ private:
   // Lumped cracks, per coupling: the volume of each reached face (by failed-edge id), and what
   // the last update joined (+) or lost (-) at once.
   // Ordered: sums over a face map go in one order, in a run and in one resumed from its restart file.
-  std::vector<std::map<int, double>> lumpedFaces_;
-  std::vector<double> lumpedJoined_;
-  std::vector<double> heldVolumes_; // Loading::held: the volume the gas keeps until coupling
+  std::vector<LumpedCracks> lumped_; // per coupling, with `cracks: lumped`
+  std::vector<double> heldVolumes_;  // Loading::held: the volume the gas keeps until coupling
   double solidSeconds_ = 0.0, gasSeconds_ = 0.0, couplingSeconds_ = 0.0;
 };
 
