@@ -5,7 +5,7 @@
 #include <unistd.h>
 
 #include <cstdint>
-#include <cstdlib>
+#include <memory>
 
 namespace blast::cli {
 
@@ -20,18 +20,15 @@ void preferLargePages() {
   (void)mallopt(M_MMAP_THRESHOLD, 32 << 20);
   (void)mallopt(M_TRIM_THRESHOLD, 2 * kReserve);
   (void)mallopt(M_TOP_PAD, kReserve);
-  void *grow = std::malloc(kBlock); // NOLINT(cppcoreguidelines-no-malloc): the C heap is what is advised
+  auto grow = std::make_unique_for_overwrite<char[]>(kBlock); // operator new: the C heap grows
   (void)mallopt(M_TOP_PAD, 1 << 20);
-  if (grow == nullptr) {
-    return;
-  }
   const auto page = static_cast<std::uintptr_t>(sysconf(_SC_PAGESIZE));
-  const auto start = reinterpret_cast<std::uintptr_t>(grow) & ~(page - 1);
+  const auto start = reinterpret_cast<std::uintptr_t>(grow.get()) & ~(page - 1);
   const auto end = reinterpret_cast<std::uintptr_t>(sbrk(0));
   if (end > start) {
+    // NOLINTNEXTLINE(performance-no-int-to-ptr): madvise takes the page-aligned start as an address
     (void)madvise(reinterpret_cast<void *>(start), end - start, MADV_HUGEPAGE);
   }
-  std::free(grow); // NOLINT(cppcoreguidelines-no-malloc)
 #endif
 }
 

@@ -508,7 +508,7 @@ std::string InputNode::choice(const std::string &key, const std::string &fallbac
   return value;
 }
 
-void InputNode::describe(Read read) const {
+void InputNode::describe(const Read &read) const {
   Document &document = *document_;
   if (pathId_ < 0) {
     pathId_ = document.intern(path_);

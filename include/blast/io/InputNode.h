@@ -99,7 +99,7 @@ private:
   [[noreturn]] void failAt(const InputValue *where, const std::string &key, const std::string &message) const;
   void checkUnknownKeys(const InputValue &node, const std::string &path, const std::string &file) const;
   struct Read;
-  void describe(Read read) const;
+  void describe(const Read &read) const;
 
   const InputValue *node_;
   std::shared_ptr<Document> document_;
