@@ -237,7 +237,13 @@ void InputNode::applyOverride(const std::string &assignment) {
     const bool last = i + 1 == parts.size();
     walked += (walked.empty() ? "" : ".") + part;
     InputValue *next = nullptr;
-    if (current->isMap() && current->find("table") != nullptr && part != "table") {
+    const bool table = current->isMap() && current->entries.size() == 1 && current->entries[0].key == "table";
+    if (table && part == "table" && document_->tables.count(readerPath) != 0) {
+      throw InputError(*file, current->line, walked,
+                       "an earlier --set read this table's entries; give --set " + walked +
+                           "=... before them");
+    }
+    if (table && part != "table") {
       // A list written as a table: the entry is one of its lines.
       (void)tableRows(*current, readerPath, file);
       current = &document_->tables.at(readerPath).rows;

@@ -20,8 +20,9 @@ void OutputGrid::resume(long nextRecord, long nextSnapshot) {
 }
 
 double OutputGrid::at(long k, double interval) const {
+  // A grid point within round-off past the end is the end (a snapshot there is the end's).
   const double grid = start_ + static_cast<double>(k) * interval;
-  return grid <= end_ + 1e-9 * interval ? grid : end_;
+  return grid <= end_ + 1e-9 * interval ? std::min(grid, end_) : end_;
 }
 
 bool OutputGrid::onGrid(long k, double interval) const {

@@ -1,5 +1,6 @@
 #include "TableReader.h"
 
+#include "YamlReader.h"
 #include "blast/core/Error.h"
 
 #include <algorithm>
@@ -94,7 +95,10 @@ InputValue readTableRows(const std::string &path, const std::string &where) {
   InputValue rows;
   rows.kind = InputValue::Kind::Sequence;
   rows.line = 1;
-  rows.items.reserve(static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')) + 1);
+  if (text.rfind("\xEF\xBB\xBF", 0) == 0) {
+    text.erase(0, 3); // the byte-order mark a spreadsheet's "CSV UTF-8" starts with
+  }
+  long values = 0; // against the bound a YAML file has
   std::vector<std::string> header;
   std::vector<std::string> cells;
   std::string line;
@@ -129,6 +133,12 @@ InputValue readTableRows(const std::string &path, const std::string &where) {
       throw InputError(path, lineNumber, where,
                        "the line has " + std::to_string(cells.size()) + " values; the header names " +
                            std::to_string(header.size()) + " keys");
+    }
+    values += 1 + static_cast<long>(header.size());
+    if (values > kMaxInputNodes) {
+      throw InputError(path, lineNumber, where,
+                       "the table holds more than " + std::to_string(kMaxInputNodes) +
+                           " values; a model is far smaller");
     }
     InputValue row;
     row.kind = InputValue::Kind::Map;

@@ -43,7 +43,7 @@ public:
 
   void OnDocumentStart(const YAML::Mark & /*mark*/) override {
     // A second document outranks what the first one broke: it is the error to fix first.
-    if (++documents_ > 1) {
+    if (++documents_ == 2) {
       refusal_ = nullptr;
     }
   }
@@ -249,9 +249,18 @@ private:
     return &frame.value->entries.back().value;
   }
 
+  // An anchored block is kept as a copy for its aliases: the copy counts against the bound too, or
+  // anchors nested around one large alias would hold many times what the tree counts.
   void remember(YAML::anchor_t anchor, const InputValue *value) {
     if (anchor != YAML::NullAnchor) {
-      anchors_[anchor] = {*value, countValues(*value)};
+      const long values = countValues(*value);
+      values_ += values;
+      if (values_ > kMaxInputNodes) {
+        throw InputError(file_, value->line, pathHere(),
+                         "the document expands to more than " + std::to_string(kMaxInputNodes) +
+                             " values (aliases repeating blocks?); a model file is far smaller");
+      }
+      anchors_[anchor] = {*value, values};
     }
   }
 

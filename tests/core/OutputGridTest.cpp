@@ -49,17 +49,23 @@ TEST_CASE("output grid: records and snapshots on start + k interval, and at the 
 }
 
 TEST_CASE("output grid: an end within round-off of a grid point is that point", "[io][output]") {
-  // 10 x 0.1 is 1.0000000000000002 in doubles, not 1: the end moves onto the grid and ends there.
-  OutputGrid grid(0.0, 1.0, 0.1, 0.5);
-  CHECK(grid.endTime() == 10 * 0.1);
+  // 3 x 0.3 is 0.8999999999999999 in doubles, not 0.9: the end moves onto the grid and ends there.
+  REQUIRE(3 * 0.3 != 0.9);
+  OutputGrid grid(0.0, 0.9, 0.3, 0.45);
+  CHECK(grid.endTime() == 3 * 0.3);
   double t = 0.0;
   const Outputs out = runOn(grid, t);
-  REQUIRE(out.records.size() == 10);
-  CHECK(out.records.back() == 10 * 0.1);
-  CHECK(out.snapshots.back() == 10 * 0.1);
+  CHECK(out.records == std::vector<double>{0.3, 2 * 0.3, 3 * 0.3});
+  CHECK(out.snapshots.back() == 3 * 0.3);
   // An end 1e-3 of an interval off the grid is its own point.
   OutputGrid off(0.0, 1.0003, 0.1, 0.5);
   CHECK(off.endTime() == 1.0003);
+  // A snapshot grid point within round-off past the end is the end's snapshot.
+  OutputGrid snap(0.0, 1.0, 0.25, 0.333333333334);
+  double s = 0.0;
+  const Outputs last = runOn(snap, s);
+  REQUIRE(last.snapshots.size() == 3);
+  CHECK(last.snapshots.back() == 1.0);
 }
 
 TEST_CASE("output grid: a run to T/2 continued to T takes the outputs of a run to T", "[io][output]") {
