@@ -538,28 +538,17 @@ void InputNode::describe(const Read &read) const {
 
 std::vector<InputNode::KeyDescription> InputNode::keysRead() const {
   std::map<std::string, KeyDescription> catalogue; // key path -> what its last reader takes
-  const auto &texts = document_->texts;
-  for (const Document::StoredRead &stored : document_->reads) {
-    struct {
-      Read::Kind kind;
-      bool hasFallback;
-      const std::string &nodePath, &key, &unit, &fallbackText, &allowed;
-      const InputValue *node;
-      const Range &range;
-      double fallbackNumber;
-    } read{stored.kind,
-           stored.hasFallback,
-           texts[static_cast<std::size_t>(stored.path)],
-           texts[static_cast<std::size_t>(stored.key)],
-           texts[static_cast<std::size_t>(stored.unit)],
-           texts[static_cast<std::size_t>(stored.fallbackText)],
-           texts[static_cast<std::size_t>(stored.allowed)],
-           stored.node,
-           stored.range,
-           stored.fallbackNumber};
+  const auto text = [&](int id) -> const std::string & {
+    return document_->texts[static_cast<std::size_t>(id)];
+  };
+  for (const Document::StoredRead &read : document_->reads) {
+    const std::string &nodePath = text(read.path);
+    const std::string &key = text(read.key);
     KeyDescription entry;
-    entry.path = read.nodePath.empty() ? read.key : read.nodePath + "." + read.key;
-    entry.unit = read.unit;
+    entry.path = nodePath.empty() ? key : nodePath + "." + key;
+    entry.unit = text(read.unit);
+    // Flags, texts and choices keep their default as written.
+    entry.fallback = !read.hasFallback ? "(none)" : text(read.fallbackText);
     switch (read.kind) {
     case Read::Kind::Number:
       entry.fallback = read.hasFallback ? numberText(read.fallbackNumber) : "(none)";
@@ -571,23 +560,19 @@ std::vector<InputNode::KeyDescription> InputNode::keysRead() const {
       entry.unit = "1";
       break;
     case Read::Kind::Numbers:
-      entry.fallback = "(none)";
       entry.allowed = "a list in " + read.range.describe();
       break;
     case Read::Kind::Flag:
-      entry.fallback = read.hasFallback ? read.fallbackText : "(none)";
       entry.allowed = "true | false";
       break;
     case Read::Kind::Text:
-      entry.fallback = read.hasFallback ? read.fallbackText : "(none)";
       entry.allowed = "text";
       break;
     case Read::Kind::Choice:
-      entry.fallback = read.hasFallback ? read.fallbackText : "(none)";
-      entry.allowed = read.allowed;
+      entry.allowed = text(read.allowed);
       break;
     }
-    const InputEntry *value = read.node->isMap() ? read.node->find(read.key) : nullptr;
+    const InputEntry *value = read.node->isMap() ? read.node->find(key) : nullptr;
     if (value != nullptr && value->value.isScalar()) {
       entry.value = value->value.scalar;
     } else if (value != nullptr && value->value.isSequence()) {
