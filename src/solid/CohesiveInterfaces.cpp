@@ -14,7 +14,8 @@ CohesiveInterfaces::CohesiveInterfaces(const FractureSettings &fracture) : fract
   }
 }
 
-int CohesiveInterfaces::insert(int edge, double length0, double shearModulus, std::array<double, 2> weight) {
+int CohesiveInterfaces::insert(const MeshEdges &edges, int edge, double length0, double shearModulus,
+                               std::array<double, 2> weight) {
   assert(law_);
   CohesiveInterface face;
   face.edge = edge;
@@ -30,10 +31,13 @@ int CohesiveInterfaces::insert(int edge, double length0, double shearModulus, st
   insertionEnergy_ += preload * (face.weight[0] + face.weight[1]);
   face.maxOpening = {face.initialOpening, face.initialOpening};
   faces_.push_back(face);
+  cached_.emplace_back();
+  link(faces_.size() - 1, edges);
+  cacheLaw(faces_.size() - 1);
   return static_cast<int>(faces_.size()) - 1;
 }
 
-int CohesiveInterfaces::addJoint(int edge, double length0, double shearModulus,
+int CohesiveInterfaces::addJoint(const MeshEdges &edges, int edge, double length0, double shearModulus,
                                  std::array<double, 2> weight) {
   CohesiveInterface face;
   face.edge = edge;
@@ -44,128 +48,164 @@ int CohesiveInterfaces::addJoint(int edge, double length0, double shearModulus,
   face.weight = weight;
   face.separated = true;
   faces_.push_back(face);
+  cached_.emplace_back();
+  link(faces_.size() - 1, edges);
+  cacheLaw(faces_.size() - 1);
   return static_cast<int>(faces_.size()) - 1;
 }
 
-CohesiveInterfaces::Changes CohesiveInterfaces::addForces(const MeshEdges &edges, std::span<const double> x,
-                                                          std::span<double> force) {
-  return addForces(edges, x, force, 0, faces_.size());
+void CohesiveInterfaces::link(std::size_t i, const MeshEdges &edges) {
+  const int edge = faces_[i].edge;
+  const auto &tri = edges.edgeTriangle[edge];
+  const auto sideA = edges.nodes(tri[0], edges.edgeLocal[edge][0]);
+  const auto sideB = edges.nodes(tri[1], edges.edgeLocal[edge][1]);
+  // The two sides run in opposite directions: side A's first node faces side B's second.
+  cached_[i].ends = {{{sideA[0], sideB[1]}, {sideA[1], sideB[0]}}};
 }
 
-CohesiveInterfaces::Changes CohesiveInterfaces::addForces(const MeshEdges &edges, std::span<const double> x,
-                                                          std::span<double> force, std::size_t begin,
-                                                          std::size_t end) {
+void CohesiveInterfaces::cacheLaw(std::size_t i) {
+  const auto &face = faces_[i];
+  auto &cached = cached_[i];
+  if (!law_ || !(face.initialOpening > 0.0)) {
+    cached = {cached.ends, {0.0, 0.0}, 0.0}; // a joint: no initial branch, no cohesion
+    return;
+  }
+  cached.preload = law_->respond(face.initialOpening, face.initialOpening, face.initialOpening).storedEnergy;
+  for (int k = 0; k < 2; ++k) {
+    cached.stiffness[k] = law_->respond(0.0, face.maxOpening[k], face.initialOpening).stiffness;
+  }
+}
+
+void CohesiveInterfaces::relink(const MeshEdges &edges, std::span<const int> triangles) {
+  for (const int t : triangles) {
+    for (const int e : edges.triangleEdge[t]) {
+      if (edges.edgeInterface[e] >= 0) {
+        link(static_cast<std::size_t>(edges.edgeInterface[e]), edges);
+      }
+    }
+  }
+}
+
+void CohesiveInterfaces::relinkAll(const MeshEdges &edges) {
+  for (std::size_t i = 0; i < faces_.size(); ++i) {
+    link(i, edges);
+  }
+}
+
+CohesiveInterfaces::Changes CohesiveInterfaces::addForces(std::span<const double> x,
+                                                          std::span<double> force) {
+  return addForces(x, force, 0, 1);
+}
+
+CohesiveInterfaces::Changes CohesiveInterfaces::addForces(std::span<const double> x, std::span<double> force,
+                                                          std::size_t part, std::size_t parts) {
   Changes changes;
   const double beta2 = 1.0; // shear opening weight of the effective opening (Camacho & Ortiz)
   const double critical = law_ ? law_->criticalOpening() : 0.0;
   const double handOverGap = 0.1; // of the face length
-  for (std::size_t i = begin; i < end; ++i) {
-    auto &face = faces_[i];
-    if (face.handedOver) {
-      continue;
-    }
-    const auto &tri = edges.edgeTriangle[face.edge];
-    const auto sideA = edges.nodes(tri[0], edges.edgeLocal[face.edge][0]);
-    const auto sideB = edges.nodes(tri[1], edges.edgeLocal[face.edge][1]);
-    const std::array<std::array<int, 2>, 2> ends{{{sideA[0], sideB[1]}, {sideA[1], sideB[0]}}};
-    // A zipped end (node not yet duplicated) holds the insertion preload and no force (evaluated
-    // only there: most faces have both ends open).
-    const bool zipped = ends[0][0] == ends[0][1] || ends[1][0] == ends[1][1];
-    const double preload =
-        !zipped || !law_ || !(face.initialOpening > 0.0) // a joint: no initial branch
-            ? 0.0
-            : law_->respond(face.initialOpening, face.initialOpening, face.initialOpening).storedEnergy;
-    if (ends[0][0] == ends[0][1] && ends[1][0] == ends[1][1]) {
-      face.stored = {face.weight[0] * preload, face.weight[1] * preload};
-      continue;
-    }
-    // Mid-plane tangent of the two faces; normal out of side A.
-    double tx = (x[2 * sideA[1]] - x[2 * sideA[0]]) + (x[2 * sideB[0]] - x[2 * sideB[1]]);
-    double ty = (x[2 * sideA[1] + 1] - x[2 * sideA[0] + 1]) + (x[2 * sideB[0] + 1] - x[2 * sideB[1] + 1]);
-    const double length = std::sqrt(tx * tx + ty * ty); // (no overflow at these scales: hypot costs 3x)
-    tx /= length;
-    ty /= length;
-    const double nx = ty, ny = -tx;
-    bool apart = true;
-    for (int k = 0; k < 2; ++k) {
-      const int p = ends[k][0], q = ends[k][1];
-      if (p == q) {
-        face.stored[k] = face.weight[k] * preload;
-        apart = false;
+  constexpr std::size_t block = 256;
+  for (std::size_t first = part * block; first < faces_.size(); first += parts * block) {
+    const std::size_t last = std::min(faces_.size(), first + block);
+    for (std::size_t i = first; i < last; ++i) {
+      auto &face = faces_[i];
+      if (face.handedOver) {
         continue;
       }
-      const double gx = x[2 * q] - x[2 * p], gy = x[2 * q + 1] - x[2 * p + 1];
-      // The normal opening is counted from -initialOpening, so that the new interface carries
-      // f_t at zero gap: insertion does not release the edge's traction as a shock.
-      const double dn = gx * nx + gy * ny + face.initialOpening, ds = gx * tx + gy * ty;
-      double fx = 0.0, fy = 0.0, stored = 0.0;
-      double dissipated = 0.0;
-      if (face.separated) {
-        // No cohesion left: only the pair's own penalty keeps the faces apart until they are far
-        // enough apart to hand over to general contact (opposite faces of a fresh crack nearly
-        // coincide, where node-to-face search is ill-posed at kinks).
-        fx = dn < 0.0 ? face.penalty * dn * nx : 0.0;
-        fy = dn < 0.0 ? face.penalty * dn * ny : 0.0;
-        stored = dn < 0.0 ? 0.5 * face.penalty * dn * dn : 0.0;
-        const double gap = handOverGap * face.length0;
-        apart = apart && gx * gx + gy * gy > gap * gap;
-      } else {
-        const double dnPositive = std::max(dn, 0.0);
-        const double effective = std::sqrt(dnPositive * dnPositive + beta2 * ds * ds);
-        face.maxOpening[k] = std::max(face.maxOpening[k], effective);
-        assert(law_); // only joints exist without fracture, and they are separated
-        const auto response = law_->respond(effective, face.maxOpening[k], face.initialOpening);
-        fx = response.stiffness * (dnPositive * nx + beta2 * ds * tx);
-        fy = response.stiffness * (dnPositive * ny + beta2 * ds * ty);
-        stored = response.storedEnergy;
-        dissipated = response.dissipatedEnergy;
-        if (dn < 0.0) {
-          // Zipped faces do not interpenetrate while cohesive (contact takes over once separated).
-          fx += face.penalty * dn * nx;
-          fy += face.penalty * dn * ny;
-          stored += 0.5 * face.penalty * dn * dn;
+      auto &cached = cached_[i];
+      const auto &ends = cached.ends;
+      // A zipped end (node not yet duplicated) holds the insertion preload and no force.
+      if (ends[0][0] == ends[0][1] && ends[1][0] == ends[1][1]) {
+        face.stored = {face.weight[0] * cached.preload, face.weight[1] * cached.preload};
+        continue;
+      }
+      // Mid-plane tangent of the two faces; normal out of side A (A runs p0 -> p1, B q1 -> q0).
+      const int a0 = ends[0][0], a1 = ends[1][0], b0 = ends[1][1], b1 = ends[0][1];
+      double tx = (x[2 * a1] - x[2 * a0]) + (x[2 * b0] - x[2 * b1]);
+      double ty = (x[2 * a1 + 1] - x[2 * a0 + 1]) + (x[2 * b0 + 1] - x[2 * b1 + 1]);
+      const double length = std::sqrt(tx * tx + ty * ty); // (no overflow at these scales: hypot costs 3x)
+      tx /= length;
+      ty /= length;
+      const double nx = ty, ny = -tx;
+      bool apart = true;
+      for (int k = 0; k < 2; ++k) {
+        const int p = ends[k][0], q = ends[k][1];
+        if (p == q) {
+          face.stored[k] = face.weight[k] * cached.preload;
+          apart = false;
+          continue;
         }
+        const double gx = x[2 * q] - x[2 * p], gy = x[2 * q + 1] - x[2 * p + 1];
+        // The normal opening is counted from -initialOpening, so that the new interface carries
+        // f_t at zero gap: insertion does not release the edge's traction as a shock.
+        const double dn = gx * nx + gy * ny + face.initialOpening, ds = gx * tx + gy * ty;
+        double fx = 0.0, fy = 0.0, stored = 0.0;
+        if (face.separated) {
+          // No cohesion left: only the pair's own penalty keeps the faces apart until they are far
+          // enough apart to hand over to general contact (opposite faces of a fresh crack nearly
+          // coincide, where node-to-face search is ill-posed at kinks).
+          fx = dn < 0.0 ? face.penalty * dn * nx : 0.0;
+          fy = dn < 0.0 ? face.penalty * dn * ny : 0.0;
+          stored = dn < 0.0 ? 0.5 * face.penalty * dn * dn : 0.0;
+          const double gap = handOverGap * face.length0;
+          apart = apart && gx * gx + gy * gy > gap * gap;
+        } else {
+          const double dnPositive = std::max(dn, 0.0);
+          const double effective = std::sqrt(dnPositive * dnPositive + beta2 * ds * ds);
+          if (effective > face.maxOpening[k]) {
+            // The envelope moves on only while the opening grows; below it the secant holds.
+            face.maxOpening[k] = effective;
+            assert(law_); // only joints exist without fracture, and they are separated
+            const auto response = law_->respond(effective, face.maxOpening[k], face.initialOpening);
+            cached.stiffness[k] = response.stiffness;
+            face.dissipated[k] = face.weight[k] * response.dissipatedEnergy;
+          }
+          const double stiffness = cached.stiffness[k];
+          const double d = std::clamp(effective, 0.0, std::max(face.maxOpening[k], face.initialOpening));
+          fx = stiffness * (dnPositive * nx + beta2 * ds * tx);
+          fy = stiffness * (dnPositive * ny + beta2 * ds * ty);
+          stored = 0.5 * stiffness * d * d;
+          if (dn < 0.0) {
+            // Zipped faces do not interpenetrate while cohesive (contact takes over once separated).
+            fx += face.penalty * dn * nx;
+            fy += face.penalty * dn * ny;
+            stored += 0.5 * face.penalty * dn * dn;
+          }
+        }
+        const double w = face.weight[k];
+        force[2 * p] += w * fx;
+        force[2 * p + 1] += w * fy;
+        force[2 * q] -= w * fx;
+        force[2 * q + 1] -= w * fy;
+        face.stored[k] = w * stored;
       }
-      const double w = face.weight[k];
-      force[2 * p] += w * fx;
-      force[2 * p + 1] += w * fy;
-      force[2 * q] -= w * fx;
-      force[2 * q + 1] -= w * fy;
-      face.stored[k] = w * stored;
-      if (!face.separated) {
-        face.dissipated[k] = w * dissipated;
+      if (!face.separated && face.maxOpening[0] >= critical && face.maxOpening[1] >= critical) {
+        face.separated = true;
+        changes.separated = true;
+      } else if (face.separated && apart) {
+        face.handedOver = true;
+        face.stored = {0.0, 0.0};
+        changes.handedOver = true;
       }
-    }
-    if (!face.separated && face.maxOpening[0] >= critical && face.maxOpening[1] >= critical) {
-      face.separated = true;
-      changes.separated = true;
-    } else if (face.separated && apart) {
-      face.handedOver = true;
-      face.stored = {0.0, 0.0};
-      changes.handedOver = true;
     }
   }
   return changes;
 }
 
-bool CohesiveInterfaces::addSpringStiffness(const MeshEdges &edges, std::span<double> stiffness) const {
+bool CohesiveInterfaces::addSpringStiffness(std::span<double> stiffness) const {
   bool anySpring = false;
-  for (const auto &face : faces_) {
+  for (std::size_t i = 0; i < faces_.size(); ++i) {
+    const auto &face = faces_[i];
     if (face.handedOver) {
       continue; // separated faces keep their pair penalty until handed over to contact
     }
-    const auto &e = edges.edgeTriangle[face.edge];
-    const auto sideA = edges.nodes(e[0], edges.edgeLocal[face.edge][0]);
-    const auto sideB = edges.nodes(e[1], edges.edgeLocal[face.edge][1]);
-    // Ends: (a1, a2) = (sideA[0], sideB[1]) and (b1, b2) = (sideA[1], sideB[0]).
-    const std::array<std::array<int, 2>, 2> ends{{{sideA[0], sideB[1]}, {sideA[1], sideB[0]}}};
     for (int k = 0; k < 2; ++k) {
-      if (ends[k][0] == ends[k][1]) {
+      const auto [p, q] = cached_[i].ends[k];
+      if (p == q) {
         continue;
       }
       const double spring = face.penalty * face.weight[k];
-      stiffness[ends[k][0]] += spring;
-      stiffness[ends[k][1]] += spring;
+      stiffness[p] += spring;
+      stiffness[q] += spring;
       anySpring = true;
     }
   }
@@ -190,6 +230,10 @@ double CohesiveInterfaces::damage(const CohesiveInterface &face) const {
 void CohesiveInterfaces::restore(std::vector<CohesiveInterface> faces, double insertionEnergy) {
   faces_ = std::move(faces);
   insertionEnergy_ = insertionEnergy;
+  cached_.assign(faces_.size(), Cached{});
+  for (std::size_t i = 0; i < faces_.size(); ++i) {
+    cacheLaw(i);
+  }
 }
 
 } // namespace blast::solid

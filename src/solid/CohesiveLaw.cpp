@@ -2,8 +2,6 @@
 
 #include "blast/core/Error.h"
 
-#include <algorithm>
-
 namespace blast::solid {
 
 CohesiveLaw::CohesiveLaw(double tensileStrength, double fractureEnergy, Softening softening)
@@ -19,47 +17,6 @@ CohesiveLaw::CohesiveLaw(double tensileStrength, double fractureEnergy, Softenin
     kinkTraction_ = tensileStrength / 3.0;
     criticalOpening_ = 3.6 * fractureEnergy / tensileStrength;
   }
-}
-
-double CohesiveLaw::envelope(double delta) const {
-  if (delta >= criticalOpening_) {
-    return 0.0;
-  }
-  delta = std::max(delta, 0.0);
-  if (softening_ == Softening::Linear) {
-    return tensileStrength_ * (1.0 - delta / criticalOpening_);
-  }
-  if (delta < kinkOpening_) {
-    return tensileStrength_ + (kinkTraction_ - tensileStrength_) * delta / kinkOpening_;
-  }
-  return kinkTraction_ * (criticalOpening_ - delta) / (criticalOpening_ - kinkOpening_);
-}
-
-double CohesiveLaw::envelopeWork(double delta) const {
-  delta = std::clamp(delta, 0.0, criticalOpening_);
-  if (softening_ == Softening::Linear || delta < kinkOpening_) {
-    return 0.5 * (tensileStrength_ + envelope(delta)) * delta;
-  }
-  const double first = 0.5 * (tensileStrength_ + kinkTraction_) * kinkOpening_;
-  return first + 0.5 * (kinkTraction_ + envelope(delta)) * (delta - kinkOpening_);
-}
-
-CohesiveLaw::Response CohesiveLaw::respond(double delta, double maxOpening, double initialOpening) const {
-  Response r;
-  const double reached = std::max(maxOpening, initialOpening);
-  const double loadingWork =
-      envelopeWork(reached) - envelopeWork(initialOpening) + 0.5 * envelope(initialOpening) * initialOpening;
-  if (reached >= criticalOpening_) {
-    r.dissipatedEnergy = loadingWork;
-    return r;
-  }
-  const double peak = envelope(reached);
-  r.stiffness = peak / reached;
-  const double d = std::clamp(delta, 0.0, reached);
-  r.traction = r.stiffness * d;
-  r.storedEnergy = 0.5 * r.stiffness * d * d;
-  r.dissipatedEnergy = loadingWork - 0.5 * peak * reached;
-  return r;
 }
 
 } // namespace blast::solid

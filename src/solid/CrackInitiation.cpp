@@ -22,6 +22,15 @@ std::vector<int> CrackInitiation::failingEdges(const MeshEdges &edges,
   long count = 0;
 #pragma omp parallel for reduction(+ : count) schedule(static) num_threads(threads) if (threads > 1 && nt > 20000)
   for (long t = 0; t < nt; ++t) {
+    // A triangle whose inner edges have all failed has no edge left to fail (most of a shattered
+    // block).
+    bool intactEdge = false;
+    for (const int e : edges.triangleEdge[t]) {
+      intactEdge = intactEdge || (edges.edgeTriangle[e][1] >= 0 && edges.edgeInterface[e] < 0);
+    }
+    if (!intactEdge) {
+      continue;
+    }
     const auto &s = stress[t];
     const double mean = 0.5 * (s[0] + s[1]);
     const double half = 0.5 * (s[0] - s[1]);

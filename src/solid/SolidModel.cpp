@@ -310,7 +310,7 @@ double SolidModel::criticalTimeStep() const {
 void SolidModel::updateTimeStep(bool contactChanged) {
   // The cohesive springs' stiffness at each node (StableTimeStep.h).
   std::vector<double> springStiffness(mass_.size(), 0.0);
-  const bool anySpring = interfaces_.addSpringStiffness(topo_.edges(), springStiffness);
+  const bool anySpring = interfaces_.addSpringStiffness(springStiffness);
   if (contact_ && contactChanged) {
     contactTimeStep_ = contact_->stableTimeStep(x_, mass_);
   }
@@ -390,8 +390,6 @@ void SolidModel::computeForces(bool accumulateWork) {
 #ifdef _OPENMP
     const int threads = static_cast<int>(threadForces_.size());
     const auto dofs = static_cast<long>(force_.size());
-    const std::size_t ni = interfaces_.size();
-    const MeshEdges edges = topo_.edges();
     CohesiveInterfaces::Changes changes;
 #pragma omp parallel num_threads(threads)
     {
@@ -400,12 +398,7 @@ void SolidModel::computeForces(bool accumulateWork) {
       const std::size_t begin = std::min(nt, id * chunk), end = std::min(nt, begin + chunk);
       const Inversion local = kernel(begin, end, threadForces_[id].data());
       // The interfaces in the same pass, each thread its share into its own buffer.
-      const std::size_t faceChunk = (ni + threadForces_.size() - 1) / threadForces_.size();
-      const std::size_t faceBegin = std::min(ni, id * faceChunk),
-                        faceEnd = std::min(ni, faceBegin + faceChunk);
-      const auto faces = faceBegin < faceEnd
-                             ? interfaces_.addForces(edges, x_, threadForces_[id], faceBegin, faceEnd)
-                             : CohesiveInterfaces::Changes{};
+      const auto faces = interfaces_.addForces(x_, threadForces_[id], id, threadForces_.size());
 #pragma omp critical(blast_solid_inversion)
       {
         if (local.jacobian < worst.jacobian) {
@@ -437,7 +430,7 @@ void SolidModel::computeForces(bool accumulateWork) {
     throw SolverError(invertedMessage(worst.triangle, worst.jacobian, ""));
   }
   if (threadForces_.empty() && !interfaces_.empty()) {
-    const auto changes = interfaces_.addForces(topo_.edges(), x_, force_);
+    const auto changes = interfaces_.addForces(x_, force_);
     fragmentsDirty_ = fragmentsDirty_ || changes.separated;
     surfaceDirty_ = surfaceDirty_ || changes.handedOver;
   }
@@ -637,8 +630,8 @@ void SolidModel::openInterface(int e, bool joint, std::vector<std::array<int, 2>
   const double modulus =
       std::max(lame_[material_[topo_.edgeTriangle[e][0]]][1], lame_[material_[topo_.edgeTriangle[e][1]]][1]);
   const auto weight = endWeights(ma, mb, length0);
-  topo_.edgeInterface[e] = joint ? interfaces_.addJoint(e, length0, modulus, weight)
-                                 : interfaces_.insert(e, length0, modulus, weight);
+  topo_.edgeInterface[e] = joint ? interfaces_.addJoint(topo_.edges(), e, length0, modulus, weight)
+                                 : interfaces_.insert(topo_.edges(), e, length0, modulus, weight);
   surfaceLoads_.addCrackFaces();
   ++topo_.version;
   ends.push_back({t, local});
@@ -695,6 +688,7 @@ void SolidModel::duplicateNode(int node) {
       buffer.resize(x_.size(), 0.0);
     }
     topo_.moveToCopy(node, copy, groups[0], groups[g]);
+    interfaces_.relink(topo_.edges(), groups[g]);
     const std::size_t existing = constraints_.size();
     for (std::size_t c = 0; c < existing; ++c) {
       if (constraints_[c].dof / 2 == node) {

@@ -177,12 +177,14 @@ void SolidModel::restoreState(const io::RestartReader &in, const std::string &pr
   }
   for (const auto &face : interfaces_) {
     inside("interfaces", face.edge, topo_.edgeTriangle.size());
+    inside("interfaces", topo_.edgeTriangle[face.edge][1], topo_.triangles.size()); // an inner edge
   }
   for (const int i : topo_.edgeInterface) {
     if (i >= 0) {
       inside("edge_interface", i, interfaces_.size());
     }
   }
+  interfaces_.relinkAll(topo_.edges());
   for (const int n : erodedNodes_) {
     inside("eroded_nodes", n, nodes);
   }

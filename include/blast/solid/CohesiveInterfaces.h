@@ -36,12 +36,18 @@ class CohesiveInterfaces {
 public:
   explicit CohesiveInterfaces(const FractureSettings &fracture);
 
-  // An interface on failing edge `edge` (reference length, the larger shear modulus of its two
-  // triangles, each end's tributary area): penalty factor x 2.5 mu / L (2.5 mu ~ E), its initial
-  // branch preloaded to f_t (booked in insertionEnergy()). Returns its index.
-  int insert(int edge, double length0, double shearModulus, std::array<double, 2> weight);
+  // An interface on failing edge `edge` of `edges` (reference length, the larger shear modulus of
+  // its two triangles, each end's tributary area): penalty factor x 2.5 mu / L (2.5 mu ~ E), its
+  // initial branch preloaded to f_t (booked in insertionEnergy()). Returns its index.
+  int insert(const MeshEdges &edges, int edge, double length0, double shearModulus,
+             std::array<double, 2> weight);
   // A joint's interface: separated, no initial branch, the same penalty against overlap.
-  int addJoint(int edge, double length0, double shearModulus, std::array<double, 2> weight);
+  int addJoint(const MeshEdges &edges, int edge, double length0, double shearModulus,
+               std::array<double, 2> weight);
+  // The faces keep their end nodes: after a node split moved `triangles` to a copy, their faces
+  // read their nodes again (relinkAll after a restart).
+  void relink(const MeshEdges &edges, std::span<const int> triangles);
+  void relinkAll(const MeshEdges &edges);
 
   struct Changes {
     bool separated = false;  // a face lost its last cohesion (the fragments change)
@@ -49,14 +55,14 @@ public:
   };
   // Adds the interfaces' nodal forces at positions x to `force` and updates their stored and
   // dissipated energy.
-  Changes addForces(const MeshEdges &edges, std::span<const double> x, std::span<double> force);
-  // The same for interfaces [begin, end) only: threads may run disjoint ranges at once (each into
-  // a force buffer of its own).
-  Changes addForces(const MeshEdges &edges, std::span<const double> x, std::span<double> force,
-                    std::size_t begin, std::size_t end);
+  Changes addForces(std::span<const double> x, std::span<double> force);
+  // The same for share `part` of `parts` only: threads may run their shares at once (each into a
+  // force buffer of its own). Shares interleave in blocks, since faces inserted late are still
+  // cohesive and cost more than the separated ones inserted early.
+  Changes addForces(std::span<const double> x, std::span<double> force, std::size_t part, std::size_t parts);
   // Adds each spring's stiffness (penalty x tributary area) to its two nodes (StableTimeStep.h);
   // false when no spring acts.
-  bool addSpringStiffness(const MeshEdges &edges, std::span<double> stiffness) const;
+  bool addSpringStiffness(std::span<double> stiffness) const;
   // Eroded debris: the face leaves the pair's penalty, its stored energy goes with the debris.
   void handOver(std::size_t i);
 
@@ -74,9 +80,22 @@ public:
   void restore(std::vector<CohesiveInterface> faces, double insertionEnergy);
 
 private:
+  // What each step of a face needs besides its state, kept beside faces_ (the state is what a
+  // restart stores): its end node pairs (p, q) and each end's secant stiffness and dissipated
+  // energy at its largest opening so far, which change only when that opening grows.
+  struct Cached {
+    std::array<std::array<int, 2>, 2> ends{};
+    std::array<double, 2> stiffness{};
+    double preload = 0.0; // stored energy per area of the initial branch (a zipped end's)
+  };
+  void link(std::size_t face, const MeshEdges &edges);
+  void cacheLaw(std::size_t face);
+  Changes addForces(std::span<const double> x, std::span<double> force, std::size_t face, Changes changes);
+
   FractureSettings fracture_;
   std::optional<CohesiveLaw> law_; // with fracture; joints need none
   std::vector<CohesiveInterface> faces_;
+  std::vector<Cached> cached_;
   double insertionEnergy_ = 0.0;
 };
 

@@ -5,6 +5,8 @@
 // softening after Petersson (1981): kink at (0.8 G_f/f_t, f_t/3), zero at 3.6 G_f/f_t. Unloading
 // and reloading go linearly through the origin. A very stiff initial branch up to `initialOpening`
 // (penalty) keeps the zipped faces together; it costs f_t * initialOpening / 2 of G_f.
+#include <algorithm>
+
 namespace blast::solid {
 
 enum class Softening { Linear, Bilinear };
@@ -40,5 +42,48 @@ private:
   double kinkOpening_ = 0.0;
   double kinkTraction_ = 0.0;
 };
+
+// Inline: the cohesive faces call these once per end and step.
+inline double CohesiveLaw::envelope(double delta) const {
+  if (delta >= criticalOpening_) {
+    return 0.0;
+  }
+  delta = std::max(delta, 0.0);
+  if (softening_ == Softening::Linear) {
+    return tensileStrength_ * (1.0 - delta / criticalOpening_);
+  }
+  if (delta < kinkOpening_) {
+    return tensileStrength_ + (kinkTraction_ - tensileStrength_) * delta / kinkOpening_;
+  }
+  return kinkTraction_ * (criticalOpening_ - delta) / (criticalOpening_ - kinkOpening_);
+}
+
+inline double CohesiveLaw::envelopeWork(double delta) const {
+  delta = std::clamp(delta, 0.0, criticalOpening_);
+  if (softening_ == Softening::Linear || delta < kinkOpening_) {
+    return 0.5 * (tensileStrength_ + envelope(delta)) * delta;
+  }
+  const double first = 0.5 * (tensileStrength_ + kinkTraction_) * kinkOpening_;
+  return first + 0.5 * (kinkTraction_ + envelope(delta)) * (delta - kinkOpening_);
+}
+
+inline CohesiveLaw::Response CohesiveLaw::respond(double delta, double maxOpening,
+                                                  double initialOpening) const {
+  Response r;
+  const double reached = std::max(maxOpening, initialOpening);
+  const double loadingWork =
+      envelopeWork(reached) - envelopeWork(initialOpening) + 0.5 * envelope(initialOpening) * initialOpening;
+  if (reached >= criticalOpening_) {
+    r.dissipatedEnergy = loadingWork;
+    return r;
+  }
+  const double peak = envelope(reached);
+  r.stiffness = peak / reached;
+  const double d = std::clamp(delta, 0.0, reached);
+  r.traction = r.stiffness * d;
+  r.storedEnergy = 0.5 * r.stiffness * d * d;
+  r.dissipatedEnergy = loadingWork - 0.5 * peak * reached;
+  return r;
+}
 
 } // namespace blast::solid
