@@ -10,6 +10,46 @@
 
 namespace blast::solid {
 
+template <class Sets>
+Fragments Fragments::number(Sets &sets, std::span<const std::array<int, 3>> triangles,
+                            std::size_t nodeCount) {
+  const std::size_t triangleCount = triangles.size();
+  Fragments result;
+  result.triangleFragment_.assign(triangleCount, -1);
+  std::vector<int> idOfRoot(triangleCount, -1);
+  for (std::size_t t = 0; t < triangleCount; ++t) {
+    const std::size_t root = sets.find_set(t);
+    if (idOfRoot[root] < 0) {
+      idOfRoot[root] = static_cast<int>(result.count_++);
+    }
+    result.triangleFragment_[t] = idOfRoot[root];
+  }
+  result.nodeFragment_.assign(nodeCount, -1);
+  for (std::size_t t = 0; t < triangleCount; ++t) {
+    for (const int node : triangles[t]) {
+      int &fragment = result.nodeFragment_[static_cast<std::size_t>(node)];
+      if (fragment < 0) {
+        fragment = result.triangleFragment_[t];
+      }
+    }
+  }
+  return result;
+}
+
+Fragments Fragments::compute(const MeshEdges &edges, std::span<const char> separated, std::size_t nodeCount) {
+  if (separated.size() != edges.edgeTriangle.size()) {
+    throw Error("fragments: need one separated flag per edge");
+  }
+  boost::disjoint_sets_with_storage<> sets(edges.triangles.size());
+  for (std::size_t e = 0; e < separated.size(); ++e) {
+    const auto &pair = edges.edgeTriangle[e];
+    if (pair[1] >= 0 && separated[e] == 0) {
+      sets.union_set(static_cast<std::size_t>(pair[0]), static_cast<std::size_t>(pair[1]));
+    }
+  }
+  return number(sets, edges.triangles, nodeCount);
+}
+
 Fragments Fragments::compute(std::span<const std::array<int, 3>> triangles,
                              std::span<const std::array<int, 2>> brokenTrianglePairs, std::size_t nodeCount,
                              std::span<const std::array<int, 2>> joinedTrianglePairs) {
@@ -77,26 +117,7 @@ Fragments Fragments::compute(std::span<const std::array<int, 3>> triangles,
     sets.union_set(static_cast<std::size_t>(pair[0]), static_cast<std::size_t>(pair[1]));
   }
 
-  Fragments result;
-  result.triangleFragment_.assign(triangleCount, -1);
-  std::vector<int> idOfRoot(triangleCount, -1);
-  for (std::size_t t = 0; t < triangleCount; ++t) {
-    const std::size_t root = sets.find_set(t);
-    if (idOfRoot[root] < 0) {
-      idOfRoot[root] = static_cast<int>(result.count_++);
-    }
-    result.triangleFragment_[t] = idOfRoot[root];
-  }
-  result.nodeFragment_.assign(nodeCount, -1);
-  for (std::size_t t = 0; t < triangleCount; ++t) {
-    for (const int node : triangles[t]) {
-      int &fragment = result.nodeFragment_[static_cast<std::size_t>(node)];
-      if (fragment < 0) {
-        fragment = result.triangleFragment_[t];
-      }
-    }
-  }
-  return result;
+  return number(sets, triangles, nodeCount);
 }
 
 std::vector<FragmentMotion> Fragments::motion(std::span<const double> nodeMass,

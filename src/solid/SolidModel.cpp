@@ -716,21 +716,13 @@ void SolidModel::duplicateNode(int node) {
 }
 
 void SolidModel::updateFragments() {
-  // Triangles on mesh nodes are joined across every edge of the mesh, so only the separated
-  // failed edges split fragments (a cohesive edge with duplicated nodes still holds).
-  std::vector<std::array<int, 3>> meshTriangles(topo_.triangles.size());
-  for (std::size_t t = 0; t < topo_.triangles.size(); ++t) {
-    for (int k = 0; k < 3; ++k) {
-      meshTriangles[t][k] = topo_.meshNode[topo_.triangles[t][k]];
-    }
-  }
-  std::vector<std::array<int, 2>> separated;
+  // Triangles are joined across every inner edge but the separated failed ones (a cohesive edge
+  // with duplicated nodes still holds).
+  std::vector<char> separated(topo_.edgeTriangle.size(), 0);
   for (const auto &face : interfaces_) {
-    if (face.separated) {
-      separated.push_back(topo_.edgeTriangle[face.edge]);
-    }
+    separated[static_cast<std::size_t>(face.edge)] = face.separated ? 1 : 0;
   }
-  const auto fragments = Fragments::compute(meshTriangles, separated, mesh_.nodeCount());
+  const auto fragments = Fragments::compute(topo_.edges(), separated, mass_.size());
   triangleFragment_.assign(fragments.triangleFragment().begin(), fragments.triangleFragment().end());
 }
 

@@ -1,6 +1,8 @@
 // Fragments: connected components of triangles over unbroken edges, and their mass and motion.
 #include <blast/core/Error.h>
 #include <blast/solid/Fragments.h>
+#include <blast/solid/Mesh.h>
+#include <blast/solid/Topology.h>
 
 #include <catch2/catch.hpp>
 
@@ -173,4 +175,39 @@ TEST_CASE("fragments reject ids out of range", "[solid][fragments]") {
   const auto fragments = Fragments::compute(triangles, {}, 3);
   const std::vector<double> mass(2, 1.0), x(6, 0.0), v(6, 0.0);
   CHECK_THROWS_AS(fragments.motion(mass, x, v), blast::Error);
+}
+
+TEST_CASE("fragments from the edge table are those from shared node ids", "[solid][fragments]") {
+  using blast::solid::Mesh;
+  using blast::solid::Topology;
+  const auto topology = Topology::build(Mesh::rectangle(0.0, 0.0, 6.0, 4.0, 6, 4));
+  const auto edges = topology.edges();
+  // Edge patterns: none, every third inner edge, and a full cut along x = 3 (which splits).
+  for (int pattern = 0; pattern < 3; ++pattern) {
+    std::vector<char> separated(edges.edgeTriangle.size(), 0);
+    Pairs broken;
+    for (std::size_t e = 0; e < separated.size(); ++e) {
+      const auto &pair = edges.edgeTriangle[e];
+      if (pair[1] < 0) {
+        continue;
+      }
+      const auto [a, b] = edges.nodes(pair[0], edges.edgeLocal[e][0]);
+      bool cut = pattern == 1 && e % 3 == 0;
+      if (pattern == 2) {
+        const auto column = [](int n) { return n % 7; }; // 7 nodes per row
+        cut = column(a) == 3 && column(b) == 3;
+      }
+      if (cut) {
+        separated[e] = 1;
+        broken.push_back(pair);
+      }
+    }
+    const auto byEdges = Fragments::compute(edges, separated, topology.nodeTriangles.size());
+    const auto byNodes = Fragments::compute(topology.triangles, broken, topology.nodeTriangles.size());
+    REQUIRE(byEdges.count() == byNodes.count());
+    CHECK(byEdges.count() == (pattern == 2 ? 2U : pattern == 0 ? 1U : byNodes.count()));
+    for (std::size_t t = 0; t < topology.triangles.size(); ++t) {
+      CHECK(byEdges.ofTriangle(t) == byNodes.ofTriangle(t));
+    }
+  }
 }

@@ -90,7 +90,6 @@ private:
   };
   void link(std::size_t face, const MeshEdges &edges);
   void cacheLaw(std::size_t face);
-  Changes addForces(std::span<const double> x, std::span<double> force, std::size_t face, Changes changes);
 
   FractureSettings fracture_;
   std::optional<CohesiveLaw> law_; // with fracture; joints need none

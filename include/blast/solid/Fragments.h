@@ -4,6 +4,8 @@
 // compute() whenever an edge breaks; ids are numbered in the order of each fragment's lowest
 // triangle index, so they stay the same from one recomputation to the next while the fragments
 // do not change.
+#include "blast/solid/MeshEdges.h"
+
 #include <array>
 #include <cstddef>
 #include <span>
@@ -35,6 +37,10 @@ public:
                            std::span<const std::array<int, 2>> brokenTrianglePairs, std::size_t nodeCount,
                            std::span<const std::array<int, 2>> joinedTrianglePairs = {});
 
+  // The same from a mesh's edge table, without matching node ids: triangles are joined across every
+  // inner edge e unless separated[e] != 0. Node fragments are by the triangles' current node ids.
+  static Fragments compute(const MeshEdges &edges, std::span<const char> separated, std::size_t nodeCount);
+
   [[nodiscard]] std::size_t count() const { return count_; }
   [[nodiscard]] int ofTriangle(std::size_t triangle) const { return triangleFragment_[triangle]; }
   [[nodiscard]] std::span<const int> triangleFragment() const { return triangleFragment_; }
@@ -51,6 +57,9 @@ public:
                                                    std::span<const double> velocities) const;
 
 private:
+  template <class Sets>
+  static Fragments number(Sets &sets, std::span<const std::array<int, 3>> triangles, std::size_t nodeCount);
+
   std::size_t count_ = 0;
   std::vector<int> triangleFragment_;
   std::vector<int> nodeFragment_;
