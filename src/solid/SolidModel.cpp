@@ -536,6 +536,22 @@ double SolidModel::stepWith(double dt) {
   for (auto &c : constraints_) {
     c.halfVelocity = v_[c.dof];
   }
+  // Edges fail on the stresses of the last force evaluation, here between the kicks: the half kick
+  // just done used the forces of the mesh they were computed on, and the drift and the next force
+  // evaluation see the new faces, so no force is evaluated twice. A node's copies take its position
+  // and half-step velocity; momentum and kinetic energy are unchanged.
+  if (settings_.fracture.enabled && (steps_ + 1) % std::max(1, settings_.fracture.checkInterval) == 0 &&
+      insertCracks()) {
+    // Duplicated nodes invalidate the contact surface's node ids: renew it at once (a stale face
+    // would pair a node with a face it no longer belongs to). New stiff cohesive springs and
+    // smaller node masses change the stable step from the next step on.
+    const bool renewContact = contact_ != nullptr && nodesDuplicated_;
+    nodesDuplicated_ = false;
+    if (renewContact) {
+      updateContactSurface();
+    }
+    updateTimeStep(renewContact);
+  }
   const auto dofs = static_cast<long>(x_.size());
   double *x = x_.data();
   const double *v = v_.data();
@@ -549,20 +565,6 @@ double SolidModel::stepWith(double dt) {
     throw SolverError("solid: the state became non-finite at t = " + numberText(time_) + " s");
   }
   ++steps_;
-  if (settings_.fracture.enabled && steps_ % std::max(1, settings_.fracture.checkInterval) == 0) {
-    if (insertCracks()) {
-      // Duplicated nodes invalidate the contact surface's node ids: renew it at once (a stale
-      // face would pair a node with a face it no longer belongs to). New stiff cohesive springs
-      // and smaller node masses change the stable step at once too.
-      const bool renewContact = contact_ != nullptr && nodesDuplicated_;
-      nodesDuplicated_ = false;
-      if (renewContact) {
-        updateContactSurface();
-      }
-      updateTimeStep(renewContact);
-      computeForces(false);
-    }
-  }
   if (fragmentsDirty_) {
     fragmentsDirty_ = false;
     updateFragments();
