@@ -40,6 +40,7 @@ ContactModel::ContactModel(ContactParameters parameters) : parameters_(parameter
           "tangential stiffness ratio must be in (0, 1]");
   require(parameters_.maxPenetrationRatio > 0.0 && parameters_.maxPenetrationRatio <= 1.0,
           "maximum penetration ratio must be in (0, 1]");
+  require(parameters_.threads >= 0, "threads must be >= 0");
 }
 
 void ContactModel::setSurface(std::vector<Face> faces, std::vector<int> faceFragment, std::size_t nodeCount,
@@ -423,31 +424,36 @@ void ContactModel::addForces(std::span<const double> positions, std::span<const 
   const auto groups = static_cast<long>(groupStart_.size()) - 1;
   int threads = 1;
 #if defined(_OPENMP)
-  threads = groups > 4096 ? omp_get_max_threads() : 1;
+  // A few hundred groups already outweigh a parallel region's start (~microseconds).
+  threads = groups > 512 ? (parameters_.threads > 0 ? parameters_.threads : omp_get_max_threads()) : 1;
 #endif
   if (scratch_.size() < static_cast<std::size_t>(threads)) {
     scratch_.resize(static_cast<std::size_t>(threads));
   }
-  double penalty = 0.0;
-  double dissipated = 0.0;
-  std::size_t active = 0;
+  // Each group's energies are kept apart and summed in group order, so that the totals, like the
+  // forces, do not depend on which thread took which group.
+  groupTotals_.assign(static_cast<std::size_t>(groups), NodeTotals{});
 #if defined(_OPENMP)
-#pragma omp parallel num_threads(threads) reduction(+ : penalty, dissipated, active)
+#pragma omp parallel num_threads(threads)
 #endif
   {
     int thread = 0;
 #if defined(_OPENMP)
     thread = omp_get_thread_num();
 #endif
-    NodeTotals totals;
     Scratch &scratch = scratch_[static_cast<std::size_t>(thread)];
 #if defined(_OPENMP)
 #pragma omp for schedule(dynamic, 256)
 #endif
     for (long g = 0; g < groups; ++g) {
       processNode(groupStart_[static_cast<std::size_t>(g)], groupStart_[static_cast<std::size_t>(g) + 1],
-                  positions, velocities, dt, scratch, totals);
+                  positions, velocities, dt, scratch, groupTotals_[static_cast<std::size_t>(g)]);
     }
+  }
+  double penalty = 0.0;
+  double dissipated = 0.0;
+  std::size_t active = 0;
+  for (const auto &totals : groupTotals_) {
     penalty += totals.penaltyEnergy;
     dissipated += totals.frictionDissipated;
     active += totals.activeContacts;

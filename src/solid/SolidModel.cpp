@@ -24,9 +24,10 @@ namespace blast::solid {
 namespace {
 
 constexpr double pi = 3.14159265358979323846;
-// Below this many triangles a second thread gains nothing: even Example 3's shattering block
-// (4534 triangles, 2 ms) takes 21.2 s on two threads against 22.9 s on one, the second thread
-// mostly waiting for the serial contact and fragment work.
+// Below this many triangles a second thread gains nothing. Example 3's block (4534 triangles) is
+// just above: coupled to 1 ms it takes 73 s on two threads against 77 s on one, but solid alone,
+// shattered, 8.9 s against 6.4 s for 2 ms (its node copies, two thirds of its nodes, are numbered
+// apart from their triangles, and the threads' force buffers then share cache lines all over).
 constexpr std::size_t kSmallestThreadedMesh = 4000;
 
 } // namespace
@@ -116,6 +117,7 @@ SolidModel::SolidModel(Mesh mesh, SolidSettings settings)
     }
     p.searchBuffer = settings_.contact.searchBuffer > 0.0 ? settings_.contact.searchBuffer : 0.2 * smallest;
     p.axisymmetric = settings_.analysis == Analysis::Axisymmetric;
+    p.threads = threads_;
     contact_ = std::make_unique<ContactModel>(p);
     updateContactSurface();
   }
@@ -486,7 +488,7 @@ void SolidModel::kick(double halfStep) {
     double lost = 0.0;
     const char *fixed = constrainedDof_.data();
     const double *m = mass_.data();
-#pragma omp parallel for reduction(+ : lost) schedule(static) num_threads(threads_) if (threads_ > 1 && n > 20000)
+#pragma omp parallel for reduction(+ : lost) schedule(static) num_threads(threads_) if (threads_ > 1 && n > 4000)
     for (long i = 0; i < n; ++i) {
       const double vx = v[2 * i] + halfStep * (f[2 * i] * im[2 * i] + gx);
       const double vy = v[2 * i + 1] + halfStep * (f[2 * i + 1] * im[2 * i + 1] + gy);
@@ -499,7 +501,7 @@ void SolidModel::kick(double halfStep) {
     dampingDissipated_ += lost;
     return;
   }
-#pragma omp parallel for schedule(static) num_threads(threads_) if (threads_ > 1 && n > 20000)
+#pragma omp parallel for schedule(static) num_threads(threads_) if (threads_ > 1 && n > 4000)
   for (long i = 0; i < n; ++i) {
     v[2 * i] += halfStep * (f[2 * i] * im[2 * i] + gx);
     v[2 * i + 1] += halfStep * (f[2 * i + 1] * im[2 * i + 1] + gy);
@@ -555,7 +557,7 @@ double SolidModel::stepWith(double dt) {
   const auto dofs = static_cast<long>(x_.size());
   double *x = x_.data();
   const double *v = v_.data();
-#pragma omp parallel for schedule(static) num_threads(threads_) if (threads_ > 1 && dofs > 40000)
+#pragma omp parallel for schedule(static) num_threads(threads_) if (threads_ > 1 && dofs > 8000)
   for (long i = 0; i < dofs; ++i) {
     x[i] += dt * v[i];
   }

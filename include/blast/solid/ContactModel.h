@@ -43,6 +43,7 @@ struct ContactParameters {
   // it is then the face's own body (e.g. the far vertex of its triangle), not a penetration. Real
   // penetrations must stay well below it (choose penaltyStiffness accordingly).
   double maxPenetrationRatio = 0.3; // (1)
+  int threads = 0;                  // OpenMP threads for the node groups; 0: all available
 };
 
 // A free face: two node ids ordered so that the material lies to the LEFT of (b - a),
@@ -224,6 +225,7 @@ private:
   std::vector<double> shortestFace_;       // per slot: shortest own face, m
   std::vector<std::size_t> groupStart_;    // candidates_ offsets where a node's candidates begin (+ end)
   std::vector<Scratch> scratch_;           // per thread
+  std::vector<NodeTotals> groupTotals_;    // per node group, summed in group order
   std::vector<FaceGeometry> faceGeometry_; // per face, at the current call
 
   double frictionDissipated_ = 0.0;
