@@ -7,6 +7,7 @@
 #include "blast/coupling/CoupledModel.h"
 #include "blast/io/OutputGrid.h"
 #include "blast/io/OutputLock.h"
+#include "blast/io/OutputLoop.h"
 #include "blast/solid/ContactModel.h"
 #include "blast/solid/VtuWriter.h"
 
@@ -86,37 +87,17 @@ CoupledRunSummary runCoupledModel(const io::InputNode &root, const CoupledRunOpt
     const auto times = restart->reader->reals("coupled.snapshot_times");
     restart->reader->expectCount("coupled.snapshot_times", restart->position.snapshots, times.size());
     snapshots.resume(times, options.checkpoint.restartFrom.parent_path().string());
-  } else {
-    record();
-    snapshots.write(sim.solid(), sim.crackFacePressures());
-    if (checkpoints.due(false)) {
-      checkpoint();
-    }
   }
-  bool finished = restart.has_value() && grid.finished(sim.time());
-  while (!finished) {
-    const double target = grid.target();
-    while (sim.time() < target * (1.0 - 1e-12)) {
-      (void)sim.macroStep(target);
-      progress.update(sim.time(), sim.solid().steps());
-    }
-    bool recorded = false;
-    bool last = false;
-    if (grid.recordDue(sim.time())) {
-      last = grid.recordIsLast();
-      record();
-      recorded = true;
-      grid.advanceRecord();
-    }
-    if (grid.snapshotDue(sim.time())) {
-      snapshots.write(sim.solid(), sim.crackFacePressures());
-      grid.advanceSnapshot();
-    }
-    if (recorded && checkpoints.due(last)) {
-      checkpoint();
-    }
-    finished = last;
-  }
+  io::RunSteps steps;
+  steps.time = [&] { return sim.time(); };
+  steps.advance = [&](double target) {
+    (void)sim.macroStep(target);
+    progress.update(sim.time(), sim.solid().steps());
+  };
+  steps.record = record;
+  steps.snapshot = [&] { snapshots.write(sim.solid(), sim.crackFacePressures()); };
+  steps.checkpoint = checkpoint;
+  io::runOutputLoop(grid, checkpoints, restart.has_value(), steps);
   progress.finish(sim.time(), sim.solid().steps());
 
   CoupledRunSummary summary;

@@ -6,6 +6,7 @@
 #include "blast/io/HistoryFile.h"
 #include "blast/io/OutputGrid.h"
 #include "blast/io/OutputLock.h"
+#include "blast/io/OutputLoop.h"
 #include "blast/io/RunLimits.h"
 #include "blast/solid/MeshGenerator.h"
 #include "blast/solid/SolidHistory.h"
@@ -341,40 +342,19 @@ int runSolidModel(const io::InputNode &root, const SolidRunOptions &options) {
     const auto times = restart->reader->reals("solid.snapshot_times");
     restart->reader->expectCount("solid.snapshot_times", restart->position.snapshots, times.size());
     snapshots.resume(times, options.checkpoint.restartFrom.parent_path().string());
-  } else {
-    record();
-    snapshots.write(*model);
-    if (checkpoints.due(false)) {
-      checkpoint();
-    }
   }
-  bool finished = restart.has_value() && grid.finished(model->time());
-  while (!finished) {
-    const double target = grid.target();
-    while (model->time() < target * (1.0 - 1e-12)) {
-      const double dt = model->timeStep();
-      model->advanceTo(std::min(target, model->time() + 64.0 * dt));
-      if (!options.quiet) {
-        progress.update(model->time(), model->steps());
-      }
+  io::RunSteps steps;
+  steps.time = [&] { return model->time(); };
+  steps.advance = [&](double target) {
+    model->advanceTo(std::min(target, model->time() + 64.0 * model->timeStep()));
+    if (!options.quiet) {
+      progress.update(model->time(), model->steps());
     }
-    bool recorded = false;
-    bool last = false;
-    if (grid.recordDue(model->time())) {
-      last = grid.recordIsLast();
-      record();
-      recorded = true;
-      grid.advanceRecord();
-    }
-    if (grid.snapshotDue(model->time())) {
-      snapshots.write(*model);
-      grid.advanceSnapshot();
-    }
-    if (recorded && checkpoints.due(last)) {
-      checkpoint();
-    }
-    finished = last;
-  }
+  };
+  steps.record = record;
+  steps.snapshot = [&] { snapshots.write(*model); };
+  steps.checkpoint = checkpoint;
+  io::runOutputLoop(grid, checkpoints, restart.has_value(), steps);
   if (!options.quiet) {
     progress.finish(model->time(), model->steps());
     // Every run reports its balance.

@@ -1,7 +1,12 @@
 #include "blast/io/OutputGrid.h"
 
+#include "blast/io/OutputLoop.h"
+#include "blast/io/RunCheckpoint.h"
+
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <string>
 #include <vector>
 
 using blast::io::OutputGrid;
@@ -85,4 +90,55 @@ TEST_CASE("output grid: a run to T/2 continued to T takes the outputs of a run t
   records.insert(records.end(), second.records.begin(), second.records.end());
   CHECK(records == all.records);
   CHECK(second.snapshots.back() == 1.0);
+}
+
+namespace {
+// A run whose advances stop short of the target (steps of 0.07 s), logging what the loop asks for.
+struct LoggedRun {
+  double t = 0.0;
+  std::vector<std::string> log;
+  blast::io::RunSteps steps() {
+    blast::io::RunSteps s;
+    s.time = [this] { return t; };
+    s.advance = [this](double target) { t = std::min(target, t + 0.07); };
+    s.record = [this] { log.push_back("record " + std::to_string(t)); };
+    s.snapshot = [this] { log.push_back("snapshot " + std::to_string(t)); };
+    s.checkpoint = [this] { log.push_back("checkpoint " + std::to_string(t)); };
+    return s;
+  }
+};
+} // namespace
+
+TEST_CASE("output loop: start, grid points reached through short advances, end", "[io][output]") {
+  OutputGrid grid(0.0, 0.5, 0.2, 0.25);
+  LoggedRun run;
+  const blast::io::CheckpointSchedule none({}, ".");
+  blast::io::runOutputLoop(grid, none, false, run.steps());
+  const std::vector<std::string> expected{"record 0.000000",   "snapshot 0.000000", "record 0.200000",
+                                          "snapshot 0.250000", "record 0.400000",   "record 0.500000",
+                                          "snapshot 0.500000"};
+  CHECK(run.log == expected);
+}
+
+TEST_CASE("output loop: restart files after every record and its snapshot, none before the start's",
+          "[io][output]") {
+  OutputGrid grid(0.0, 0.4, 0.2, 0.2);
+  LoggedRun run;
+  blast::io::CheckpointOptions every;
+  every.every = 0.0; // after every record
+  const blast::io::CheckpointSchedule schedule(every, ".");
+  blast::io::runOutputLoop(grid, schedule, false, run.steps());
+  const std::vector<std::string> expected{"record 0.000000", "snapshot 0.000000", "checkpoint 0.000000",
+                                          "record 0.200000", "snapshot 0.200000", "checkpoint 0.200000",
+                                          "record 0.400000", "snapshot 0.400000", "checkpoint 0.400000"};
+  CHECK(run.log == expected);
+
+  // Continued from the restart file written at 0.2 s: no second record of its start.
+  OutputGrid resumed(0.0, 0.4, 0.2, 0.2); // the grid of the model's start, as a run builds it
+  resumed.resume(2, 2);                   // the counters that restart file kept
+  LoggedRun rest;
+  rest.t = 0.2;
+  blast::io::runOutputLoop(resumed, schedule, true, rest.steps());
+  const std::vector<std::string> tail{"record 0.400000", "snapshot 0.400000", "checkpoint 0.400000"};
+  CHECK(rest.log == tail);
 }
