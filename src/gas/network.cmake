@@ -1,6 +1,7 @@
 # The chamber network, its integrator and the model-file front end (the lead's part of blastfdem::gas).
 set(BLAST_GAS_NETWORK_SOURCES
     ChamberNetwork.cpp
+    FlowTables.cpp
     Detonation.cpp
     GasCheckpoint.cpp
     GasHistory.cpp

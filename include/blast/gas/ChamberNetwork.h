@@ -27,6 +27,7 @@
 #include "blast/gas/ConduitCharacteristic.h"
 #include "blast/gas/Detonation.h"
 #include "blast/gas/EquationOfState.h"
+#include "blast/gas/FlowTables.h"
 #include "blast/gas/GasViscosity.h"
 #include "blast/gas/MovingBody.h"
 #include "blast/gas/NetworkBalance.h"
@@ -97,7 +98,7 @@ public:
 
   // Real-gas flow tables built from the duct ODE so far (each costs milliseconds; conduits of equal
   // shape share one; a conduit's blend of two of them, CharacteristicResolution::gridStep, is its own).
-  [[nodiscard]] std::size_t realGasTableCount() const { return realGasTables_.size(); }
+  [[nodiscard]] std::size_t realGasTableCount() const { return tables_.realGasTableCount(); }
   [[nodiscard]] std::size_t stateSize() const;
   [[nodiscard]] std::vector<double> initialState() const;
   [[nodiscard]] int chamberCount() const { return static_cast<int>(chambers_.size()); }
@@ -180,7 +181,7 @@ private:
   struct ConduitEntry {
     ConduitSpec spec;
     bool open = true;
-    // Shared by every conduit of exactly the same A2/A1 and fL/D (ChamberNetwork::perfectGasTable).
+    // Shared by every conduit of the same A2/A1 and fL/D (FlowTables).
     std::shared_ptr<const ConduitCharacteristic> forward;
     mutable std::shared_ptr<const ConduitCharacteristic> reverse; // built on first use
     // A real gas (EOS not isPerfectGas()): Phi(Pb/P0, ln Z0) instead of the two above, shared by
@@ -229,28 +230,18 @@ private:
   [[nodiscard]] ConduitEvaluation evaluateRealGasConduit(int k, bool withDerivatives) const;
   void realGasMassFlow(int k, double &massFlow, double &energyFlow) const;
   [[nodiscard]] const RealGasCharacteristic &realGasReverse(const ConduitEntry &entry) const;
-  [[nodiscard]] std::shared_ptr<const RealGasCharacteristic>
-  realGasTable(const ConduitGeometry &geometry, const CharacteristicResolution &resolution) const;
   [[nodiscard]] std::string nonFiniteFlow(int conduit, const char *what) const;
   void buildCharacteristics(ConduitEntry &entry) const;
   [[nodiscard]] const ConduitCharacteristic &reverseCharacteristic(const ConduitEntry &entry) const;
-  [[nodiscard]] std::shared_ptr<const ConduitCharacteristic> perfectGasTable(const ConduitGeometry &geometry,
-                                                                             double gridStep) const;
   void buildPattern() const;
   [[nodiscard]] int ventedMassSlot() const;
   void structureChanged();
 
   std::shared_ptr<const EquationOfState> eos_;
   FlowMode mode_;
-  bool realGas_ = false; // conduits follow the EOS's own isentrope (not the perfect-gas forms)
-  // Real-gas tables by (A2/A1, fL/D, dv, intervals), kept for the run.
-  mutable std::map<std::tuple<double, double, double, int>, std::shared_ptr<const RealGasCharacteristic>>
-      realGasTables_;
-  // Perfect-gas tables by their exact (A2/A1, fL/D): a network of many equal conduits builds one
-  // (a chain of 10 000 conduits spent most of its reading building the same table 10 000 times).
-  mutable std::map<std::pair<double, double>, std::shared_ptr<const ConduitCharacteristic>> perfectGasTables_;
+  bool realGas_ = false;      // conduits follow the EOS's own isentrope (not the perfect-gas forms)
+  mutable FlowTables tables_; // shared by the conduits; built as conduits ask
   GasViscosity viscosity_;
-  std::unique_ptr<ConduitAtlas> atlas_; // shared crack tables, when enabled
   std::vector<ChamberEntry> chambers_;
   std::vector<ConduitEntry> conduits_;
   std::vector<BodyEntry> bodies_;
