@@ -2,6 +2,7 @@
 set(BLAST_GAS_NETWORK_SOURCES
     ChamberNetwork.cpp
     FlowTables.cpp
+    ChamberNetworkFlow.cpp
     Detonation.cpp
     GasCheckpoint.cpp
     GasHistory.cpp
