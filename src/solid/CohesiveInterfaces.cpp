@@ -67,10 +67,11 @@ void CohesiveInterfaces::cacheLaw(std::size_t i) {
   const auto &face = faces_[i];
   auto &cached = cached_[i];
   if (!law_ || !(face.initialOpening > 0.0)) {
-    cached = {cached.ends, {0.0, 0.0}, 0.0}; // a joint: no initial branch, no cohesion
+    cached = {cached.ends, {0.0, 0.0}, 0.0, {}}; // a joint: no initial branch, no cohesion
     return;
   }
-  cached.preload = law_->respond(face.initialOpening, face.initialOpening, face.initialOpening).storedEnergy;
+  cached.initial = law_->initialBranch(face.initialOpening);
+  cached.preload = law_->respond(face.initialOpening, face.initialOpening, cached.initial).storedEnergy;
   for (int k = 0; k < 2; ++k) {
     cached.stiffness[k] = law_->respond(0.0, face.maxOpening[k], face.initialOpening).stiffness;
   }
@@ -155,7 +156,7 @@ CohesiveInterfaces::Changes CohesiveInterfaces::addForces(std::span<const double
             // The envelope moves on only while the opening grows; below it the secant holds.
             face.maxOpening[k] = effective;
             assert(law_); // only joints exist without fracture, and they are separated
-            const auto response = law_->respond(effective, face.maxOpening[k], face.initialOpening);
+            const auto response = law_->respond(effective, face.maxOpening[k], cached.initial);
             cached.stiffness[k] = response.stiffness;
             face.dissipated[k] = face.weight[k] * response.dissipatedEnergy;
           }

@@ -86,7 +86,8 @@ private:
   struct Cached {
     std::array<std::array<int, 2>, 2> ends{};
     std::array<double, 2> stiffness{};
-    double preload = 0.0; // stored energy per area of the initial branch (a zipped end's)
+    double preload = 0.0;               // stored energy per area of the initial branch (a zipped end's)
+    CohesiveLaw::InitialBranch initial; // the law's constants of this face's initial branch
   };
   void link(std::size_t face, const MeshEdges &edges);
   void cacheLaw(std::size_t face);

@@ -33,6 +33,16 @@ public:
   // Response at effective opening `delta` given the history maximum `maxOpening` (already
   // updated to include delta) and the initial penalty branch end `initialOpening`.
   [[nodiscard]] Response respond(double delta, double maxOpening, double initialOpening) const;
+  // What respond() takes of the initial branch alone, for a caller that keeps it per interface.
+  struct InitialBranch {
+    double opening = 0.0;
+    double envelopeWork = 0.0; // envelopeWork(opening)
+    double storedWork = 0.0;   // envelope(opening) x opening / 2
+  };
+  [[nodiscard]] InitialBranch initialBranch(double initialOpening) const {
+    return {initialOpening, envelopeWork(initialOpening), 0.5 * envelope(initialOpening) * initialOpening};
+  }
+  [[nodiscard]] Response respond(double delta, double maxOpening, const InitialBranch &initial) const;
 
 private:
   double tensileStrength_;
@@ -69,10 +79,14 @@ inline double CohesiveLaw::envelopeWork(double delta) const {
 
 inline CohesiveLaw::Response CohesiveLaw::respond(double delta, double maxOpening,
                                                   double initialOpening) const {
+  return respond(delta, maxOpening, initialBranch(initialOpening));
+}
+
+inline CohesiveLaw::Response CohesiveLaw::respond(double delta, double maxOpening,
+                                                  const InitialBranch &initial) const {
   Response r;
-  const double reached = std::max(maxOpening, initialOpening);
-  const double loadingWork =
-      envelopeWork(reached) - envelopeWork(initialOpening) + 0.5 * envelope(initialOpening) * initialOpening;
+  const double reached = std::max(maxOpening, initial.opening);
+  const double loadingWork = envelopeWork(reached) - initial.envelopeWork + initial.storedWork;
   if (reached >= criticalOpening_) {
     r.dissipatedEnergy = loadingWork;
     return r;
