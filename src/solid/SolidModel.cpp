@@ -396,11 +396,13 @@ void SolidModel::computeForces(bool accumulateWork) {
 #pragma omp parallel num_threads(threads)
     {
       const auto id = static_cast<std::size_t>(omp_get_thread_num());
-      const std::size_t chunk = (nt + threadForces_.size() - 1) / threadForces_.size();
+      // The team may be smaller than asked (OMP_DYNAMIC, a thread limit): share by its size.
+      const auto team = static_cast<std::size_t>(omp_get_num_threads());
+      const std::size_t chunk = (nt + team - 1) / team;
       const std::size_t begin = std::min(nt, id * chunk), end = std::min(nt, begin + chunk);
       const Inversion local = kernel(begin, end, threadForces_[id].data());
       // The interfaces in the same pass, each thread its share into its own buffer.
-      const auto faces = interfaces_.addForces(x_, threadForces_[id], id, threadForces_.size());
+      const auto faces = interfaces_.addForces(x_, threadForces_[id], id, team);
 #pragma omp critical(blast_solid_inversion)
       {
         if (local.jacobian < worst.jacobian) {
@@ -485,18 +487,31 @@ void SolidModel::kick(double halfStep) {
   if (settings_.massDamping > 0.0) {
     // Exact decay of the damping term over the half step; its loss is the damping dissipation.
     const double decay = std::exp(-settings_.massDamping * halfStep);
-    double lost = 0.0;
     const char *fixed = constrainedDof_.data();
     const double *m = mass_.data();
-#pragma omp parallel for reduction(+ : lost) schedule(static) num_threads(threads_) if (threads_ > 1 && n > 4000)
-    for (long i = 0; i < n; ++i) {
-      const double vx = v[2 * i] + halfStep * (f[2 * i] * im[2 * i] + gx);
-      const double vy = v[2 * i + 1] + halfStep * (f[2 * i + 1] * im[2 * i + 1] + gy);
-      const double wx = fixed[2 * i] != 0 ? vx : vx * decay;
-      const double wy = fixed[2 * i + 1] != 0 ? vy : vy * decay;
-      lost += 0.5 * m[i] * (vx * vx - wx * wx + vy * vy - wy * wy);
-      v[2 * i] = wx;
-      v[2 * i + 1] = wy;
+    // Each share's loss apart, summed in share order: the same total whichever thread finishes
+    // first (a run and its restart book the same dissipation).
+    const int parts = threads_ > 1 && n > 4000 ? threads_ : 1;
+    std::vector<double> shareLost(static_cast<std::size_t>(parts), 0.0);
+#pragma omp parallel for schedule(static, 1) num_threads(parts) if (parts > 1)
+    for (int part = 0; part < parts; ++part) {
+      const long chunk = (n + parts - 1) / parts;
+      const long begin = std::min(n, part * chunk), end = std::min(n, begin + chunk);
+      double lost = 0.0;
+      for (long i = begin; i < end; ++i) {
+        const double vx = v[2 * i] + halfStep * (f[2 * i] * im[2 * i] + gx);
+        const double vy = v[2 * i + 1] + halfStep * (f[2 * i + 1] * im[2 * i + 1] + gy);
+        const double wx = fixed[2 * i] != 0 ? vx : vx * decay;
+        const double wy = fixed[2 * i + 1] != 0 ? vy : vy * decay;
+        lost += 0.5 * m[i] * (vx * vx - wx * wx + vy * vy - wy * wy);
+        v[2 * i] = wx;
+        v[2 * i + 1] = wy;
+      }
+      shareLost[static_cast<std::size_t>(part)] = lost;
+    }
+    double lost = 0.0;
+    for (const double share : shareLost) {
+      lost += share;
     }
     dampingDissipated_ += lost;
     return;
@@ -542,8 +557,10 @@ double SolidModel::stepWith(double dt) {
   // just done used the forces of the mesh they were computed on, and the drift and the next force
   // evaluation see the new faces, so no force is evaluated twice. A node's copies take its position
   // and half-step velocity; momentum and kinetic energy are unchanged.
-  if (settings_.fracture.enabled && (steps_ + 1) % std::max(1, settings_.fracture.checkInterval) == 0 &&
-      insertCracks()) {
+  // (The stresses are those at the end of step steps_: checked after every checkInterval steps, never
+  // on the initial state.)
+  if (settings_.fracture.enabled && steps_ > 0 &&
+      steps_ % std::max(1, settings_.fracture.checkInterval) == 0 && insertCracks()) {
     // Duplicated nodes invalidate the contact surface's node ids: renew it at once (a stale face
     // would pair a node with a face it no longer belongs to). New stiff cohesive springs and
     // smaller node masses change the stable step from the next step on.

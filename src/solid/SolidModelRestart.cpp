@@ -177,7 +177,11 @@ void SolidModel::restoreState(const io::RestartReader &in, const std::string &pr
   }
   for (const auto &face : interfaces_) {
     inside("interfaces", face.edge, topo_.edgeTriangle.size());
-    inside("interfaces", topo_.edgeTriangle[face.edge][1], topo_.triangles.size()); // an inner edge
+    // An inner edge, with its two sides' triangles and local edges (the faces read their nodes there).
+    for (int side = 0; side < 2; ++side) {
+      inside("edge_triangle", topo_.edgeTriangle[face.edge][side], topo_.triangles.size());
+      inside("edge_local", topo_.edgeLocal[face.edge][side], 3);
+    }
   }
   for (const int i : topo_.edgeInterface) {
     if (i >= 0) {

@@ -81,8 +81,8 @@ public:
 
 private:
   // What each step of a face needs besides its state, kept beside faces_ (the state is what a
-  // restart stores): its end node pairs (p, q) and each end's secant stiffness and dissipated
-  // energy at its largest opening so far, which change only when that opening grows.
+  // restart stores): its end node pairs (p, q), each end's secant stiffness at its largest opening
+  // so far (it changes only when that opening grows), and the law's constants of its initial branch.
   struct Cached {
     std::array<std::array<int, 2>, 2> ends{};
     std::array<double, 2> stiffness{};

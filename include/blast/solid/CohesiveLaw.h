@@ -53,7 +53,7 @@ private:
   double kinkTraction_ = 0.0;
 };
 
-// Inline: the cohesive faces call these once per end and step.
+// Inline: the cohesive faces call these at every step for each end whose opening grows.
 inline double CohesiveLaw::envelope(double delta) const {
   if (delta >= criticalOpening_) {
     return 0.0;
