@@ -148,6 +148,18 @@ ChamberNetwork::ChamberSensitivity ChamberNetwork::sensitivity(int i) const {
   return d;
 }
 
+ChamberNetwork::FlowDirection ChamberNetwork::flowDirection(const ConduitEntry &entry) const {
+  const auto from = static_cast<std::size_t>(entry.spec.from);
+  const auto to = static_cast<std::size_t>(entry.spec.to);
+  FlowDirection d;
+  d.forward = thermo_.pressure[from] >= thermo_.pressure[to];
+  d.up = d.forward ? from : to;
+  d.down = d.forward ? to : from;
+  d.area = d.forward ? entry.spec.geometry.inletArea : entry.spec.geometry.outletArea;
+  d.ratio = thermo_.pressure[d.down] / thermo_.pressure[d.up];
+  return d;
+}
+
 ChamberNetwork::ConduitEvaluation ChamberNetwork::evaluateConduit(int k, bool withDerivatives) const {
   ConduitEvaluation result;
   const ConduitEntry &entry = conduits_[k];
@@ -158,17 +170,9 @@ ChamberNetwork::ConduitEvaluation ChamberNetwork::evaluateConduit(int k, bool wi
   if (!entry.open || entry.spec.geometry.closed() || (!viscous && !entry.forward)) {
     return result;
   }
-  const int from = entry.spec.from;
-  const int to = entry.spec.to;
-  const bool forward =
-      thermo_.pressure[static_cast<std::size_t>(from)] >= thermo_.pressure[static_cast<std::size_t>(to)];
-  const int up = forward ? from : to;
-  const int down = forward ? to : from;
-  const ChamberState su = stateAt(up);
-  const ChamberState sd = stateAt(down);
-  const double area = forward ? entry.spec.geometry.inletArea : entry.spec.geometry.outletArea;
+  const auto [forward, up, down, area, ratio] = flowDirection(entry);
+  const ChamberState su = stateAt(static_cast<int>(up));
   const double sign = forward ? 1.0 : -1.0;
-  const double ratio = sd.pressure / su.pressure;
   const double densitySound = su.density * su.soundSpeed;
   std::optional<ViscousConduitSolution> viscousSolution;
   if (viscous) {
@@ -197,8 +201,7 @@ ChamberNetwork::ConduitEvaluation ChamberNetwork::evaluateConduit(int k, bool wi
   result.flow.massFlow = sign * area * densitySound * solution.massFlux;
   result.flow.energyFlow = result.flow.massFlow * su.enthalpy;
   fluxDerivatives(result, forward, sign * area, densitySound, solution.massFlux, densitySoundGain,
-                  solution.massFluxSlope, 0.0, ratio, su, sensitivities_[static_cast<std::size_t>(up)],
-                  sensitivities_[static_cast<std::size_t>(down)]);
+                  solution.massFluxSlope, 0.0, ratio, su, sensitivities_[up], sensitivities_[down]);
   return result;
 }
 
@@ -244,14 +247,8 @@ void ChamberNetwork::conduitMassFlow(int k, double &massFlow, double &energyFlow
   if (!entry.open || entry.spec.geometry.closed() || (!viscous && !entry.forward)) {
     return;
   }
-  const auto from = static_cast<std::size_t>(entry.spec.from);
-  const auto to = static_cast<std::size_t>(entry.spec.to);
   const ChamberArrays &a = thermo_;
-  const bool forward = a.pressure[from] >= a.pressure[to];
-  const std::size_t up = forward ? from : to;
-  const std::size_t down = forward ? to : from;
-  const double area = forward ? entry.spec.geometry.inletArea : entry.spec.geometry.outletArea;
-  const double ratio = a.pressure[down] / a.pressure[up];
+  const auto [forward, up, down, area, ratio] = flowDirection(entry);
   const double flux = viscous ? viscousFlow(entry.spec, forward, eos_->gamma(), mode_, viscosity_,
                                             a.density[up] * a.soundSpeed[up], a.temperature[up], ratio)
                                     .flow.massFlux
@@ -277,19 +274,11 @@ ChamberNetwork::ConduitEvaluation ChamberNetwork::evaluateRealGasConduit(int k, 
   if (!entry.open) {
     return result;
   }
-  const int from = entry.spec.from;
-  const int to = entry.spec.to;
-  const bool forward =
-      thermo_.pressure[static_cast<std::size_t>(from)] >= thermo_.pressure[static_cast<std::size_t>(to)];
-  const int up = forward ? from : to;
-  const int down = forward ? to : from;
-  const ChamberState su = stateAt(up);
-  const ChamberState sd = stateAt(down);
-  const double v = thermo_.nonIdeality[static_cast<std::size_t>(up)];
+  const auto [forward, up, down, area, ratio] = flowDirection(entry);
+  const ChamberState su = stateAt(static_cast<int>(up));
+  const double v = thermo_.nonIdeality[up];
   const RealGasCharacteristic &characteristic = forward ? *entry.realForward : realGasReverse(entry);
-  const double area = forward ? entry.spec.geometry.inletArea : entry.spec.geometry.outletArea;
   const double sign = forward ? 1.0 : -1.0;
-  const double ratio = sd.pressure / su.pressure;
   const double densitySound = su.density * su.soundSpeed;
   if (!withDerivatives) {
     const ConduitSolution solution = regularisedReal(characteristic, ratio, v, entry.spec.linearFlowDeficit);
@@ -305,8 +294,7 @@ ChamberNetwork::ConduitEvaluation ChamberNetwork::evaluateRealGasConduit(int k, 
   result.flow.massFlow = sign * area * densitySound * solution.massFlux;
   result.flow.energyFlow = result.flow.massFlow * su.enthalpy;
   fluxDerivatives(result, forward, sign * area, densitySound, solution.massFlux, 1.0, solution.massFluxSlope,
-                  solution.massFluxNonIdealitySlope, ratio, su, sensitivities_[static_cast<std::size_t>(up)],
-                  sensitivities_[static_cast<std::size_t>(down)]);
+                  solution.massFluxNonIdealitySlope, ratio, su, sensitivities_[up], sensitivities_[down]);
   return result;
 }
 
@@ -317,15 +305,9 @@ void ChamberNetwork::realGasMassFlow(int k, double &massFlow, double &energyFlow
   if (!entry.open) {
     return;
   }
-  const auto from = static_cast<std::size_t>(entry.spec.from);
-  const auto to = static_cast<std::size_t>(entry.spec.to);
   const ChamberArrays &a = thermo_;
-  const bool forward = a.pressure[from] >= a.pressure[to];
-  const std::size_t up = forward ? from : to;
-  const std::size_t down = forward ? to : from;
+  const auto [forward, up, down, area, ratio] = flowDirection(entry);
   const RealGasCharacteristic &characteristic = forward ? *entry.realForward : realGasReverse(entry);
-  const double area = forward ? entry.spec.geometry.inletArea : entry.spec.geometry.outletArea;
-  const double ratio = a.pressure[down] / a.pressure[up];
   const double deficit = 1.0 - ratio;
   // regularisedRealFlux() without the slopes.
   const double band = entry.spec.linearFlowDeficit;

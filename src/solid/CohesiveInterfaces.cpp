@@ -24,16 +24,14 @@ int CohesiveInterfaces::insert(const MeshEdges &edges, int edge, double length0,
   face.initialOpening = fracture_.tensileStrength / face.penalty;
   face.length0 = length0;
   face.weight = weight;
-  // The preloaded initial branch stores f_t d0 / 2 per area at insertion: booked as work done
-  // on the solid so that the balance stays closed (it is ~1e-4 of G_f).
-  const double preload =
-      law_->respond(face.initialOpening, face.initialOpening, face.initialOpening).storedEnergy;
-  insertionEnergy_ += preload * (face.weight[0] + face.weight[1]);
   face.maxOpening = {face.initialOpening, face.initialOpening};
   faces_.push_back(face);
   cached_.emplace_back();
   link(faces_.size() - 1, edges);
   cacheLaw(faces_.size() - 1);
+  // The preloaded initial branch stores f_t d0 / 2 per area at insertion: booked as work done
+  // on the solid so that the balance stays closed (it is ~1e-4 of G_f).
+  insertionEnergy_ += cached_.back().preload * (face.weight[0] + face.weight[1]);
   return static_cast<int>(faces_.size()) - 1;
 }
 
@@ -73,7 +71,7 @@ void CohesiveInterfaces::cacheLaw(std::size_t i) {
   cached.initial = law_->initialBranch(face.initialOpening);
   cached.preload = law_->respond(face.initialOpening, face.initialOpening, cached.initial).storedEnergy;
   for (int k = 0; k < 2; ++k) {
-    cached.stiffness[k] = law_->respond(0.0, face.maxOpening[k], face.initialOpening).stiffness;
+    cached.stiffness[k] = law_->respond(0.0, face.maxOpening[k], cached.initial).stiffness;
   }
 }
 

@@ -776,15 +776,6 @@ void SolidModel::updateContactSurface() {
 // ----------------------------------------------------------------------------------------------
 // erosion of crushed debris
 
-std::string SolidModel::invertedMessage(std::size_t t, double jacobian, const std::string &why) const {
-  const auto &tri = topo_.triangles[t];
-  const double cx = (x_[2 * tri[0]] + x_[2 * tri[1]] + x_[2 * tri[2]]) / 3.0;
-  const double cy = (x_[2 * tri[0] + 1] + x_[2 * tri[1] + 1] + x_[2 * tri[2] + 1]) / 3.0;
-  return "solid: triangle " + std::to_string(t) + " at (" + numberText(cx) + ", " + numberText(cy) +
-         ") m is inverted (J = " + numberText(jacobian) + ") at t = " + numberText(time_) + " s" + why +
-         ": the time step or the loads are too large";
-}
-
 void SolidModel::setCrackOrigins(std::vector<int> groups) {
   crackOrigins_ = std::move(groups);
   crackTopologyVersion_ = ~std::uint64_t{0}; // ordered anew

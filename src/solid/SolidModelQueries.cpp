@@ -1,7 +1,8 @@
-// What a SolidModel reports of its state: element Jacobians, stresses and strain energy, damage,
-// the energy balance, boundary faces and the volume they enclose, reactions and loads, the
+// What a SolidModel reports of its state: an inverted triangle, element Jacobians, stresses and strain
+// energy, damage, the energy balance, boundary faces and the volume they enclose, reactions and loads, the
 // pressure work accounts, the crack network and the fragments.
 #include "blast/core/Error.h"
+#include "blast/core/NumberText.h"
 #include "blast/solid/ContactModel.h"
 #include "blast/solid/CorotationalTriangle.h"
 #include "blast/solid/SolidModel.h"
@@ -15,6 +16,15 @@
 #endif
 
 namespace blast::solid {
+
+std::string SolidModel::invertedMessage(std::size_t t, double jacobian, const std::string &why) const {
+  const auto &tri = topo_.triangles[t];
+  const double cx = (x_[2 * tri[0]] + x_[2 * tri[1]] + x_[2 * tri[2]]) / 3.0;
+  const double cy = (x_[2 * tri[0] + 1] + x_[2 * tri[1] + 1] + x_[2 * tri[2] + 1]) / 3.0;
+  return "solid: triangle " + std::to_string(t) + " at (" + numberText(cx) + ", " + numberText(cy) +
+         ") m is inverted (J = " + numberText(jacobian) + ") at t = " + numberText(time_) + " s" + why +
+         ": the time step or the loads are too large";
+}
 
 double SolidModel::planeJacobian(std::size_t t) const {
   return corotational(t).planeJacobian();

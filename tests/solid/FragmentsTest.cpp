@@ -205,7 +205,9 @@ TEST_CASE("fragments from the edge table are those from shared node ids", "[soli
     const auto byEdges = Fragments::compute(edges, separated, topology.nodeTriangles.size());
     const auto byNodes = Fragments::compute(topology.triangles, broken, topology.nodeTriangles.size());
     REQUIRE(byEdges.count() == byNodes.count());
-    CHECK(byEdges.count() == (pattern == 2 ? 2U : pattern == 0 ? 1U : byNodes.count()));
+    if (pattern != 1) { // (every third edge: whatever the node-id way finds, checked above)
+      CHECK(byEdges.count() == (pattern == 2 ? 2U : 1U));
+    }
     for (std::size_t t = 0; t < topology.triangles.size(); ++t) {
       CHECK(byEdges.ofTriangle(t) == byNodes.ofTriangle(t));
     }

@@ -219,6 +219,14 @@ private:
   // The volume a chamber's initial gas fills when it enters the state at time t.
   [[nodiscard]] double entryVolume(const ChamberEntry &entry, double t, std::span<const double> y) const;
   [[nodiscard]] ChamberSensitivity sensitivity(int i) const;
+  // A conduit's flow direction now (from the higher pressure), its inlet area that way and Pb/P0.
+  struct FlowDirection {
+    bool forward = true;
+    std::size_t up = 0, down = 0;
+    double area = 0.0;  // m^2
+    double ratio = 1.0; // Pb/P0
+  };
+  [[nodiscard]] FlowDirection flowDirection(const ConduitEntry &entry) const;
   [[nodiscard]] ConduitEvaluation evaluateConduit(int k, bool withDerivatives) const;
   static void fluxDerivatives(ConduitEvaluation &result, bool forward, double scale, double densitySound,
                               double massFlux, double densitySoundGain, double ratioSlope,
