@@ -44,12 +44,8 @@ ConduitCharacteristic::Flux regularisedFlux(const ConduitCharacteristic &charact
   return {matched * std::max(deficit, 0.0) / band, -matched / band};
 }
 
-ConduitSolution regularised(const ConduitCharacteristic &characteristic, double ratio, double band) {
-  const double deficit = 1.0 - ratio;
-  if (deficit >= band) {
-    return characteristic.evaluate(ratio);
-  }
-  ConduitSolution at = characteristic.evaluate(1.0 - band);
+// The solution at the band's edge (deficit = band) scaled down linearly to zero at equilibrium.
+ConduitSolution linearBelowBand(ConduitSolution at, double deficit, double band) {
   const double scale = std::max(deficit, 0.0) / band;
   at.massFluxSlope = -at.massFlux / band;
   at.massFlux *= scale;
@@ -57,6 +53,14 @@ ConduitSolution regularised(const ConduitCharacteristic &characteristic, double 
   at.machOut *= scale;
   at.choked = false;
   return at;
+}
+
+ConduitSolution regularised(const ConduitCharacteristic &characteristic, double ratio, double band) {
+  const double deficit = 1.0 - ratio;
+  if (deficit >= band) {
+    return characteristic.evaluate(ratio);
+  }
+  return linearBelowBand(characteristic.evaluate(1.0 - band), deficit, band);
 }
 
 // The same regularisation for a real gas's characteristic at the upstream non-ideality v.
@@ -77,15 +81,20 @@ ConduitSolution regularisedReal(const RealGasCharacteristic &characteristic, dou
   if (deficit >= band) {
     return characteristic.evaluate(ratio, v);
   }
-  ConduitSolution at = characteristic.evaluate(1.0 - band, v);
-  const double scale = std::max(deficit, 0.0) / band;
-  at.massFluxSlope = -at.massFlux / band;
-  at.massFlux *= scale;
-  at.machIn *= scale;
-  at.machOut *= scale;
-  at.choked = false;
-  return at;
+  return linearBelowBand(characteristic.evaluate(1.0 - band, v), deficit, band);
 }
+// A conduit's flow from its dimensionless solution: mdot = scale Phi (scale = +-A rho0 c0, the sign
+// the direction), carrying the upstream stagnation enthalpy h0.
+ConduitFlow flowFrom(const ConduitSolution &solution, double scale, double enthalpy) {
+  ConduitFlow flow;
+  flow.massFlow = scale * solution.massFlux;
+  flow.energyFlow = flow.massFlow * enthalpy;
+  flow.machIn = solution.machIn;
+  flow.machOut = solution.machOut;
+  flow.choked = solution.choked;
+  return flow;
+}
+
 } // namespace
 
 void ChamberNetwork::buildCharacteristics(ConduitEntry &entry) const {
@@ -184,11 +193,7 @@ ChamberNetwork::ConduitEvaluation ChamberNetwork::evaluateConduit(int k, bool wi
         viscous ? viscousSolution->flow
                 : regularised(forward ? *entry.forward : reverseCharacteristic(entry), ratio,
                               entry.spec.linearFlowDeficit);
-    result.flow.massFlow = sign * area * densitySound * solution.massFlux;
-    result.flow.energyFlow = result.flow.massFlow * su.enthalpy;
-    result.flow.machIn = solution.machIn;
-    result.flow.machOut = solution.machOut;
-    result.flow.choked = solution.choked;
+    result.flow = flowFrom(solution, sign * area * densitySound, su.enthalpy);
     return result;
   }
   const ConduitCharacteristic::Flux solution =
@@ -282,11 +287,7 @@ ChamberNetwork::ConduitEvaluation ChamberNetwork::evaluateRealGasConduit(int k, 
   const double densitySound = su.density * su.soundSpeed;
   if (!withDerivatives) {
     const ConduitSolution solution = regularisedReal(characteristic, ratio, v, entry.spec.linearFlowDeficit);
-    result.flow.massFlow = sign * area * densitySound * solution.massFlux;
-    result.flow.energyFlow = result.flow.massFlow * su.enthalpy;
-    result.flow.machIn = solution.machIn;
-    result.flow.machOut = solution.machOut;
-    result.flow.choked = solution.choked;
+    result.flow = flowFrom(solution, sign * area * densitySound, su.enthalpy);
     return result;
   }
   const RealGasCharacteristic::Flux solution =
