@@ -21,6 +21,7 @@ import signal
 import subprocess
 import sys
 import tempfile
+import threading
 
 # The bases: each model shortened so that an accepted mutant runs in about a second. (path under
 # the source tree, replacements applied before mutating, share of the cases)
@@ -107,9 +108,14 @@ def mutate(text, rng):
     return "\n".join(lines), kind
 
 
+# The netCDF-C and HDF5 libraries under netCDF4 are not thread-safe: two cases' histories opened at
+# once from the pool's threads could read as "Unknown file format". One at a time.
+NETCDF_LOCK = threading.Lock()
+
+
 def finite_history(path):
     import netCDF4  # only for accepted mutants
-    with netCDF4.Dataset(path) as data:
+    with NETCDF_LOCK, netCDF4.Dataset(path) as data:
         for name, variable in data.variables.items():
             if variable.dtype.kind != "f":
                 continue
