@@ -30,6 +30,7 @@ EffectiveZone EffectiveZone::rectangle(std::array<double, 2> lower, std::array<d
   EffectiveZone zone;
   zone.shape_ = Shape::rectangle;
   zone.vertices_ = {lower, upper};
+  zone.corners_ = {lower, {upper[0], lower[1]}, upper, {lower[0], upper[1]}};
   return zone;
 }
 
@@ -40,6 +41,7 @@ EffectiveZone EffectiveZone::polygon(std::vector<std::array<double, 2>> vertices
   EffectiveZone zone;
   zone.shape_ = Shape::polygon;
   zone.vertices_ = std::move(vertices);
+  zone.corners_ = zone.vertices_;
   return zone;
 }
 
@@ -94,11 +96,7 @@ SegmentInZone EffectiveZone::clip(std::array<double, 2> a, std::array<double, 2>
       keep((-qb + root) / (2.0 * qa));
     }
   } else {
-    std::vector<std::array<double, 2>> corners = vertices_;
-    if (shape_ == Shape::rectangle) {
-      const auto lower = vertices_[0], upper = vertices_[1];
-      corners = {lower, {upper[0], lower[1]}, upper, {lower[0], upper[1]}};
-    }
+    const auto &corners = corners_;
     // a + t d = p + s e; each corner counted once (s in [0, 1)).
     for (std::size_t i = 0; i < corners.size(); ++i) {
       const auto &p = corners[i];

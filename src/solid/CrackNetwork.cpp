@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
-#include <queue>
 
 namespace blast::solid {
 
@@ -28,7 +27,9 @@ CrackNetwork crackTopology(std::span<const int> failedEdges, const MeshEdges &ed
   const std::size_t count = failedEdges.size();
   std::vector<int> parent(count);
   std::iota(parent.begin(), parent.end(), 0);
-  std::vector<std::vector<int>> facesAtMeshNode(meshNodeGroups.size());
+  // The faces at each mesh node (their first side's nodes), as one array in face order.
+  std::vector<int> firstAtMeshNode(meshNodeGroups.size() + 1, 0);
+  network.faces.reserve(count);
   for (std::size_t i = 0; i < count; ++i) {
     const int edge = failedEdges[i];
     const auto &tri = edges.edgeTriangle[edge];
@@ -39,12 +40,30 @@ CrackNetwork crackTopology(std::span<const int> failedEdges, const MeshEdges &ed
     out.sideB = {b[1], b[0]};
     network.faces.push_back(out);
     for (int node : out.sideA) {
-      facesAtMeshNode[meshNode[node]].push_back(static_cast<int>(i));
+      ++firstAtMeshNode[static_cast<std::size_t>(meshNode[node]) + 1];
     }
   }
-  for (const auto &list : facesAtMeshNode) {
-    for (std::size_t k = 1; k < list.size(); ++k) {
-      detail::unite(parent, list[0], list[k]);
+  std::partial_sum(firstAtMeshNode.begin(), firstAtMeshNode.end(), firstAtMeshNode.begin());
+  std::vector<int> facesAtMeshNode(static_cast<std::size_t>(firstAtMeshNode.back()));
+  {
+    std::vector<int> filled(firstAtMeshNode.begin(), firstAtMeshNode.end() - 1);
+    for (std::size_t i = 0; i < count; ++i) {
+      for (int node : network.faces[i].sideA) {
+        facesAtMeshNode[static_cast<std::size_t>(filled[static_cast<std::size_t>(meshNode[node])]++)] =
+            static_cast<int>(i);
+      }
+    }
+  }
+  const auto facesAt = [&](int node) {
+    const auto m = static_cast<std::size_t>(meshNode[node]);
+    return std::span<const int>(facesAtMeshNode)
+        .subspan(static_cast<std::size_t>(firstAtMeshNode[m]),
+                 static_cast<std::size_t>(firstAtMeshNode[m + 1] - firstAtMeshNode[m]));
+  };
+  for (std::size_t m = 0; m + 1 < firstAtMeshNode.size(); ++m) {
+    for (int k = firstAtMeshNode[m] + 1; k < firstAtMeshNode[m + 1]; ++k) {
+      detail::unite(parent, facesAtMeshNode[static_cast<std::size_t>(firstAtMeshNode[m])],
+                    facesAtMeshNode[static_cast<std::size_t>(k)]);
     }
   }
   std::vector<int> crackOf(count, -1);
@@ -66,6 +85,7 @@ CrackNetwork crackTopology(std::span<const int> failedEdges, const MeshEdges &ed
     }
   }
   std::vector<int> distance(count, -1);
+  std::vector<int> frontier; // breadth-first: faces in the order they are reached
   for (auto &crack : network.cracks) {
     if (crack.boundaries.empty()) {
       crack.orderedFaces = crack.faces;
@@ -79,25 +99,24 @@ CrackNetwork crackTopology(std::span<const int> failedEdges, const MeshEdges &ed
         break;
       }
     }
-    std::queue<int> frontier;
+    frontier.clear();
     for (int i : crack.faces) {
       for (int node : network.faces[i].sideA) {
         const auto &groups = meshNodeGroups[meshNode[node]];
         if (distance[i] < 0 && std::find(groups.begin(), groups.end(), group) != groups.end()) {
           distance[i] = 0;
-          frontier.push(i);
+          frontier.push_back(i);
         }
       }
     }
-    while (!frontier.empty()) {
-      const int i = frontier.front();
-      frontier.pop();
+    for (std::size_t head = 0; head < frontier.size(); ++head) {
+      const int i = frontier[head];
       crack.orderedFaces.push_back(i);
       for (int node : network.faces[i].sideA) {
-        for (int j : facesAtMeshNode[meshNode[node]]) {
+        for (int j : facesAt(node)) {
           if (distance[j] < 0) {
             distance[j] = distance[i] + 1;
-            frontier.push(j);
+            frontier.push_back(j);
           }
         }
       }

@@ -42,6 +42,7 @@ private:
   std::array<double, 2> center_{};
   double radius_ = 0.0;
   std::vector<std::array<double, 2>> vertices_; // polygon, or the rectangle's two corners
+  std::vector<std::array<double, 2>> corners_;  // the outline's corners in order (clip's edges)
 };
 
 // The opening at each end of each crack face as one number per pair of side nodes: the mean of the
