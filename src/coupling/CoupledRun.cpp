@@ -132,9 +132,12 @@ CoupledRunSummary runCoupledModel(const io::InputNode &root, const CoupledRunOpt
         sim.network().chamberCount(), sim.network().conduitCount(), sim.network().realGasTableCount(),
         integration.failedSteps, integration.jacobianEvaluations, integration.restarts, integration.resizes);
     const auto *contact = sim.solid().contact();
-    std::printf("  solid: %zu failed edges, %zu eroded debris triangles (%.6e J), %zu contact searches\n",
+    std::printf("  solid: %zu failed edges, %zu eroded debris triangles (%.6e J), %zu contact searches (%zu "
+                "node-face pairs kept by the last, %zu in contact)\n",
                 sim.solid().failedEdgeCount(), sim.solid().erodedTriangleCount(),
-                sim.solid().energies().eroded, contact != nullptr ? contact->searches() : std::size_t{0});
+                sim.solid().energies().eroded, contact != nullptr ? contact->searches() : std::size_t{0},
+                contact != nullptr ? contact->candidatePairs() : std::size_t{0},
+                contact != nullptr ? contact->activeContacts() : std::size_t{0});
     std::printf(
         "  gas mass balance:   initial %.6e + detonated %.6e - vented %.6e = %.6e kg; in gas %.6e kg; "
         "relative error %.2e\n",

@@ -50,9 +50,11 @@ void ContactModel::setSurface(std::vector<Face> faces, std::vector<int> faceFrag
           "one original node id per node is needed");
   require(nodeCount < static_cast<std::size_t>(std::numeric_limits<int>::max()), "too many nodes");
   for (const Face &face : faces) {
-    require(face[0] >= 0 && face[1] >= 0 && static_cast<std::size_t>(face[0]) < nodeCount &&
-                static_cast<std::size_t>(face[1]) < nodeCount,
-            "face node id outside [0, " + std::to_string(nodeCount) + ")");
+    // The message only for a bad face: building it for each face took a fifth of this call.
+    if (!(face[0] >= 0 && face[1] >= 0 && static_cast<std::size_t>(face[0]) < nodeCount &&
+          static_cast<std::size_t>(face[1]) < nodeCount)) {
+      require(false, "face node id outside [0, " + std::to_string(nodeCount) + ")");
+    }
     require(face[0] != face[1], "a face joins a node to itself");
   }
 
@@ -65,6 +67,7 @@ void ContactModel::setSurface(std::vector<Face> faces, std::vector<int> faceFrag
   // Faces added and removed since the last surface: one walk along both lists sorted by nodes.
   std::vector<int> addedFaces;
   std::vector<Face> removedFaces;
+  std::vector<int> newFaceOfOld(faces_.size(), -1); // the same node pair's index now, or -1
   {
     const auto nodesOf = [](const std::tuple<int, int, int> &f) {
       return Face{std::get<0>(f), std::get<1>(f)};
@@ -77,8 +80,8 @@ void ContactModel::setSurface(std::vector<Face> faces, std::vector<int> faceFrag
       } else if (i == newFaceByNodes.size() || nodesOf(facesByNodes_[j]) < nodesOf(newFaceByNodes[i])) {
         removedFaces.push_back(nodesOf(facesByNodes_[j++]));
       } else {
-        ++i;
-        ++j;
+        newFaceOfOld[static_cast<std::size_t>(std::get<2>(facesByNodes_[j++]))] =
+            std::get<2>(newFaceByNodes[i++]);
       }
     }
     std::sort(addedFaces.begin(), addedFaces.end());
@@ -99,21 +102,21 @@ void ContactModel::setSurface(std::vector<Face> faces, std::vector<int> faceFrag
       found.face = c.face;
       c = found;
     }
-    const Face &old = faces_[static_cast<std::size_t>(c.face)];
-    const auto it = std::lower_bound(newFaceByNodes.begin(), newFaceByNodes.end(),
-                                     std::tuple<int, int, int>{old[0], old[1], -1});
-    const bool stillThere = it != newFaceByNodes.end() && std::get<0>(*it) == old[0] &&
-                            std::get<1>(*it) == old[1] && static_cast<std::size_t>(c.node) < nodeCount;
-    if (stillThere) {
-      c.face = std::get<2>(*it);
+    const int now = newFaceOfOld[static_cast<std::size_t>(c.face)];
+    if (now >= 0 && static_cast<std::size_t>(c.node) < nodeCount) {
+      c.face = now;
       kept.push_back(c);
     } else if (c.stickStiffness > 0.0) {
       frictionDissipated_ += 0.5 * c.stickForce * c.stickForce / c.stickStiffness;
     }
   }
-  std::sort(kept.begin(), kept.end(), [](const Candidate &a, const Candidate &b) {
+  // Faces are listed in the edge table's order, so the kept pairs mostly keep theirs.
+  const auto byNodeAndFace = [](const Candidate &a, const Candidate &b) {
     return std::tie(a.node, a.face) < std::tie(b.node, b.face);
-  });
+  };
+  if (!std::is_sorted(kept.begin(), kept.end(), byNodeAndFace)) {
+    std::sort(kept.begin(), kept.end(), byNodeAndFace);
+  }
   candidates_ = std::move(kept);
   facesByNodes_ = std::move(newFaceByNodes);
 

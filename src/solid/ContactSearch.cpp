@@ -6,6 +6,9 @@
 
 #include <algorithm>
 #include <cmath>
+#if defined(_OPENMP)
+#include <omp.h>
+#endif
 
 namespace blast::solid {
 
@@ -20,7 +23,7 @@ Box ContactModel::searchBox(std::span<const double> positions, std::size_t f, do
 }
 
 void ContactModel::addCandidate(std::span<const double> positions, std::size_t slot, std::size_t f,
-                                double reach) {
+                                double reach, std::vector<Candidate> &out) const {
   const int restriction = pairing(static_cast<int>(slot), static_cast<int>(f));
   if (restriction == excluded) {
     return;
@@ -35,7 +38,7 @@ void ContactModel::addCandidate(std::span<const double> positions, std::size_t s
     c.face = static_cast<int>(f);
     c.slot = static_cast<int>(slot);
     c.ownFace = restriction;
-    newCandidates_.push_back(c);
+    out.push_back(c);
   }
 }
 
@@ -48,15 +51,42 @@ void ContactModel::search(std::span<const double> positions) {
   }
   grid_.build(boxes_);
 
+  // Threads take contiguous runs of slots and their pairs are joined in slot order: the list is the
+  // one a single thread finds (a shattered block's search is thousands of slots).
+  const std::size_t slots = surfaceNodes_.size();
+  int threads = 1;
+#if defined(_OPENMP)
+  threads = slots > 4096 ? (parameters_.threads > 0 ? parameters_.threads : omp_get_max_threads()) : 1;
+#endif
+  if (scratch_.size() < static_cast<std::size_t>(threads)) {
+    scratch_.resize(static_cast<std::size_t>(threads));
+  }
+#if defined(_OPENMP)
+#pragma omp parallel num_threads(threads)
+#endif
+  {
+    std::size_t thread = 0;
+    std::size_t team = 1;
+#if defined(_OPENMP)
+    thread = static_cast<std::size_t>(omp_get_thread_num());
+    team = static_cast<std::size_t>(omp_get_num_threads());
+#endif
+    std::vector<Candidate> &found = scratch_[thread].found;
+    found.clear();
+    for (std::size_t slot = slots * thread / team; slot < slots * (thread + 1) / team; ++slot) {
+      const Vec2 p = at(positions, surfaceNodes_[slot]);
+      const std::size_t first = found.size();
+      grid_.forEachBoxContaining(p.x, p.y,
+                                 [&](std::size_t f) { addCandidate(positions, slot, f, reach, found); });
+      std::sort(found.begin() + static_cast<std::ptrdiff_t>(first), found.end(),
+                [](const Candidate &x, const Candidate &y) { return x.face < y.face; });
+      searchPositions_[2 * slot] = p.x;
+      searchPositions_[2 * slot + 1] = p.y;
+    }
+  }
   newCandidates_.clear();
-  for (std::size_t slot = 0; slot < surfaceNodes_.size(); ++slot) {
-    const Vec2 p = at(positions, surfaceNodes_[slot]);
-    const std::size_t first = newCandidates_.size();
-    grid_.forEachBoxContaining(p.x, p.y, [&](std::size_t f) { addCandidate(positions, slot, f, reach); });
-    std::sort(newCandidates_.begin() + static_cast<std::ptrdiff_t>(first), newCandidates_.end(),
-              [](const Candidate &x, const Candidate &y) { return x.face < y.face; });
-    searchPositions_[2 * slot] = p.x;
-    searchPositions_[2 * slot + 1] = p.y;
+  for (std::size_t t = 0; t < static_cast<std::size_t>(threads); ++t) {
+    newCandidates_.insert(newCandidates_.end(), scratch_[t].found.begin(), scratch_[t].found.end());
   }
   searched_.assign(surfaceNodes_.size(), 1);
   incrementalPending_ = false;
@@ -99,7 +129,7 @@ void ContactModel::searchChanges(std::span<const double> positions) {
     for (const int slot : pendingSlots_) {
       const Vec2 p = at(positions, surfaceNodes_[static_cast<std::size_t>(slot)]);
       grid_.forEachBoxContaining(p.x, p.y, [&](std::size_t f) {
-        addCandidate(positions, static_cast<std::size_t>(slot), f, reach);
+        addCandidate(positions, static_cast<std::size_t>(slot), f, reach, newCandidates_);
       });
     }
   }
@@ -113,7 +143,7 @@ void ContactModel::searchChanges(std::span<const double> positions) {
     for (std::size_t slot = 0; slot < surfaceNodes_.size(); ++slot) {
       const Vec2 p = at(positions, surfaceNodes_[slot]);
       grid_.forEachBoxContaining(p.x, p.y, [&](std::size_t k) {
-        addCandidate(positions, slot, static_cast<std::size_t>(pendingFaces_[k]), reach);
+        addCandidate(positions, slot, static_cast<std::size_t>(pendingFaces_[k]), reach, newCandidates_);
       });
     }
   }

@@ -147,6 +147,7 @@ private:
     std::vector<Hit> hits;
     std::vector<std::size_t> order;
     std::vector<std::size_t> queue;
+    std::vector<Candidate> found; // a full search's pairs of the thread's slots
   };
   struct NodeTotals {
     double penaltyEnergy = 0.0;
@@ -163,8 +164,9 @@ private:
   void searchChanges(std::span<const double> positions);
   // Where the pairs of face f lie while a node and the face may move `reach` (m) towards each other.
   [[nodiscard]] Box searchBox(std::span<const double> positions, std::size_t f, double reach) const;
-  // Appends the pair (slot, f) to newCandidates_ unless excluded or beyond the search radius.
-  void addCandidate(std::span<const double> positions, std::size_t slot, std::size_t f, double reach);
+  // Appends the pair (slot, f) to `out` unless excluded or beyond the search radius.
+  void addCandidate(std::span<const double> positions, std::size_t slot, std::size_t f, double reach,
+                    std::vector<Candidate> &out) const;
   // groupStart_ from candidates_ (sorted by node).
   void groupByNode();
   // Per-node values (x, y) of the last surface into per-slot arrays of this one; `present` marks
