@@ -514,7 +514,7 @@ void ContactModel::processNode(std::size_t begin, std::size_t end, std::span<con
     }
     return false;
   };
-  bool anyPenetrated = false;
+  std::size_t penetrated = 0;
   bool anyActive = false;
   for (std::size_t i = 0; i < count; ++i) {
     Candidate &candidate = candidates_[begin + i];
@@ -568,37 +568,45 @@ void ContactModel::processNode(std::size_t begin, std::size_t end, std::span<con
       candidate.initialDepth = depth; // behind but not in contact (a vee): hidden, see below
       hit.depth = 0.0;
     }
-    anyPenetrated = anyPenetrated || hit.penetrated;
+    penetrated += hit.penetrated ? 1 : 0;
   }
-  if (!anyPenetrated && !anyActive) {
+  if (penetrated == 0 && !anyActive) {
     return; // the common case away from contact
   }
-  // Nearest first (insertion sort: a handful of candidates per node).
-  order.resize(count);
-  for (std::size_t i = 0; i < count; ++i) {
-    std::size_t j = i;
-    while (j > 0 && hits[order[j - 1]].distanceSquared > hits[i].distanceSquared) {
-      order[j] = order[j - 1];
-      --j;
+  // Flood each patch from its nearest face; only that face may be in contact. Only the patches
+  // that hold a penetrated pair can select one: the flood stops once all of those are claimed.
+  if (penetrated > 0) {
+    // Nearest first (insertion sort: a handful of candidates per node).
+    order.resize(count);
+    for (std::size_t i = 0; i < count; ++i) {
+      std::size_t j = i;
+      while (j > 0 && hits[order[j - 1]].distanceSquared > hits[i].distanceSquared) {
+        order[j] = order[j - 1];
+        --j;
+      }
+      order[j] = i;
     }
-    order[j] = i;
-  }
-  // Flood each patch from its nearest face; only that face may be in contact.
-  for (std::size_t h = 0; h < count; ++h) {
-    Hit &seed = hits[order[h]];
-    if (seed.claimed) {
-      continue;
-    }
-    seed.claimed = true;
-    seed.selected = seed.penetrated;
-    queue.clear();
-    queue.push_back(order[h]);
-    for (std::size_t q = 0; q < queue.size(); ++q) {
-      const int face = candidates_[begin + queue[q]].face;
-      for (std::size_t k = 0; k < count; ++k) {
-        if (!hits[k].claimed && facesShareNode(face, candidates_[begin + k].face)) {
-          hits[k].claimed = true;
-          queue.push_back(k);
+    std::size_t unclaimed = penetrated;
+    const auto claim = [&](Hit &hit) {
+      hit.claimed = true;
+      unclaimed -= hit.penetrated ? 1 : 0;
+    };
+    for (std::size_t h = 0; h < count && unclaimed > 0; ++h) {
+      Hit &seed = hits[order[h]];
+      if (seed.claimed) {
+        continue;
+      }
+      claim(seed);
+      seed.selected = seed.penetrated;
+      queue.clear();
+      queue.push_back(order[h]);
+      for (std::size_t q = 0; q < queue.size(); ++q) {
+        const int face = candidates_[begin + queue[q]].face;
+        for (std::size_t k = 0; k < count; ++k) {
+          if (!hits[k].claimed && facesShareNode(face, candidates_[begin + k].face)) {
+            claim(hits[k]);
+            queue.push_back(k);
+          }
         }
       }
     }
