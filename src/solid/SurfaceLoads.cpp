@@ -113,6 +113,13 @@ void SurfaceLoads::addForces(const State &state, bool accumulateWork, bool repla
         continue; // no crack left there: the network reports it closed
       }
       const double p = crackPressure_(state.time, static_cast<int>(i));
+      const auto idle = [](const LoadAccount &account) {
+        return account.previousForce[0] == 0.0 && account.previousForce[1] == 0.0 &&
+               account.previousArea[0] == 0.0 && account.previousArea[1] == 0.0;
+      };
+      if (p == 0.0 && idle(crackLoads_[i][0]) && idle(crackLoads_[i][1])) {
+        continue; // no load now nor over the last step: no force, work or swept volume to add
+      }
       const auto sideA = state.topology.edgeNodes(tri[0], state.topology.edgeLocal[face.edge][0]);
       const auto sideB = state.topology.edgeNodes(tri[1], state.topology.edgeLocal[face.edge][1]);
       for (int side = 0; side < 2; ++side) {
