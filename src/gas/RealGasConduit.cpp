@@ -83,8 +83,15 @@ RealGasConduit::RealGasConduit(const ConduitGeometry &geometry, const EquationOf
   }
   // With friction the largest flux is the one whose flow just reaches c at the outlet (or at an
   // interior sonic point): the choking margin changes sign there, -1 at a sonic inlet, +1 at rest.
-  const auto [lower, upper] =
-      bracket([&](double rho) { return ductExit(rho).chokingMargin; }, sonic.density, density0);
+  // Unchoked, 1 - M^2 at the outlet goes as the square root of the length still to the sonic
+  // point, choked the margin as that length itself: squared, both sides are about linear in the
+  // inlet density, and the root is found in ~17 integrations instead of ~40 (bisection's pace).
+  const auto [lower, upper] = bracket(
+      [&](double rho) {
+        const double margin = ductExit(rho).chokingMargin;
+        return margin > 0.0 ? margin * margin : margin;
+      },
+      sonic.density, density0);
   (void)lower;
   chokingInletDensity_ = upper; // the unchoked side
   const DuctExit exit = ductExit(upper);
