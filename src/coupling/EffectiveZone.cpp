@@ -77,6 +77,11 @@ SegmentInZone EffectiveZone::clip(std::array<double, 2> a, std::array<double, 2>
   if (shape_ == Shape::everywhere) {
     return out;
   }
+  // A convex zone holds the whole segment between two of its points: most crack faces lie inside.
+  const bool convex = shape_ == Shape::rectangle || shape_ == Shape::circle;
+  if (convex && contains(a[0], a[1]) && contains(b[0], b[1])) {
+    return out;
+  }
   const double dx = b[0] - a[0], dy = b[1] - a[1];
   const auto keep = [&](double t) {
     if (t > 0.0 && t < 1.0) {
