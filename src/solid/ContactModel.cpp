@@ -504,6 +504,11 @@ void ContactModel::processNode(std::size_t begin, std::size_t end, std::span<con
   // face with its foot inside the face. Being merely behind some face's line is not enough: next to
   // a sharp corner a node outside the body is behind the far flank.
   hits.resize(count);
+  // The faces' geometry is read in face order, scattered over the surface: fetch it all at once
+  // rather than one miss after the other.
+  for (std::size_t c = begin; c < end; ++c) {
+    __builtin_prefetch(&faceGeometry_[static_cast<std::size_t>(candidates_[c].face)]);
+  }
   // Whether the node was in contact at the previous call with a face joined to `face`.
   auto contactNextTo = [&](int face) {
     for (std::size_t c = begin; c < end; ++c) {
