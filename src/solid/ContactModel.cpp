@@ -384,6 +384,23 @@ double ContactModel::nodeStiffnessBound(std::size_t slot, std::span<const double
   return 4.0 * parameters_.penaltyStiffness * tributary[slot] / shortestFace[slot];
 }
 
+void ContactModel::scatterContact(const Candidate &c, std::span<double> forces) const {
+  if (!c.wasActive) {
+    return;
+  }
+  const Face &face = faces_[static_cast<std::size_t>(c.face)];
+  const auto in = 2 * static_cast<std::size_t>(c.node);
+  const auto ia = 2 * static_cast<std::size_t>(face[0]);
+  const auto ib = 2 * static_cast<std::size_t>(face[1]);
+  const double s = c.contactParameter;
+  forces[in] += c.contactForce[0];
+  forces[in + 1] += c.contactForce[1];
+  forces[ia] -= (1.0 - s) * c.contactForce[0];
+  forces[ia + 1] -= (1.0 - s) * c.contactForce[1];
+  forces[ib] -= s * c.contactForce[0];
+  forces[ib + 1] -= s * c.contactForce[1];
+}
+
 void ContactModel::addForces(std::span<const double> positions, std::span<const double> velocities, double dt,
                              std::span<double> forces) {
   const std::size_t values = 2 * nodeCount_;
@@ -464,21 +481,15 @@ void ContactModel::addForces(std::span<const double> positions, std::span<const 
   penaltyEnergy_ = penalty;
   frictionDissipated_ += dissipated;
   activeContacts_ = active;
-  for (const Candidate &c : candidates_) {
-    if (!c.wasActive) {
+  // In candidate order, as before; only the groups with a contact are read (a few hundred of the
+  // tens of thousands late in Example 3, whose pairs would otherwise all be read again here).
+  for (std::size_t g = 0; g < groupTotals_.size(); ++g) {
+    if (groupTotals_[g].activeContacts == 0) {
       continue;
     }
-    const Face &face = faces_[static_cast<std::size_t>(c.face)];
-    const auto in = 2 * static_cast<std::size_t>(c.node);
-    const auto ia = 2 * static_cast<std::size_t>(face[0]);
-    const auto ib = 2 * static_cast<std::size_t>(face[1]);
-    const double s = c.contactParameter;
-    forces[in] += c.contactForce[0];
-    forces[in + 1] += c.contactForce[1];
-    forces[ia] -= (1.0 - s) * c.contactForce[0];
-    forces[ia + 1] -= (1.0 - s) * c.contactForce[1];
-    forces[ib] -= s * c.contactForce[0];
-    forces[ib + 1] -= s * c.contactForce[1];
+    for (std::size_t k = groupStart_[g]; k < groupStart_[g + 1]; ++k) {
+      scatterContact(candidates_[k], forces);
+    }
   }
   for (std::size_t slot = 0; slot < surfaceNodes_.size(); ++slot) {
     const Vec2 p = at(positions, surfaceNodes_[slot]);
