@@ -384,6 +384,20 @@ double ContactModel::nodeStiffnessBound(std::size_t slot, std::span<const double
   return 4.0 * parameters_.penaltyStiffness * tributary[slot] / shortestFace[slot];
 }
 
+int ContactModel::team(std::size_t items, std::size_t fewest) {
+  int threads = 1;
+#if defined(_OPENMP)
+  threads = items > fewest ? (parameters_.threads > 0 ? parameters_.threads : omp_get_max_threads()) : 1;
+#else
+  (void)items;
+  (void)fewest;
+#endif
+  if (scratch_.size() < static_cast<std::size_t>(threads)) {
+    scratch_.resize(static_cast<std::size_t>(threads));
+  }
+  return threads;
+}
+
 void ContactModel::scatterContact(const Candidate &c, std::span<double> forces) const {
   if (!c.wasActive) {
     return;
@@ -442,14 +456,8 @@ void ContactModel::addForces(std::span<const double> positions, std::span<const 
   // Node groups are independent (each owns its candidates' state), so they run in parallel; the
   // forces are scattered afterwards in candidate order, so the result does not depend on threads.
   const auto groups = static_cast<long>(groupStart_.size()) - 1;
-  int threads = 1;
-#if defined(_OPENMP)
   // A few hundred groups already outweigh a parallel region's start (~microseconds).
-  threads = groups > 512 ? (parameters_.threads > 0 ? parameters_.threads : omp_get_max_threads()) : 1;
-#endif
-  if (scratch_.size() < static_cast<std::size_t>(threads)) {
-    scratch_.resize(static_cast<std::size_t>(threads));
-  }
+  const int threads = team(static_cast<std::size_t>(groups), 512);
   // Each group's energies are kept apart and summed in group order, so that the totals, like the
   // forces, do not depend on which thread took which group.
   groupTotals_.assign(static_cast<std::size_t>(groups), NodeTotals{});

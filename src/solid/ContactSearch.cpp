@@ -54,13 +54,7 @@ void ContactModel::search(std::span<const double> positions) {
   // Threads take contiguous runs of slots and their pairs are joined in slot order: the list is the
   // one a single thread finds (a shattered block's search is thousands of slots).
   const std::size_t slots = surfaceNodes_.size();
-  int threads = 1;
-#if defined(_OPENMP)
-  threads = slots > 4096 ? (parameters_.threads > 0 ? parameters_.threads : omp_get_max_threads()) : 1;
-#endif
-  if (scratch_.size() < static_cast<std::size_t>(threads)) {
-    scratch_.resize(static_cast<std::size_t>(threads));
-  }
+  const int threads = team(slots, 4096);
 #if defined(_OPENMP)
 #pragma omp parallel num_threads(threads)
 #endif

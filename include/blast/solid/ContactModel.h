@@ -167,6 +167,9 @@ private:
   // Appends the pair (slot, f) to `out` unless excluded or beyond the search radius.
   void addCandidate(std::span<const double> positions, std::size_t slot, std::size_t f, double reach,
                     std::vector<Candidate> &out) const;
+  // The threads for a loop over `items` (one below `fewest`, else the solid's), each with its
+  // scratch.
+  int team(std::size_t items, std::size_t fewest);
   // A pair's contact force on its node and the reaction on its face's nodes (none out of contact).
   void scatterContact(const Candidate &c, std::span<double> forces) const;
   // groupStart_ from candidates_ (sorted by node).
