@@ -264,9 +264,10 @@ struct NetworkIntegrator::Impl {
       throw SolverError("could not create the sparse KLU linear solver");
     }
     // AMD (on A + A^T) rather than SUNDIALS' default COLAMD: the Jacobian's pattern is symmetric
-    // (a conduit couples both its chambers both ways), and a hub chamber joined to many crack
-    // chambers is ordered last. Coupled Example 3 at 0.3 ms (183 states, 2415 entries): 1364
-    // entries in L against 5593 with COLAMD, and each refactorisation costs accordingly.
+    // but for the vented-mass and -energy rows (a conduit couples both its chambers both ways),
+    // and a hub chamber joined to many crack chambers is ordered last. Coupled Example 3 at 0.3 ms (183
+    // states, 2415 entries): 1364 entries in L against 5593 with COLAMD, and each refactorisation costs
+    // accordingly.
     if (SUNLinSol_KLUSetOrdering(solver, 0) != SUNLS_SUCCESS) {
       SUNLinSolFree(solver);
       SUNMatDestroy(matrix);
