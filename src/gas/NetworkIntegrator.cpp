@@ -265,9 +265,9 @@ struct NetworkIntegrator::Impl {
     }
     // AMD (on A + A^T) rather than SUNDIALS' default COLAMD: the Jacobian's pattern is symmetric
     // but for the vented-mass and -energy rows (a conduit couples both its chambers both ways),
-    // and a hub chamber joined to many crack chambers is ordered last. Coupled Example 3 at 0.3 ms (183
-    // states, 2415 entries): 1364 entries in L against 5593 with COLAMD, and each refactorisation costs
-    // accordingly.
+    // and a hub chamber joined to many crack chambers is ordered last. Coupled Example 3 at
+    // 0.3 ms (183 states, 2415 entries): 1364 entries in L against 5593 with COLAMD, and each
+    // refactorisation costs accordingly.
     if (SUNLinSol_KLUSetOrdering(solver, 0) != SUNLS_SUCCESS) {
       SUNLinSolFree(solver);
       SUNMatDestroy(matrix);
