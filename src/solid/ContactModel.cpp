@@ -7,7 +7,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <numbers>
 #include <string>
 #include <tuple>
 
@@ -341,47 +340,6 @@ bool ContactModel::closedTwinVee(int slot, int face, int end, std::span<const do
     }
   }
   return false;
-}
-
-void ContactModel::computeTributary(std::span<const double> positions, std::vector<double> &tributary,
-                                    std::vector<double> &shortestFace,
-                                    std::vector<FaceGeometry> *geometry) const {
-  std::fill(tributary.begin(), tributary.end(), 0.0);
-  std::fill(shortestFace.begin(), shortestFace.end(), std::numeric_limits<double>::infinity());
-  if (geometry != nullptr) {
-    geometry->resize(faces_.size());
-  }
-  for (std::size_t f = 0; f < faces_.size(); ++f) {
-    const Face &face = faces_[f];
-    const Vec2 a = at(positions, face[0]);
-    const Vec2 b = at(positions, face[1]);
-    const double length = std::sqrt((b.x - a.x) * (b.x - a.x) + (b.y - a.y) * (b.y - a.y));
-    if (geometry != nullptr) {
-      (*geometry)[f] = FaceGeometry{a.x, a.y, b.x - a.x, b.y - a.y, length};
-    }
-    const auto slotA = static_cast<std::size_t>(nodeSlot_[static_cast<std::size_t>(face[0])]);
-    const auto slotB = static_cast<std::size_t>(nodeSlot_[static_cast<std::size_t>(face[1])]);
-    if (parameters_.axisymmetric) {
-      // Ring area of the half face next to each node: 2 pi (L/2) (mean radius of that half).
-      const double ra = std::max(a.x, 0.0);
-      const double rb = std::max(b.x, 0.0);
-      tributary[slotA] += std::numbers::pi * length * (3.0 * ra + rb) / 4.0;
-      tributary[slotB] += std::numbers::pi * length * (3.0 * rb + ra) / 4.0;
-    } else {
-      tributary[slotA] += 0.5 * length;
-      tributary[slotB] += 0.5 * length;
-    }
-    shortestFace[slotA] = std::min(shortestFace[slotA], length);
-    shortestFace[slotB] = std::min(shortestFace[slotB], length);
-  }
-}
-
-double ContactModel::nodeStiffnessBound(std::size_t slot, std::span<const double> tributary,
-                                        std::span<const double> shortestFace) const {
-  if (!(shortestFace[slot] > 0.0) || !std::isfinite(shortestFace[slot])) {
-    return 0.0;
-  }
-  return 4.0 * parameters_.penaltyStiffness * tributary[slot] / shortestFace[slot];
 }
 
 int ContactModel::team(std::size_t items, std::size_t fewest) {
@@ -766,43 +724,6 @@ void ContactModel::processNode(std::size_t begin, std::size_t end, std::span<con
     ++totals.activeContacts;
   }
   totals.frictionDissipated += -workOnBodies - (storedAfter - storedBefore);
-}
-
-double ContactModel::maxNodalStiffness() const {
-  return maxNodalStiffness_;
-}
-
-double ContactModel::maxNodalStiffness(std::span<const double> positions) const {
-  if (positions.size() < 2 * nodeCount_) {
-    throw Error("contact: positions need 2 values per node");
-  }
-  std::vector<double> tributary(surfaceNodes_.size());
-  std::vector<double> shortest(surfaceNodes_.size());
-  computeTributary(positions, tributary, shortest);
-  double k = 0.0;
-  for (std::size_t slot = 0; slot < surfaceNodes_.size(); ++slot) {
-    k = std::max(k, nodeStiffnessBound(slot, tributary, shortest));
-  }
-  return k;
-}
-
-double ContactModel::stableTimeStep(std::span<const double> positions,
-                                    std::span<const double> nodeMass) const {
-  if (positions.size() < 2 * nodeCount_ || nodeMass.size() < nodeCount_) {
-    throw Error("contact: positions need 2 values and masses 1 value per node");
-  }
-  std::vector<double> tributary(surfaceNodes_.size());
-  std::vector<double> shortest(surfaceNodes_.size());
-  computeTributary(positions, tributary, shortest);
-  double step = std::numeric_limits<double>::infinity();
-  for (std::size_t slot = 0; slot < surfaceNodes_.size(); ++slot) {
-    const double k = nodeStiffnessBound(slot, tributary, shortest);
-    const double m = nodeMass[static_cast<std::size_t>(surfaceNodes_[slot])];
-    if (k > 0.0 && m > 0.0) {
-      step = std::min(step, 2.0 / std::sqrt(k / m));
-    }
-  }
-  return step;
 }
 
 double ContactModel::frictionDissipated() const {
