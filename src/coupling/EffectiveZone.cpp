@@ -3,7 +3,9 @@
 #include "blast/core/Error.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <span>
 #include <sstream>
 
 namespace blast::coupling {
@@ -30,7 +32,7 @@ EffectiveZone EffectiveZone::rectangle(std::array<double, 2> lower, std::array<d
   EffectiveZone zone;
   zone.shape_ = Shape::rectangle;
   zone.vertices_ = {lower, upper};
-  zone.corners_ = {lower, {upper[0], lower[1]}, upper, {lower[0], upper[1]}};
+  zone.rectangleCorners_ = {lower, {upper[0], lower[1]}, upper, {lower[0], upper[1]}};
   return zone;
 }
 
@@ -41,7 +43,6 @@ EffectiveZone EffectiveZone::polygon(std::vector<std::array<double, 2>> vertices
   EffectiveZone zone;
   zone.shape_ = Shape::polygon;
   zone.vertices_ = std::move(vertices);
-  zone.corners_ = zone.vertices_;
   return zone;
 }
 
@@ -101,7 +102,9 @@ SegmentInZone EffectiveZone::clip(std::array<double, 2> a, std::array<double, 2>
       keep((-qb + root) / (2.0 * qa));
     }
   } else {
-    const auto &corners = corners_;
+    const std::span<const std::array<double, 2>> corners =
+        shape_ == Shape::rectangle ? std::span<const std::array<double, 2>>(rectangleCorners_)
+                                   : std::span<const std::array<double, 2>>(vertices_);
     // a + t d = p + s e; each corner counted once (s in [0, 1)).
     for (std::size_t i = 0; i < corners.size(); ++i) {
       const auto &p = corners[i];

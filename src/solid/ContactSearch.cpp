@@ -60,14 +60,14 @@ void ContactModel::search(std::span<const double> positions) {
 #endif
   {
     std::size_t thread = 0;
-    std::size_t team = 1;
+    std::size_t teamSize = 1;
 #if defined(_OPENMP)
     thread = static_cast<std::size_t>(omp_get_thread_num());
-    team = static_cast<std::size_t>(omp_get_num_threads());
+    teamSize = static_cast<std::size_t>(omp_get_num_threads());
 #endif
     std::vector<Candidate> &found = scratch_[thread].found;
     found.clear();
-    for (std::size_t slot = slots * thread / team; slot < slots * (thread + 1) / team; ++slot) {
+    for (std::size_t slot = slots * thread / teamSize; slot < slots * (thread + 1) / teamSize; ++slot) {
       const Vec2 p = at(positions, surfaceNodes_[slot]);
       const std::size_t first = found.size();
       grid_.forEachBoxContaining(p.x, p.y,

@@ -54,16 +54,15 @@ CrackNetwork crackTopology(std::span<const int> failedEdges, const MeshEdges &ed
       }
     }
   }
-  const auto facesAt = [&](int node) {
-    const auto m = static_cast<std::size_t>(meshNode[node]);
+  const auto facesAtMesh = [&](std::size_t m) {
     return std::span<const int>(facesAtMeshNode)
         .subspan(static_cast<std::size_t>(firstAtMeshNode[m]),
                  static_cast<std::size_t>(firstAtMeshNode[m + 1] - firstAtMeshNode[m]));
   };
-  for (std::size_t m = 0; m + 1 < firstAtMeshNode.size(); ++m) {
-    for (int k = firstAtMeshNode[m] + 1; k < firstAtMeshNode[m + 1]; ++k) {
-      detail::unite(parent, facesAtMeshNode[static_cast<std::size_t>(firstAtMeshNode[m])],
-                    facesAtMeshNode[static_cast<std::size_t>(k)]);
+  for (std::size_t m = 0; m < meshNodeGroups.size(); ++m) {
+    const auto list = facesAtMesh(m);
+    for (std::size_t k = 1; k < list.size(); ++k) {
+      detail::unite(parent, list[0], list[k]);
     }
   }
   std::vector<int> crackOf(count, -1);
@@ -113,7 +112,7 @@ CrackNetwork crackTopology(std::span<const int> failedEdges, const MeshEdges &ed
       const int i = frontier[head];
       crack.orderedFaces.push_back(i);
       for (int node : network.faces[i].sideA) {
-        for (int j : facesAt(node)) {
+        for (int j : facesAtMesh(static_cast<std::size_t>(meshNode[node]))) {
           if (distance[j] < 0) {
             distance[j] = distance[i] + 1;
             frontier.push_back(j);

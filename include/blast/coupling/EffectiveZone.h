@@ -41,8 +41,8 @@ private:
   Shape shape_ = Shape::everywhere;
   std::array<double, 2> center_{};
   double radius_ = 0.0;
-  std::vector<std::array<double, 2>> vertices_; // polygon, or the rectangle's two corners
-  std::vector<std::array<double, 2>> corners_;  // the outline's corners in order (clip's edges)
+  std::vector<std::array<double, 2>> vertices_;             // polygon, or the rectangle's two corners
+  std::array<std::array<double, 2>, 4> rectangleCorners_{}; // in order round the outline (clip's edges)
 };
 
 // The opening at each end of each crack face as one number per pair of side nodes: the mean of the
