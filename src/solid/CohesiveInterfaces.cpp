@@ -27,6 +27,7 @@ int CohesiveInterfaces::insert(const MeshEdges &edges, int edge, double length0,
   face.maxOpening = {face.initialOpening, face.initialOpening};
   faces_.push_back(face);
   cached_.emplace_back();
+  handedOver_.push_back(0);
   link(faces_.size() - 1, edges);
   cacheLaw(faces_.size() - 1);
   // The preloaded initial branch stores f_t d0 / 2 per area at insertion: booked as work done
@@ -47,6 +48,7 @@ int CohesiveInterfaces::addJoint(const MeshEdges &edges, int edge, double length
   face.separated = true;
   faces_.push_back(face);
   cached_.emplace_back();
+  handedOver_.push_back(0);
   link(faces_.size() - 1, edges);
   cacheLaw(faces_.size() - 1);
   return static_cast<int>(faces_.size()) - 1;
@@ -103,13 +105,24 @@ CohesiveInterfaces::Changes CohesiveInterfaces::addForces(std::span<const double
   const double critical = law_ ? law_->criticalOpening() : 0.0;
   const double handOverGap = 0.1; // of the face length
   constexpr std::size_t block = 256;
+  constexpr std::size_t prefetchAhead = 16;
   for (std::size_t first = part * block; first < faces_.size(); first += parts * block) {
     const std::size_t last = std::min(faces_.size(), first + block);
     for (std::size_t i = first; i < last; ++i) {
-      auto &face = faces_[i];
-      if (face.handedOver) {
+      if (i + prefetchAhead < last) {
+        // The end nodes of a face are scattered over the node arrays (copies are appended as edges
+        // fail): fetch a later face's positions and forces while this one computes.
+        for (const auto &end : cached_[i + prefetchAhead].ends) {
+          __builtin_prefetch(&x[2 * static_cast<std::size_t>(end[0])]);
+          __builtin_prefetch(&x[2 * static_cast<std::size_t>(end[1])]);
+          __builtin_prefetch(&force[2 * static_cast<std::size_t>(end[0])], 1);
+          __builtin_prefetch(&force[2 * static_cast<std::size_t>(end[1])], 1);
+        }
+      }
+      if (handedOver_[i] != 0) {
         continue;
       }
+      auto &face = faces_[i];
       auto &cached = cached_[i];
       const auto &ends = cached.ends;
       // A zipped end (node not yet duplicated) holds the insertion preload and no force.
@@ -182,6 +195,7 @@ CohesiveInterfaces::Changes CohesiveInterfaces::addForces(std::span<const double
         changes.separated = true;
       } else if (face.separated && apart) {
         face.handedOver = true;
+        handedOver_[i] = 1;
         face.stored = {0.0, 0.0};
         changes.handedOver = true;
       }
@@ -193,10 +207,10 @@ CohesiveInterfaces::Changes CohesiveInterfaces::addForces(std::span<const double
 bool CohesiveInterfaces::addSpringStiffness(std::span<double> stiffness) const {
   bool anySpring = false;
   for (std::size_t i = 0; i < faces_.size(); ++i) {
-    const auto &face = faces_[i];
-    if (face.handedOver) {
+    if (handedOver_[i] != 0) {
       continue; // separated faces keep their pair penalty until handed over to contact
     }
+    const auto &face = faces_[i];
     for (int k = 0; k < 2; ++k) {
       const auto [p, q] = cached_[i].ends[k];
       if (p == q) {
@@ -213,6 +227,7 @@ bool CohesiveInterfaces::addSpringStiffness(std::span<double> stiffness) const {
 
 void CohesiveInterfaces::handOver(std::size_t i) {
   faces_[i].handedOver = true;
+  handedOver_[i] = 1;
   faces_[i].stored = {0.0, 0.0};
 }
 
@@ -230,8 +245,10 @@ void CohesiveInterfaces::restore(std::vector<CohesiveInterface> faces, double in
   faces_ = std::move(faces);
   insertionEnergy_ = insertionEnergy;
   cached_.assign(faces_.size(), Cached{});
+  handedOver_.resize(faces_.size());
   for (std::size_t i = 0; i < faces_.size(); ++i) {
     cacheLaw(i);
+    handedOver_[i] = faces_[i].handedOver ? 1 : 0;
   }
 }
 

@@ -311,14 +311,14 @@ double SolidModel::criticalTimeStep() const {
 
 void SolidModel::updateTimeStep(bool contactChanged) {
   // The cohesive springs' stiffness at each node (StableTimeStep.h).
-  std::vector<double> springStiffness(mass_.size(), 0.0);
-  const bool anySpring = interfaces_.addSpringStiffness(springStiffness);
+  springStiffness_.assign(mass_.size(), 0.0);
+  const bool anySpring = interfaces_.addSpringStiffness(springStiffness_);
   if (contact_ && contactChanged) {
     contactTimeStep_ = contact_->stableTimeStep(x_, mass_);
   }
   stableTimeStep_ =
       combinedTimeStep(settings_.timeStepSafety, elementTimeStep_,
-                       anySpring ? springFrequencySquared(springStiffness, mass_) : 0.0, contactTimeStep_);
+                       anySpring ? springFrequencySquared(springStiffness_, mass_) : 0.0, contactTimeStep_);
 }
 
 // ----------------------------------------------------------------------------------------------
@@ -335,7 +335,16 @@ SolidModel::Inversion SolidModel::elementForces(std::size_t begin, std::size_t e
   const auto *lame = lame_.data();
   auto *stress = StoreStress ? stress_.data() : nullptr;
   const char *eroded = eroded_.data();
+  constexpr std::size_t prefetchAhead = 16;
   for (std::size_t t = begin; t < end; ++t) {
+    if (t + prefetchAhead < end) {
+      // Once edges fail, a triangle's nodes are copies appended far from its neighbours' nodes:
+      // fetch a later triangle's positions and forces while this one computes.
+      for (const int n : tris[t + prefetchAhead]) {
+        __builtin_prefetch(&x[2 * static_cast<std::size_t>(n)]);
+        __builtin_prefetch(&force[2 * static_cast<std::size_t>(n)], 1);
+      }
+    }
     if (eroded[t] != 0) {
       continue;
     }
@@ -756,8 +765,8 @@ void SolidModel::updateContactSurface() {
   for (std::size_t e = 0; e < topo_.edgeTriangle.size(); ++e) {
     const auto &pair = topo_.edgeTriangle[e];
     const bool free = pair[1] < 0;
-    const bool separated =
-        !free && topo_.edgeInterface[e] >= 0 && interfaces_[topo_.edgeInterface[e]].handedOver;
+    const bool separated = !free && topo_.edgeInterface[e] >= 0 &&
+                           interfaces_.handedOver(static_cast<std::size_t>(topo_.edgeInterface[e]));
     if (!free && !separated) {
       continue;
     }

@@ -66,6 +66,10 @@ public:
   // Eroded debris: the face leaves the pair's penalty, its stored energy goes with the debris.
   void handOver(std::size_t i);
 
+  // Whether face i has been handed over to general contact (faces()[i].handedOver, read without
+  // touching the face's state).
+  [[nodiscard]] bool handedOver(std::size_t i) const { return handedOver_[i] != 0; }
+
   [[nodiscard]] double criticalOpening() const;                     // infinite without fracture (joints only)
   [[nodiscard]] double damage(const CohesiveInterface &face) const; // max opening / critical; 1 separated
   [[nodiscard]] double insertionEnergy() const { return insertionEnergy_; }
@@ -96,6 +100,9 @@ private:
   std::optional<CohesiveLaw> law_; // with fracture; joints need none
   std::vector<CohesiveInterface> faces_;
   std::vector<Cached> cached_;
+  // faces_[i].handedOver, one byte per face: the per-step loops skip handed-over faces (most of a
+  // shattered block's) without loading their state.
+  std::vector<char> handedOver_;
   double insertionEnergy_ = 0.0;
 };
 

@@ -243,8 +243,9 @@ private:
   bool fragmentsDirty_ = false;
   int threads_ = 1;
   double minimumMass_ = 0.0;
-  std::vector<char> flagged_; // insertion candidates (scratch)
-  std::vector<char> eroded_;  // per triangle
+  std::vector<char> flagged_;           // insertion candidates (scratch)
+  std::vector<double> springStiffness_; // the cohesive springs' stiffness at each node (scratch)
+  std::vector<char> eroded_;            // per triangle
   std::vector<int> erodedNodes_;
   std::vector<std::size_t> debris_; // free debris to erode at the end of the step
   double erodedEnergy_ = 0.0;
