@@ -89,9 +89,11 @@ void ContactModel::setSurface(std::vector<Face> faces, std::vector<int> faceFrag
   // buffer since): the next call then only searches around what changed, unless most did.
   const bool incremental =
       !searchNeeded_ && !incrementalPending_ && searches_ > 0 && 4 * addedFaces.size() < faces.size();
-  std::vector<Candidate> kept;
-  kept.reserve(candidates_.size());
-  for (Candidate c : candidates_) {
+  // The kept pairs are compacted in place (a copy of the whole list per surface change was most of
+  // this call, the new list's memory touched for the first time).
+  std::size_t kept = 0;
+  for (std::size_t k = 0; k < candidates_.size(); ++k) {
+    Candidate &c = candidates_[k];
     if (!c.wasActive && !(c.initialDepth > 0.0)) {
       if (!incremental) {
         continue; // an allowance must survive, or the pair would reappear at its full depth
@@ -104,19 +106,19 @@ void ContactModel::setSurface(std::vector<Face> faces, std::vector<int> faceFrag
     const int now = newFaceOfOld[static_cast<std::size_t>(c.face)];
     if (now >= 0 && static_cast<std::size_t>(c.node) < nodeCount) {
       c.face = now;
-      kept.push_back(c);
+      candidates_[kept++] = c;
     } else if (c.stickStiffness > 0.0) {
       frictionDissipated_ += 0.5 * c.stickForce * c.stickForce / c.stickStiffness;
     }
   }
+  candidates_.resize(kept);
   // Faces are listed in the edge table's order, so the kept pairs mostly keep theirs.
   const auto byNodeAndFace = [](const Candidate &a, const Candidate &b) {
     return std::tie(a.node, a.face) < std::tie(b.node, b.face);
   };
-  if (!std::is_sorted(kept.begin(), kept.end(), byNodeAndFace)) {
-    std::sort(kept.begin(), kept.end(), byNodeAndFace);
+  if (!std::is_sorted(candidates_.begin(), candidates_.end(), byNodeAndFace)) {
+    std::sort(candidates_.begin(), candidates_.end(), byNodeAndFace);
   }
-  candidates_ = std::move(kept);
   facesByNodes_ = std::move(newFaceByNodes);
 
   faces_ = std::move(faces);

@@ -106,19 +106,21 @@ void SurfaceLoads::addForces(const State &state, bool accumulateWork, bool repla
     push(a, b, fx, fy, ax, ay, lf.account);
   }
   if (crackPressure_) {
+    const auto idle = [](const LoadAccount &account) {
+      return account.previousForce[0] == 0.0 && account.previousForce[1] == 0.0 &&
+             account.previousArea[0] == 0.0 && account.previousArea[1] == 0.0;
+    };
     for (std::size_t i = 0; i < state.interfaces.size(); ++i) {
+      // Idle faces first, on what is read in face order (most cracks hold no gas): the face's edge
+      // and triangles lie scattered.
+      const double p = crackPressure_(state.time, static_cast<int>(i));
+      if (p == 0.0 && idle(crackLoads_[i][0]) && idle(crackLoads_[i][1])) {
+        continue; // no load now nor over the last step: no force, work or swept volume to add
+      }
       const auto &face = state.interfaces[i];
       const auto &tri = state.topology.edgeTriangle[face.edge];
       if (state.eroded[tri[0]] != 0 || state.eroded[tri[1]] != 0) {
         continue; // no crack left there: the network reports it closed
-      }
-      const double p = crackPressure_(state.time, static_cast<int>(i));
-      const auto idle = [](const LoadAccount &account) {
-        return account.previousForce[0] == 0.0 && account.previousForce[1] == 0.0 &&
-               account.previousArea[0] == 0.0 && account.previousArea[1] == 0.0;
-      };
-      if (p == 0.0 && idle(crackLoads_[i][0]) && idle(crackLoads_[i][1])) {
-        continue; // no load now nor over the last step: no force, work or swept volume to add
       }
       const auto sideA = state.topology.edgeNodes(tri[0], state.topology.edgeLocal[face.edge][0]);
       const auto sideB = state.topology.edgeNodes(tri[1], state.topology.edgeLocal[face.edge][1]);
@@ -163,16 +165,24 @@ std::vector<PressureWork> SurfaceLoads::pressureWork(const State &state, int gro
 std::vector<PressureWork> SurfaceLoads::crackPressureWork(const State &state) const {
   std::vector<PressureWork> work(state.interfaces.size());
   for (std::size_t i = 0; i < state.interfaces.size(); ++i) {
+    const auto &accounts = crackLoads_[i];
+    for (const auto &account : accounts) {
+      work[i].work += account.total.work;
+      work[i].sweptVolume += account.total.sweptVolume;
+    }
+    const auto unloaded = [](const LoadAccount &account) {
+      return account.previousArea[0] == 0.0 && account.previousArea[1] == 0.0;
+    };
+    if (unloaded(accounts[0]) && unloaded(accounts[1])) {
+      continue; // no area loaded: no swept rate (most faces; their nodes lie scattered)
+    }
     const auto &face = state.interfaces[i];
     const auto &tri = state.topology.edgeTriangle[face.edge];
     const std::array<std::array<int, 2>, 2> sides{
         state.topology.edgeNodes(tri[0], state.topology.edgeLocal[face.edge][0]),
         state.topology.edgeNodes(tri[1], state.topology.edgeLocal[face.edge][1])};
     for (std::size_t side = 0; side < 2; ++side) {
-      const auto &account = crackLoads_[i][side];
-      work[i].work += account.total.work;
-      work[i].sweptVolume += account.total.sweptVolume;
-      work[i].sweptRate += sweptRate(state, account, sides[side][0], sides[side][1]);
+      work[i].sweptRate += sweptRate(state, accounts[side], sides[side][0], sides[side][1]);
     }
   }
   return work;

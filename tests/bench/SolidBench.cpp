@@ -78,7 +78,7 @@ BENCHMARK(BM_FractureContactIntact)
     ->ArgsProduct({{10000, 100000, 1000000}, {1, 2}})
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_FractureContactBreaking)
-    ->ArgsProduct({{5000, 10000, 20000, 100000}, {1, 2}})
+    ->ArgsProduct({{5000, 10000, 20000, 100000, 1000000}, {1, 2}})
     ->Unit(benchmark::kMillisecond)
     ->Iterations(400);
 
