@@ -6,14 +6,24 @@
 #include "blast/io/HistoryFile.h"
 
 #include <catch2/catch.hpp>
-#include <unistd.h>
 
+#include <cctype>
 #include <filesystem>
 #include <fstream>
 
 using namespace blast;
 
 namespace {
+// A folder per test case, the same at every run: CTest runs this file's test cases in parallel
+// (one process each), and a folder per process was left behind by every run.
+std::string testCaseFolder() {
+  std::string name = Catch::getResultCapture().getCurrentTestName();
+  for (char &c : name) {
+    c = std::isalnum(static_cast<unsigned char>(c)) != 0 ? c : '_';
+  }
+  return name.substr(0, 100);
+}
+
 const char *kValid = R"(title: test
 eos: {model: ideal-gas, gamma: 1.4, gas_constant: 287.0}
 chambers:
@@ -27,8 +37,7 @@ output: {interval: 0.001}
 
 std::filesystem::path writeModel(const std::string &name, const std::string &text) {
   // One folder per process: CTest runs the test cases of this file in parallel.
-  const auto dir =
-      std::filesystem::temp_directory_path() / ("blast_gas_model_test_" + std::to_string(::getpid()));
+  const auto dir = std::filesystem::temp_directory_path() / ("blast_gas_model_test_" + testCaseFolder());
   std::filesystem::create_directories(dir);
   const auto path = dir / name;
   std::ofstream(path) << text;
