@@ -20,7 +20,7 @@ std::vector<int> CrackInitiation::failingEdges(const MeshEdges &edges,
   // nor its shear the larger maximum shear: triangles below both bounds cannot fail an edge.
   flagged.assign(edges.triangles.size(), 0);
   long count = 0;
-#pragma omp parallel for reduction(+ : count) schedule(static) num_threads(threads) if (threads > 1 && nt > 20000)
+#pragma omp parallel for reduction(+ : count) schedule(static) num_threads(threads) if (threads > 1 && nt > 4000)
   for (long t = 0; t < nt; ++t) {
     // A triangle whose inner edges have all failed has no edge left to fail (most of a shattered
     // block).
