@@ -109,7 +109,7 @@ CohesiveInterfaces::Changes CohesiveInterfaces::addForces(std::span<const double
   for (std::size_t first = part * block; first < faces_.size(); first += parts * block) {
     const std::size_t last = std::min(faces_.size(), first + block);
     for (std::size_t i = first; i < last; ++i) {
-      if (i + prefetchAhead < last) {
+      if (i + prefetchAhead < last && handedOver_[i + prefetchAhead] == 0) {
         // The end nodes of a face are scattered over the node arrays (copies are appended as edges
         // fail): fetch a later face's positions and forces while this one computes.
         for (const auto &end : cached_[i + prefetchAhead].ends) {

@@ -2,6 +2,7 @@
 // bound on the near-equilibrium regularisation of constant-friction conduits, conservation, and
 // the model-file keys with their checks.
 #include "JacobianCheck.h"
+#include "TestCaseFolder.h"
 #include "blast/core/Error.h"
 #include "blast/gas/ChamberNetwork.h"
 #include "blast/gas/ConduitSolver.h"
@@ -12,7 +13,6 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
-#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -23,16 +23,6 @@
 using namespace blast::gas;
 
 namespace {
-// A folder per test case, the same at every run: CTest runs this file's test cases in parallel
-// (one process each), and a folder per process was left behind by every run.
-std::string testCaseFolder() {
-  std::string name = Catch::getResultCapture().getCurrentTestName();
-  for (char &c : name) {
-    c = std::isalnum(static_cast<unsigned char>(c)) != 0 ? c : '_';
-  }
-  return name.substr(0, 100);
-}
-
 int vessel(ChamberNetwork &net, const std::string &name, double volume, double pressure,
            double temperature = 300.0) {
   ChamberSpec spec;
@@ -144,7 +134,8 @@ output: {interval: 0.005}
 )";
 
 std::string errorOf(const std::string &text) {
-  const auto dir = std::filesystem::temp_directory_path() / ("blast_crack_model_test_" + testCaseFolder());
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("blast_crack_model_test_" + blast::test::testCaseFolder());
   std::filesystem::create_directories(dir);
   const auto path = dir / "crack.yaml";
   std::ofstream(path) << text;

@@ -1,29 +1,19 @@
 // The model-file front end: every key checked, errors located, EOS sets found.
 #include "blast/gas/GasModel.h"
 
+#include "TestCaseFolder.h"
 #include "blast/core/Error.h"
 #include "blast/gas/GasRun.h"
 #include "blast/io/HistoryFile.h"
 
 #include <catch2/catch.hpp>
 
-#include <cctype>
 #include <filesystem>
 #include <fstream>
 
 using namespace blast;
 
 namespace {
-// A folder per test case, the same at every run: CTest runs this file's test cases in parallel
-// (one process each), and a folder per process was left behind by every run.
-std::string testCaseFolder() {
-  std::string name = Catch::getResultCapture().getCurrentTestName();
-  for (char &c : name) {
-    c = std::isalnum(static_cast<unsigned char>(c)) != 0 ? c : '_';
-  }
-  return name.substr(0, 100);
-}
-
 const char *kValid = R"(title: test
 eos: {model: ideal-gas, gamma: 1.4, gas_constant: 287.0}
 chambers:
@@ -36,8 +26,9 @@ output: {interval: 0.001}
 )";
 
 std::filesystem::path writeModel(const std::string &name, const std::string &text) {
-  // One folder per process: CTest runs the test cases of this file in parallel.
-  const auto dir = std::filesystem::temp_directory_path() / ("blast_gas_model_test_" + testCaseFolder());
+  // One folder per test case: CTest runs the test cases of this file in parallel.
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("blast_gas_model_test_" + blast::test::testCaseFolder());
   std::filesystem::create_directories(dir);
   const auto path = dir / name;
   std::ofstream(path) << text;
