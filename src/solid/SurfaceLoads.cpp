@@ -6,6 +6,15 @@
 namespace blast::solid {
 namespace {
 constexpr double pi = 3.14159265358979323846;
+
+// No pressure area over the last step: the face swept no gas volume.
+bool unloaded(const LoadAccount &account) {
+  return account.previousArea[0] == 0.0 && account.previousArea[1] == 0.0;
+}
+// Neither force nor pressure area over the last step.
+bool idle(const LoadAccount &account) {
+  return unloaded(account) && account.previousForce[0] == 0.0 && account.previousForce[1] == 0.0;
+}
 } // namespace
 
 void SurfaceLoads::addFaces(std::span<const std::array<int, 2>> faces) {
@@ -106,10 +115,6 @@ void SurfaceLoads::addForces(const State &state, bool accumulateWork, bool repla
     push(a, b, fx, fy, ax, ay, lf.account);
   }
   if (crackPressure_) {
-    const auto idle = [](const LoadAccount &account) {
-      return account.previousForce[0] == 0.0 && account.previousForce[1] == 0.0 &&
-             account.previousArea[0] == 0.0 && account.previousArea[1] == 0.0;
-    };
     for (std::size_t i = 0; i < state.interfaces.size(); ++i) {
       // Idle faces first, on what is read in face order (most cracks hold no gas): the face's edge
       // and triangles lie scattered.
@@ -170,9 +175,6 @@ std::vector<PressureWork> SurfaceLoads::crackPressureWork(const State &state) co
       work[i].work += account.total.work;
       work[i].sweptVolume += account.total.sweptVolume;
     }
-    const auto unloaded = [](const LoadAccount &account) {
-      return account.previousArea[0] == 0.0 && account.previousArea[1] == 0.0;
-    };
     if (unloaded(accounts[0]) && unloaded(accounts[1])) {
       continue; // no area loaded: no swept rate (most faces; their nodes lie scattered)
     }
