@@ -293,6 +293,7 @@ void CoupledSimulation::updateCracks(double t) {
     return;
   }
   const auto cracks = solid_->crackNetwork();
+  const auto gaps = crackEndGaps(cracks);
   const std::vector<int> claimed = std::move(loads_->faceChamber);
   loads_->faceChamber.assign(cracks.faces.size(), -1);
   loads_->faceShare.assign(cracks.faces.size(), 0.0);
@@ -301,7 +302,7 @@ void CoupledSimulation::updateCracks(double t) {
     auto &state = states_[c];
     if (coupling.cracks == CrackFlow::conduits) {
       auto &chambers = *crackChambers_[c];
-      chambers.update(*solid_, cracks, *network_, t, claimed, loads_->faceChamber, loads_->faceShare);
+      chambers.update(*solid_, cracks, gaps, *network_, t, claimed, loads_->faceChamber, loads_->faceShare);
       state.crackVolume = chambers.totalVolume();
       state.crackLength = chambers.reachedLength();
       state.cracks = chambers.openCracks();
@@ -374,6 +375,7 @@ void CoupledSimulation::updateCracks(double t) {
 }
 
 void CoupledSimulation::joinCracks(double t) {
+  const auto start = Clock::now();
   for (auto &lumped : lumped_) {
     lumped.resetJoined();
   }
@@ -386,6 +388,7 @@ void CoupledSimulation::joinCracks(double t) {
     network_->setExternalVolume(driven_[d], t, volumes_[d], 0.0);
   }
   integrator_->restart(); // new crack chambers join the state; the step loads the solid after
+  crackSeconds_ += seconds(start);
 }
 
 void CoupledSimulation::takeCrackVolumes(std::vector<double> &volumes) const {

@@ -1,5 +1,7 @@
 #include "blast/coupling/CrackChambers.h"
 
+#include "blast/core/Error.h"
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -114,8 +116,13 @@ void CrackChambers::moveWalls(std::span<const double> sweptVolume) {
 }
 
 void CrackChambers::update(const solid::SolidModel &solid, const solid::CrackNetwork &cracks,
-                           gas::ChamberNetwork &network, double t, std::span<const int> claimed,
-                           std::vector<int> &faceChamber, std::vector<double> &faceShare) {
+                           std::span<const std::array<double, 2>> gaps, gas::ChamberNetwork &network,
+                           double t, std::span<const int> claimed, std::vector<int> &faceChamber,
+                           std::vector<double> &faceShare) {
+  if (gaps.size() != cracks.faces.size()) {
+    throw Error("coupling: " + std::to_string(gaps.size()) + " crack end gaps for " +
+                std::to_string(cracks.faces.size()) + " crack faces");
+  }
   const auto x = solid.positions();
   const bool axisymmetric = solid.settings().analysis == solid::Analysis::Axisymmetric;
   const double thickness = solid.settings().thickness;
@@ -141,19 +148,24 @@ void CrackChambers::update(const solid::SolidModel &solid, const solid::CrackNet
   }
   owner_.resize(std::max(owner_.size(), edges), -1);
   counted_.resize(edges);
-  std::vector<int> faceOfEdge(edges, -1);
+  // The arrays below are kept from one update to the next (a coupled run updates after every
+  // macro step), each left as a fresh one would be.
+  auto &faceOfEdge = faceOfEdge_;
+  faceOfEdge.assign(edges, -1);
   for (std::size_t i = 0; i < cracks.faces.size(); ++i) {
     faceOfEdge[static_cast<std::size_t>(cracks.faces[i].edge)] = static_cast<int>(i);
   }
   std::map<std::pair<int, int>, int> junction; // chambers joined by a merge -> the face where they meet
-  std::vector<Counted> counted(edges);         // faces the gas reaches now
+  auto &counted = countedNext_;                // faces the gas reaches now
+  counted.resize(edges);
   std::vector<int> countedEdges;
+  countedEdges.reserve(countedEdges_.size());
   const auto meshNode = solid.meshNodes();
   // Per mesh node, within one crack: the first owner whose face touches it, and that face.
-  std::vector<std::pair<int, int>> meeting(meshNode.size(), {-1, -1});
-  std::vector<std::size_t> met;
+  auto &meeting = meeting_;
+  meeting.resize(std::max(meeting.size(), meshNode.size()), {-1, -1});
+  auto &met = met_;
   const auto ownerOf = [&](const solid::CrackFace &f) { return owner_[static_cast<std::size_t>(f.edge)]; };
-  const auto gaps = crackEndGaps(cracks);
   for (const auto &crack : cracks.cracks) {
     if (!crack.touches(group_) || crack.orderedFaces.empty()) {
       continue;
@@ -272,7 +284,14 @@ void CrackChambers::update(const solid::SolidModel &solid, const solid::CrackNet
       chambers_[static_cast<std::size_t>(counted_[k].owner)].retained += std::max(counted_[k].volume, 0.0);
     }
   }
-  counted_ = std::move(counted);
+  for (const std::size_t node : met) {
+    meeting[node] = {-1, -1};
+  }
+  met.clear();
+  std::swap(counted_, counted);
+  for (const int edge : countedEdges_) {
+    counted[static_cast<std::size_t>(edge)] = {}; // the next update's fresh array
+  }
   countedEdges_ = std::move(countedEdges);
   // Each chamber's own mouth: the face it started from.
   for (std::size_t k = 0; k < chambers_.size(); ++k) {

@@ -14,7 +14,7 @@ namespace {
 void BM_CoupledExample3(benchmark::State &state) {
   const std::string model = std::string(BLAST_SOURCE_DIR) + "/models/example3-coupled.yaml";
   const double endTime = static_cast<double>(state.range(0)) * 1e-6;
-  double solid = 0.0, gas = 0.0, coupling = 0.0;
+  double solid = 0.0, gas = 0.0, coupling = 0.0, cracks = 0.0;
   long steps = 0;
   for (auto _ : state) {
     const auto root = blast::io::InputNode::loadFile(model, {"solver.end_time=" + std::to_string(endTime)});
@@ -23,6 +23,7 @@ void BM_CoupledExample3(benchmark::State &state) {
     solid = loaded.simulation->solidSeconds();
     gas = loaded.simulation->gasSeconds();
     coupling = loaded.simulation->couplingSeconds();
+    cracks = loaded.simulation->crackSeconds();
     steps = loaded.simulation->macroSteps();
   }
   const auto perStep = [&](double seconds) { return seconds / static_cast<double>(steps); };
@@ -30,6 +31,7 @@ void BM_CoupledExample3(benchmark::State &state) {
   state.counters["solid_us_per_step"] = 1e6 * perStep(solid);
   state.counters["gas_us_per_step"] = 1e6 * perStep(gas);
   state.counters["coupling_us_per_step"] = 1e6 * perStep(coupling);
+  state.counters["cracks_us_per_step"] = 1e6 * perStep(cracks);
   state.counters["coupling_over_solid"] = coupling / solid;
   state.counters["gas_over_solid"] = gas / solid;
 }

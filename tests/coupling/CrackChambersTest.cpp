@@ -95,7 +95,7 @@ TEST_CASE("crack chambers: volumes, merges and vents", "[coupling][cracks]") {
   two.cracks = {crack({0, 1}, group), crack({2, 3}, group)};
   std::vector<int> loaded(two.faces.size(), -1);
   std::vector<double> share(32, 0.0);
-  cracks.update(model, two, network, 0.0, {}, loaded, share);
+  cracks.update(model, two, crackEndGaps(two), network, 0.0, {}, loaded, share);
   REQUIRE(cracks.chambers().size() == 2);
   CHECK(cracks.chambers()[0].volume == Approx(2 * w * l + floor).epsilon(1e-12));
   CHECK(cracks.chambers()[1].volume == Approx(2 * w * l + floor).epsilon(1e-12));
@@ -116,7 +116,7 @@ TEST_CASE("crack chambers: volumes, merges and vents", "[coupling][cracks]") {
                   face(20, inside3, w, l)};
   merged.cracks = {crack({0, 1, 2, 3, 4}, group)};
   loaded.assign(merged.faces.size(), -1);
-  cracks.update(model, merged, network, 1e-6, {}, loaded, share);
+  cracks.update(model, merged, crackEndGaps(merged), network, 1e-6, {}, loaded, share);
   REQUIRE(cracks.chambers().size() == 2);
   CHECK(cracks.chambers()[0].volume == Approx(3 * w * l + floor).epsilon(1e-12));
   CHECK(cracks.chambers()[1].volume == Approx(2 * w * l + floor).epsilon(1e-12));
@@ -138,7 +138,7 @@ TEST_CASE("crack chambers: volumes, merges and vents", "[coupling][cracks]") {
                   face(20, inside3, w, l), face(21, inside3, w, l)};
   vented.cracks = {crack({0, 1, 2}, group), crack({3, 4}, group)};
   loaded.assign(vented.faces.size(), -1);
-  cracks.update(model, vented, network, 2e-6, {}, loaded, share);
+  cracks.update(model, vented, crackEndGaps(vented), network, 2e-6, {}, loaded, share);
   CHECK_FALSE(network.conduitOpen(2));
   // The bridge face is lost, but the chamber keeps its volume and the gas in it (it is not
   // squeezed into the rest); the face out of the zone never counted.
@@ -159,7 +159,7 @@ TEST_CASE("crack chambers: volumes, merges and vents", "[coupling][cracks]") {
   opened.faces[3].opening = {2 * w, 2 * w};
   opened.faces[4].opening = {2 * w, 2 * w};
   loaded.assign(opened.faces.size(), -1);
-  cracks.update(model, opened, network, 3e-6, {}, loaded, share);
+  cracks.update(model, opened, crackEndGaps(opened), network, 3e-6, {}, loaded, share);
   CHECK(cracks.chambers()[1].joined == Approx(0.0).margin(1e-18));
   CHECK(cracks.chambers()[1].volume == Approx(2 * w * l + floor).epsilon(1e-12));
   std::vector<double> swept(32, 0.0); // by failed-edge id
@@ -188,7 +188,7 @@ TEST_CASE("crack chambers: volumes, merges and vents", "[coupling][cracks]") {
   CHECK_FALSE(cracks.holdsGas(12)); // out of the zone
   // The next update joins them anew with the gap between their sides (a free expansion).
   loaded.assign(opened.faces.size(), -1);
-  cracks.update(model, opened, network, 4e-6, {}, loaded, share);
+  cracks.update(model, opened, crackEndGaps(opened), network, 4e-6, {}, loaded, share);
   CHECK(cracks.chambers()[1].volume == Approx(4 * w * l + floor).epsilon(1e-12));
   CHECK(cracks.chambers()[1].joined == Approx(4 * w * l + 0.5 * floor).epsilon(1e-12));
   CHECK(cracks.holdsGas(20));
@@ -233,7 +233,7 @@ TEST_CASE("crack chambers: a face clipped at the effective zone", "[coupling][cr
     CrackChambers cracks(chamber, group, BoundaryPart{}, atmosphere, zone, ramp, 0.02, 1e-9, 1e-3);
     std::vector<int> loaded(1, -1);
     std::vector<double> share(1, 0.0);
-    cracks.update(model, one, network, 0.0, {}, loaded, share);
+    cracks.update(model, one, crackEndGaps(one), network, 0.0, {}, loaded, share);
     REQUIRE(cracks.chambers().size() == 1);
     const auto &c = cracks.chambers()[0];
     CHECK(loaded[0] == c.chamber);

@@ -149,6 +149,9 @@ public:
   [[nodiscard]] double solidSeconds() const { return solidSeconds_; }
   [[nodiscard]] double gasSeconds() const { return gasSeconds_; }
   [[nodiscard]] double couplingSeconds() const { return couplingSeconds_; }
+  // The part of couplingSeconds() spent updating the cracks the gas reaches (their graph, their
+  // chambers and conduits).
+  [[nodiscard]] double crackSeconds() const { return crackSeconds_; }
 
   // After a record: the gas method starts afresh (gas::NetworkIntegrator::restartMethod), so that
   // a restart file written here continues as this run does.
@@ -229,7 +232,7 @@ private:
   // Ordered: sums over a face map go in one order, in a run and in one resumed from its restart file.
   std::vector<LumpedCracks> lumped_; // per coupling, with `cracks: lumped`
   std::vector<double> heldVolumes_;  // Loading::held: the volume the gas keeps until coupling
-  double solidSeconds_ = 0.0, gasSeconds_ = 0.0, couplingSeconds_ = 0.0;
+  double solidSeconds_ = 0.0, gasSeconds_ = 0.0, couplingSeconds_ = 0.0, crackSeconds_ = 0.0;
 };
 
 } // namespace blast::coupling

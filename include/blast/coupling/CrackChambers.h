@@ -18,6 +18,7 @@
 #include "blast/solid/CrackNetwork.h"
 #include "blast/solid/SolidModel.h"
 
+#include <array>
 #include <map>
 #include <span>
 #include <string>
@@ -75,9 +76,10 @@ public:
   // update, may be empty), belongs to another part's gas and is not taken. `faceShare` (per crack
   // face, the same size) gets the share of each face taken that lies in the effective zone: the
   // gas fills and loads only that share (a face across the zone's boundary is clipped there).
-  void update(const solid::SolidModel &solid, const solid::CrackNetwork &cracks, gas::ChamberNetwork &network,
-              double t, std::span<const int> claimed, std::vector<int> &faceChamber,
-              std::vector<double> &faceShare);
+  // `gaps`: crackEndGaps(cracks), shared by every part's update.
+  void update(const solid::SolidModel &solid, const solid::CrackNetwork &cracks,
+              std::span<const std::array<double, 2>> gaps, gas::ChamberNetwork &network, double t,
+              std::span<const int> claimed, std::vector<int> &faceChamber, std::vector<double> &faceShare);
   // The walls of the reached faces moved: `sweptVolume` (m^3, by failed-edge id CrackFace::edge)
   // is the volume each face's sides swept under the gas pressure (the work the solid took from
   // it divided by that pressure).
@@ -120,6 +122,13 @@ private:
   };
   std::vector<Counted> counted_;  // by failed-edge id: the faces the gas reached at the last update
   std::vector<int> countedEdges_; // their ids
+  // update()'s scratch: the face of each failed-edge id, the next `counted_` (all default), and
+  // per mesh node within one crack the first owner whose face touches it and that face
+  // (all {-1, -1}; `met_` lists those set).
+  std::vector<int> faceOfEdge_;
+  std::vector<Counted> countedNext_;
+  std::vector<std::pair<int, int>> meeting_;
+  std::vector<std::size_t> met_;
   struct Link {
     int conduit = -1;
     bool open = false;
