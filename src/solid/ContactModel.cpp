@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numeric>
 #include <string>
 #include <tuple>
 
@@ -102,23 +103,21 @@ void ContactModel::setSurface(std::vector<Face> faces, std::vector<int> faceFrag
       found.node = c.node;
       found.face = c.face;
       c = found;
+      pairForces_[k] = PairForce{};
     }
     const int now = newFaceOfOld[static_cast<std::size_t>(c.face)];
     if (now >= 0 && static_cast<std::size_t>(c.node) < nodeCount) {
       c.face = now;
+      pairForces_[kept] = pairForces_[k];
       candidates_[kept++] = c;
-    } else if (c.stickStiffness > 0.0) {
-      frictionDissipated_ += 0.5 * c.stickForce * c.stickForce / c.stickStiffness;
+    } else {
+      frictionDissipated_ += stickEnergy(k);
     }
   }
   candidates_.resize(kept);
+  pairForces_.resize(kept);
   // Faces are listed in the edge table's order, so the kept pairs mostly keep theirs.
-  const auto byNodeAndFace = [](const Candidate &a, const Candidate &b) {
-    return std::tie(a.node, a.face) < std::tie(b.node, b.face);
-  };
-  if (!std::is_sorted(candidates_.begin(), candidates_.end(), byNodeAndFace)) {
-    std::sort(candidates_.begin(), candidates_.end(), byNodeAndFace);
-  }
+  sortPairs();
   facesByNodes_ = std::move(newFaceByNodes);
 
   faces_ = std::move(faces);
@@ -186,15 +185,17 @@ void ContactModel::setSurface(std::vector<Face> faces, std::vector<int> faceFrag
     c.slot = nodeSlot_[static_cast<std::size_t>(c.node)];
     c.ownFace = c.slot >= 0 ? pairing(c.slot, c.face) : excluded;
   }
-  std::erase_if(candidates_, [this](const Candidate &c) {
-    if (c.ownFace != excluded) {
-      return false;
+  kept = 0;
+  for (std::size_t k = 0; k < candidates_.size(); ++k) {
+    if (candidates_[k].ownFace == excluded) {
+      frictionDissipated_ += stickEnergy(k);
+      continue;
     }
-    if (c.stickStiffness > 0.0) {
-      frictionDissipated_ += 0.5 * c.stickForce * c.stickForce / c.stickStiffness;
-    }
-    return true;
-  });
+    pairForces_[kept] = pairForces_[k];
+    candidates_[kept++] = candidates_[k];
+  }
+  candidates_.resize(kept);
+  pairForces_.resize(kept);
 
   placeBySlot(searchedNodes, searchedAt, searchPositions_, searched_);
   pendingFaces_.clear();
@@ -271,16 +272,35 @@ int ContactModel::pairing(int slot, int face) const {
   return ownFace;
 }
 
-ContactModel::Candidate ContactModel::openedPair(const Candidate &pair) {
-  Candidate opened;
-  opened.node = pair.node;
-  opened.face = pair.face;
-  opened.slot = pair.slot;
-  opened.ownFace = pair.ownFace;
-  opened.initialDepth = pair.initialDepth;
-  opened.isNew = pair.isNew;
-  opened.previousDepth = pair.previousDepth;
-  return opened;
+void ContactModel::openPair(std::size_t k) {
+  candidates_[k].wasActive = false;
+  pairForces_[k] = PairForce{};
+}
+
+double ContactModel::stickEnergy(std::size_t k) const {
+  const PairForce &f = pairForces_[k];
+  return f.stickStiffness > 0.0 ? 0.5 * f.stickForce * f.stickForce / f.stickStiffness : 0.0;
+}
+
+void ContactModel::sortPairs() {
+  const auto byNodeAndFace = [&](std::size_t a, std::size_t b) {
+    return std::tie(candidates_[a].node, candidates_[a].face) <
+           std::tie(candidates_[b].node, candidates_[b].face);
+  };
+  std::vector<std::size_t> order(candidates_.size());
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  if (std::is_sorted(order.begin(), order.end(), byNodeAndFace)) {
+    return;
+  }
+  std::sort(order.begin(), order.end(), byNodeAndFace);
+  newCandidates_.resize(order.size());
+  newPairForces_.resize(order.size());
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    newCandidates_[k] = candidates_[order[k]];
+    newPairForces_[k] = pairForces_[order[k]];
+  }
+  std::swap(candidates_, newCandidates_);
+  std::swap(pairForces_, newPairForces_);
 }
 
 bool ContactModel::closedVee(int node, int ownFace, int face, std::span<const double> positions) const {
@@ -358,7 +378,8 @@ int ContactModel::team(std::size_t items, std::size_t fewest) {
   return threads;
 }
 
-void ContactModel::scatterContact(const Candidate &c, std::span<double> forces) const {
+void ContactModel::scatterContact(std::size_t k, std::span<double> forces) const {
+  const Candidate &c = candidates_[k];
   if (!c.wasActive) {
     return;
   }
@@ -366,13 +387,14 @@ void ContactModel::scatterContact(const Candidate &c, std::span<double> forces) 
   const auto in = 2 * static_cast<std::size_t>(c.node);
   const auto ia = 2 * static_cast<std::size_t>(face[0]);
   const auto ib = 2 * static_cast<std::size_t>(face[1]);
-  const double s = c.contactParameter;
-  forces[in] += c.contactForce[0];
-  forces[in + 1] += c.contactForce[1];
-  forces[ia] -= (1.0 - s) * c.contactForce[0];
-  forces[ia + 1] -= (1.0 - s) * c.contactForce[1];
-  forces[ib] -= s * c.contactForce[0];
-  forces[ib + 1] -= s * c.contactForce[1];
+  const auto &force = pairForces_[k].contactForce;
+  const double s = pairForces_[k].contactParameter;
+  forces[in] += force[0];
+  forces[in + 1] += force[1];
+  forces[ia] -= (1.0 - s) * force[0];
+  forces[ia + 1] -= (1.0 - s) * force[1];
+  forces[ib] -= s * force[0];
+  forces[ib + 1] -= s * force[1];
 }
 
 void ContactModel::addForces(std::span<const double> positions, std::span<const double> velocities, double dt,
@@ -456,7 +478,7 @@ void ContactModel::addForces(std::span<const double> positions, std::span<const 
       continue;
     }
     for (std::size_t k = groupStart_[g]; k < groupStart_[g + 1]; ++k) {
-      scatterContact(candidates_[k], forces);
+      scatterContact(k, forces);
     }
   }
   for (std::size_t slot = 0; slot < surfaceNodes_.size(); ++slot) {
@@ -644,9 +666,8 @@ void ContactModel::processNode(std::size_t begin, std::size_t end, std::span<con
   // in time, as the central-difference scheme sees it) less the change of the stick springs' energy.
   double storedBefore = 0.0;
   for (std::size_t c = begin; c < end; ++c) {
-    const Candidate &before = candidates_[c];
-    if (before.wasActive && before.stickStiffness > 0.0) {
-      storedBefore += 0.5 * before.stickForce * before.stickForce / before.stickStiffness;
+    if (candidates_[c].wasActive) {
+      storedBefore += stickEnergy(c);
     }
   }
   double workOnBodies = 0.0;
@@ -654,16 +675,17 @@ void ContactModel::processNode(std::size_t begin, std::size_t end, std::span<con
 
   // A node passing onto the adjacent face keeps its stick force (re-expressed along the new face).
   for (std::size_t i = 0; i < count; ++i) {
-    Candidate &now = candidates_[begin + i];
+    const Candidate &now = candidates_[begin + i];
     if (!hits[i].selected || now.wasActive) {
       continue;
     }
     for (std::size_t c = begin; c < end; ++c) {
-      Candidate &before = candidates_[c];
+      const Candidate &before = candidates_[c];
       if (before.wasActive && !isSelected(c) && facesShareNode(before.face, now.face)) {
-        now.stickForce = before.stickForce * dot(tangent(before.face), tangent(now.face));
-        now.previousForce = before.previousForce;
-        before = openedPair(before);
+        PairForce &nowForce = pairForces_[begin + i];
+        nowForce.stickForce = pairForces_[c].stickForce * dot(tangent(before.face), tangent(now.face));
+        nowForce.previousForce = pairForces_[c].previousForce;
+        openPair(c);
         break;
       }
     }
@@ -671,7 +693,7 @@ void ContactModel::processNode(std::size_t begin, std::size_t end, std::span<con
   // Contacts that opened: their force did work over the first half of the step, and the energy of
   // their stick spring is lost to friction.
   for (std::size_t c = begin; c < end; ++c) {
-    Candidate &before = candidates_[c];
+    const Candidate &before = candidates_[c];
     if (before.wasActive && !isSelected(c)) {
       const Face &face = faces_[static_cast<std::size_t>(before.face)];
       const Vec2 a = at(positions, face[0]);
@@ -680,9 +702,9 @@ void ContactModel::processNode(std::size_t begin, std::size_t end, std::span<con
       const double lengthSquared = dot(d, d);
       const Vec2 p0{p.x - a.x, p.y - a.y};
       const double s = lengthSquared > 0.0 ? std::clamp(dot(p0, d) / lengthSquared, 0.0, 1.0) : 0.0;
-      workOnBodies +=
-          0.5 * dot(Vec2{before.previousForce[0], before.previousForce[1]}, relativeMotion(before.face, s));
-      before = openedPair(before);
+      const auto &previous = pairForces_[c].previousForce;
+      workOnBodies += 0.5 * dot(Vec2{previous[0], previous[1]}, relativeMotion(before.face, s));
+      openPair(c);
     }
   }
 
@@ -694,6 +716,7 @@ void ContactModel::processNode(std::size_t begin, std::size_t end, std::span<con
       continue;
     }
     Candidate &contact = candidates_[begin + i];
+    PairForce &force = pairForces_[begin + i];
     const FaceGeometry &g = faceGeometry_[static_cast<std::size_t>(contact.face)];
     const double length = g.length;
     const Vec2 t{g.dx / length, g.dy / length};
@@ -706,22 +729,22 @@ void ContactModel::processNode(std::size_t begin, std::size_t end, std::span<con
 
     // Return mapping: elastic stick trial, capped at the Coulomb limit (slip).
     const Vec2 motion = relativeMotion(contact.face, s);
-    double tangential = contact.stickForce - stickStiffness * dot(motion, t);
+    double tangential = force.stickForce - stickStiffness * dot(motion, t);
     const double limit = mu * normalForce;
     if (std::abs(tangential) > limit) {
       tangential = std::copysign(limit, tangential);
     }
     const Vec2 friction{tangential * t.x, tangential * t.y};
     workOnBodies +=
-        0.5 * dot(Vec2{contact.previousForce[0] + friction.x, contact.previousForce[1] + friction.y}, motion);
+        0.5 * dot(Vec2{force.previousForce[0] + friction.x, force.previousForce[1] + friction.y}, motion);
     storedAfter += 0.5 * tangential * tangential / stickStiffness;
-    contact.stickForce = tangential;
-    contact.stickStiffness = stickStiffness;
-    contact.previousForce = {friction.x, friction.y};
+    force.stickForce = tangential;
+    force.stickStiffness = stickStiffness;
+    force.previousForce = {friction.x, friction.y};
     contact.wasActive = true;
 
-    contact.contactForce = {normalForce * n.x + friction.x, normalForce * n.y + friction.y};
-    contact.contactParameter = s;
+    force.contactForce = {normalForce * n.x + friction.x, normalForce * n.y + friction.y};
+    force.contactParameter = s;
     totals.penaltyEnergy += 0.5 * normalForce * hit.depth + 0.5 * tangential * tangential / stickStiffness;
     ++totals.activeContacts;
   }

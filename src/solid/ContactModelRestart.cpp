@@ -1,10 +1,29 @@
 // The contact's state between two steps in a restart file, and the checks that it fits.
 #include "blast/solid/ContactModel.h"
 
+#include <array>
 #include <string>
 #include <vector>
 
 namespace blast::solid {
+namespace {
+// A candidate pair with its friction state and force, as restart files hold it.
+struct PairRecord {
+  int node = -1;
+  int face = -1;
+  int slot = -1;
+  int ownFace = -1;
+  double stickForce = 0.0;
+  double stickStiffness = 0.0;
+  bool wasActive = false;
+  std::array<double, 2> previousForce{};
+  std::array<double, 2> contactForce{};
+  double contactParameter = 0.0;
+  double initialDepth = 0.0;
+  double previousDepth = 0.0;
+  bool isNew = true;
+};
+} // namespace
 
 void ContactModel::saveState(io::RestartWriter &out, const std::string &prefix) const {
   out.putRecords(prefix + ".faces", faces_);
@@ -26,7 +45,15 @@ void ContactModel::saveState(io::RestartWriter &out, const std::string &prefix) 
   out.putRecords(prefix + ".pending_faces", pendingFaces_);
   out.putRecords(prefix + ".pending_slots", pendingSlots_);
   out.putRecords(prefix + ".boxes", boxes_);
-  out.putRecords(prefix + ".candidates", candidates_);
+  std::vector<PairRecord> pairs(candidates_.size());
+  for (std::size_t k = 0; k < pairs.size(); ++k) {
+    const Candidate &c = candidates_[k];
+    const PairForce &f = pairForces_[k];
+    pairs[k] = {c.node,           c.face,          c.slot,          c.ownFace,      f.stickForce,
+                f.stickStiffness, c.wasActive,     f.previousForce, f.contactForce, f.contactParameter,
+                c.initialDepth,   c.previousDepth, c.isNew};
+  }
+  out.putRecords(prefix + ".candidates", pairs);
   out.put(prefix + ".tributary", tributary_);
   out.put(prefix + ".shortest_face", shortestFace_);
   out.putRecords(prefix + ".group_start", groupStart_);
@@ -57,7 +84,15 @@ void ContactModel::restoreState(const io::RestartReader &in, const std::string &
   pendingFaces_ = in.records<int>(prefix + ".pending_faces");
   pendingSlots_ = in.records<int>(prefix + ".pending_slots");
   boxes_ = in.records<Box>(prefix + ".boxes");
-  candidates_ = in.records<Candidate>(prefix + ".candidates");
+  const auto pairs = in.records<PairRecord>(prefix + ".candidates");
+  candidates_.resize(pairs.size());
+  pairForces_.resize(pairs.size());
+  for (std::size_t k = 0; k < pairs.size(); ++k) {
+    const PairRecord &r = pairs[k];
+    candidates_[k] = {r.node,         r.face,          r.slot,      r.ownFace,
+                      r.initialDepth, r.previousDepth, r.wasActive, r.isNew};
+    pairForces_[k] = {r.stickForce, r.stickStiffness, r.previousForce, r.contactForce, r.contactParameter};
+  }
   tributary_ = in.reals(prefix + ".tributary");
   shortestFace_ = in.reals(prefix + ".shortest_face");
   groupStart_ = in.records<std::size_t>(prefix + ".group_start");

@@ -87,8 +87,10 @@ void ContactModel::search(std::span<const double> positions) {
 
   // Merge the friction state of pairs found again (both lists are sorted by node, then face). A
   // pair in contact is always found again: its distance is below the search radius.
+  newPairForces_.assign(newCandidates_.size(), PairForce{});
   std::size_t j = 0;
-  for (Candidate &c : newCandidates_) {
+  for (std::size_t k = 0; k < newCandidates_.size(); ++k) {
+    Candidate &c = newCandidates_[k];
     while (j < candidates_.size() &&
            std::tie(candidates_[j].node, candidates_[j].face) < std::tie(c.node, c.face)) {
       ++j;
@@ -99,9 +101,11 @@ void ContactModel::search(std::span<const double> positions) {
       c = candidates_[j];
       c.slot = slot;
       c.ownFace = ownFace;
+      newPairForces_[k] = pairForces_[j];
     }
   }
   std::swap(candidates_, newCandidates_);
+  std::swap(pairForces_, newPairForces_);
   groupByNode();
   searchNeeded_ = false;
   ++searches_;
@@ -143,18 +147,32 @@ void ContactModel::searchChanges(std::span<const double> positions) {
   }
   // The new pairs join those kept from the last search (restricted afresh by setSurface), the kept
   // state first where both found a pair.
-  const auto kept = static_cast<std::ptrdiff_t>(candidates_.size());
-  candidates_.insert(candidates_.end(), newCandidates_.begin(), newCandidates_.end());
-  const auto byPair = [](const Candidate &x, const Candidate &y) {
-    return std::tie(x.node, x.face) < std::tie(y.node, y.face);
+  const auto key = [](const Candidate &c) { return std::tie(c.node, c.face); };
+  std::sort(newCandidates_.begin(), newCandidates_.end(),
+            [&](const Candidate &x, const Candidate &y) { return key(x) < key(y); });
+  // Merged by (node, face) into the scratch lists, each pair once.
+  std::vector<Candidate> merged;
+  std::vector<PairForce> mergedForces;
+  merged.reserve(candidates_.size() + newCandidates_.size());
+  mergedForces.reserve(merged.capacity());
+  std::size_t j = 0;
+  const auto append = [&](const Candidate &c, const PairForce &force) {
+    if (merged.empty() || key(merged.back()) != key(c)) {
+      merged.push_back(c);
+      mergedForces.push_back(force);
+    }
   };
-  std::sort(candidates_.begin() + kept, candidates_.end(), byPair);
-  std::inplace_merge(candidates_.begin(), candidates_.begin() + kept, candidates_.end(), byPair);
-  candidates_.erase(std::unique(candidates_.begin(), candidates_.end(),
-                                [](const Candidate &x, const Candidate &y) {
-                                  return x.node == y.node && x.face == y.face;
-                                }),
-                    candidates_.end());
+  for (std::size_t k = 0; k < candidates_.size(); ++k) {
+    for (; j < newCandidates_.size() && key(newCandidates_[j]) < key(candidates_[k]); ++j) {
+      append(newCandidates_[j], PairForce{});
+    }
+    append(candidates_[k], pairForces_[k]);
+  }
+  for (; j < newCandidates_.size(); ++j) {
+    append(newCandidates_[j], PairForce{});
+  }
+  candidates_ = std::move(merged);
+  pairForces_ = std::move(mergedForces);
   groupByNode();
   for (std::size_t slot = 0; slot < surfaceNodes_.size(); ++slot) {
     if (searched_[slot] == 0) {

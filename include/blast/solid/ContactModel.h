@@ -114,17 +114,15 @@ public:
   void restoreState(const io::RestartReader &in, const std::string &prefix);
 
 private:
+  // A node-face pair, as every step's first pass over all of them reads and updates it; its
+  // friction state and force (PairForce, at the same index) are read only in contact. Late in
+  // Example 3 tens of thousands of pairs are kept and a few hundred touch: the pass streams these
+  // 40 bytes a pair instead of 104.
   struct Candidate {
-    int node = -1;                         // node id
-    int face = -1;                         // face index
-    int slot = -1;                         // surface-node slot of `node`
-    int ownFace = -1;                      // see pairing()
-    double stickForce = 0.0;               // tangential stick force along the face tangent (b - a), N
-    double stickStiffness = 0.0;           // its spring stiffness at the last update, N/m
-    bool wasActive = false;                // in contact at the previous call
-    std::array<double, 2> previousForce{}; // friction force on the node at the previous call, N
-    std::array<double, 2> contactForce{};  // total force on the node now (reaction on the face), N
-    double contactParameter = 0.0;         // foot of the node on the face now
+    int node = -1;    // node id
+    int face = -1;    // face index
+    int slot = -1;    // surface-node slot of `node`
+    int ownFace = -1; // see pairing()
     // m: depth the pair had, far deeper than a penalty penetration, when it was hidden (a nearer
     // face of its patch, a vee rule), new (a crack just brought its node or face onto the
     // surface), or already behind the face's line at the previous call while beside the face or
@@ -133,7 +131,16 @@ private:
     // spring born compressed would create energy from nothing (Example 3's spikes).
     double initialDepth = 0.0;
     double previousDepth = 0.0; // m: depth behind the face's line at the previous call
+    bool wasActive = false;     // in contact at the previous call
     bool isNew = true;          // not evaluated yet (its node or face may have just come onto the surface)
+  };
+  // A pair's friction state and contact force: all zero unless it is in contact (wasActive).
+  struct PairForce {
+    double stickForce = 0.0;               // tangential stick force along the face tangent (b - a), N
+    double stickStiffness = 0.0;           // its spring stiffness at the last update, N/m
+    std::array<double, 2> previousForce{}; // friction force on the node at the previous call, N
+    std::array<double, 2> contactForce{};  // total force on the node now (reaction on the face), N
+    double contactParameter = 0.0;         // foot of the node on the face now
   };
   struct Hit {
     double distanceSquared = 0.0; // to the face segment, m^2
@@ -170,8 +177,12 @@ private:
   // The threads for a loop over `items` (one below `fewest`, else the solid's), each with its
   // scratch.
   int team(std::size_t items, std::size_t fewest);
-  // A pair's contact force on its node and the reaction on its face's nodes (none out of contact).
-  void scatterContact(const Candidate &c, std::span<double> forces) const;
+  // Pair k's contact force on its node and the reaction on its face's nodes (none out of contact).
+  void scatterContact(std::size_t k, std::span<double> forces) const;
+  // The friction energy pair k's stick spring holds, lost when the pair goes (J).
+  [[nodiscard]] double stickEnergy(std::size_t k) const;
+  // Puts the pairs (and their forces) in (node, face) order, unless they are.
+  void sortPairs();
   // groupStart_ from candidates_ (sorted by node).
   void groupByNode();
   // Per-node values (x, y) of the last surface into per-slot arrays of this one; `present` marks
@@ -187,10 +198,10 @@ private:
   // For a node (slot) and a face: excluded, unrestricted, or the node's own face that shares a
   // node with the face (a crack tip: contact only while the two faces form a closed vee).
   [[nodiscard]] int pairing(int slot, int face) const;
-  // The pair out of contact: no friction state, but it keeps its identity, its pairing restriction
+  // Pair k out of contact: no friction state, but it keeps its identity, its pairing restriction
   // and its initial-depth allowance (else a pair leaving a patch's nearest face and coming back
   // would return at full depth).
-  [[nodiscard]] static Candidate openedPair(const Candidate &pair);
+  void openPair(std::size_t k);
   [[nodiscard]] bool closedVee(int node, int ownFace, int face, std::span<const double> positions) const;
   // Which end (0, 1) of `face` is a twin of `node` (same original mesh node), or -1.
   [[nodiscard]] int twinEnd(int node, int face) const;
@@ -227,7 +238,9 @@ private:
   SpatialGrid grid_;
   std::vector<Box> boxes_;
   std::vector<Candidate> candidates_;      // sorted by (node, face)
+  std::vector<PairForce> pairForces_;      // per candidate
   std::vector<Candidate> newCandidates_;   // search scratch
+  std::vector<PairForce> newPairForces_;   // search scratch
   std::vector<double> tributary_;          // per slot: tributary length (m; axisymmetric: ring area, m^2)
   std::vector<double> shortestFace_;       // per slot: shortest own face, m
   std::vector<std::size_t> groupStart_;    // candidates_ offsets where a node's candidates begin (+ end)
