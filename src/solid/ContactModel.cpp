@@ -283,16 +283,15 @@ double ContactModel::stickEnergy(std::size_t k) const {
 }
 
 void ContactModel::sortPairs() {
-  const auto byNodeAndFace = [&](std::size_t a, std::size_t b) {
-    return std::tie(candidates_[a].node, candidates_[a].face) <
-           std::tie(candidates_[b].node, candidates_[b].face);
-  };
-  std::vector<std::size_t> order(candidates_.size());
-  std::iota(order.begin(), order.end(), std::size_t{0});
-  if (std::is_sorted(order.begin(), order.end(), byNodeAndFace)) {
+  const auto key = [](const Candidate &c) { return std::tie(c.node, c.face); };
+  if (std::is_sorted(candidates_.begin(), candidates_.end(),
+                     [&](const Candidate &a, const Candidate &b) { return key(a) < key(b); })) {
     return;
   }
-  std::sort(order.begin(), order.end(), byNodeAndFace);
+  std::vector<std::size_t> order(candidates_.size());
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::sort(order.begin(), order.end(),
+            [&](std::size_t a, std::size_t b) { return key(candidates_[a]) < key(candidates_[b]); });
   newCandidates_.resize(order.size());
   newPairForces_.resize(order.size());
   for (std::size_t k = 0; k < order.size(); ++k) {

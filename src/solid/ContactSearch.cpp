@@ -150,11 +150,12 @@ void ContactModel::searchChanges(std::span<const double> positions) {
   const auto key = [](const Candidate &c) { return std::tie(c.node, c.face); };
   std::sort(newCandidates_.begin(), newCandidates_.end(),
             [&](const Candidate &x, const Candidate &y) { return key(x) < key(y); });
-  // Merged by (node, face) into the scratch lists, each pair once.
-  std::vector<Candidate> merged;
-  std::vector<PairForce> mergedForces;
-  merged.reserve(candidates_.size() + newCandidates_.size());
-  mergedForces.reserve(merged.capacity());
+  // Merged by (node, face) into the scratch lists (kept across calls: fresh pages of megabytes
+  // cost more than the merge), each pair once.
+  auto &merged = mergedCandidates_;
+  auto &mergedForces = newPairForces_;
+  merged.clear();
+  mergedForces.clear();
   std::size_t j = 0;
   const auto append = [&](const Candidate &c, const PairForce &force) {
     if (merged.empty() || key(merged.back()) != key(c)) {
@@ -171,8 +172,8 @@ void ContactModel::searchChanges(std::span<const double> positions) {
   for (; j < newCandidates_.size(); ++j) {
     append(newCandidates_[j], PairForce{});
   }
-  candidates_ = std::move(merged);
-  pairForces_ = std::move(mergedForces);
+  std::swap(candidates_, merged);
+  std::swap(pairForces_, mergedForces);
   groupByNode();
   for (std::size_t slot = 0; slot < surfaceNodes_.size(); ++slot) {
     if (searched_[slot] == 0) {

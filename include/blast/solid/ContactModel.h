@@ -237,16 +237,17 @@ private:
 
   SpatialGrid grid_;
   std::vector<Box> boxes_;
-  std::vector<Candidate> candidates_;      // sorted by (node, face)
-  std::vector<PairForce> pairForces_;      // per candidate
-  std::vector<Candidate> newCandidates_;   // search scratch
-  std::vector<PairForce> newPairForces_;   // search scratch
-  std::vector<double> tributary_;          // per slot: tributary length (m; axisymmetric: ring area, m^2)
-  std::vector<double> shortestFace_;       // per slot: shortest own face, m
-  std::vector<std::size_t> groupStart_;    // candidates_ offsets where a node's candidates begin (+ end)
-  std::vector<Scratch> scratch_;           // per thread
-  std::vector<NodeTotals> groupTotals_;    // per node group, summed in group order
-  std::vector<FaceGeometry> faceGeometry_; // per face, at the current call
+  std::vector<Candidate> candidates_;       // sorted by (node, face)
+  std::vector<PairForce> pairForces_;       // per candidate
+  std::vector<Candidate> newCandidates_;    // search scratch
+  std::vector<PairForce> newPairForces_;    // search scratch
+  std::vector<Candidate> mergedCandidates_; // search scratch
+  std::vector<double> tributary_;           // per slot: tributary length (m; axisymmetric: ring area, m^2)
+  std::vector<double> shortestFace_;        // per slot: shortest own face, m
+  std::vector<std::size_t> groupStart_;     // candidates_ offsets where a node's candidates begin (+ end)
+  std::vector<Scratch> scratch_;            // per thread
+  std::vector<NodeTotals> groupTotals_;     // per node group, summed in group order
+  std::vector<FaceGeometry> faceGeometry_;  // per face, at the current call
 
   double frictionDissipated_ = 0.0;
   double penaltyEnergy_ = 0.0;
