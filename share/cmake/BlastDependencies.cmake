@@ -22,13 +22,14 @@ if(NOT TARGET yaml-cpp::yaml-cpp)
 endif()
 
 if(BLAST_CONSUMER)
-  # blastfdem::calib links NLopt and blastfdem::solid OpenMP (static libraries carry their
-  # link dependencies); consumers of the gas library alone need neither.
+  # blastfdem::calib links NLopt, and blastfdem::gas and blastfdem::solid OpenMP where it was
+  # found (static libraries carry their link dependencies).
   find_package(NLopt QUIET CONFIG)
   find_package(OpenMP QUIET COMPONENTS CXX)
 endif()
 
 if(NOT BLAST_CONSUMER)
+  find_package(OpenMP COMPONENTS CXX) # optional: the gas's table columns and the solid's loops
   blast_require(CLI11 libcli11-dev CONFIG)
   if(BLAST_BUILD_CALIB)
     blast_require(NLopt libnlopt-cxx-dev CONFIG)
@@ -41,7 +42,6 @@ if(NOT BLAST_CONSUMER)
       message(FATAL_ERROR "blastfdem: Gmsh's C API not found. On Debian: apt-get install libgmsh-dev "
                           "(or configure with -DBLAST_BUILD_SOLID=OFF for the gas library alone).")
     endif()
-    find_package(OpenMP COMPONENTS CXX)
   endif()
   if(BLAST_BUILD_TESTS)
     blast_require(Catch2 catch2 CONFIG)

@@ -11,8 +11,10 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <exception>
 #include <functional>
 #include <utility>
+#include <vector>
 
 namespace blast::gas {
 namespace {
@@ -77,26 +79,25 @@ public:
     nodes_.assign(count + 1, Node{});
     machIn_.assign(count + 1, 0.0);
     machOut_.assign(count + 1, 0.0);
-    for (std::size_t i = 0; i <= count; ++i) {
-      const double u = static_cast<double>(i) * spacing_;
-      Node &node = nodes_[i];
-      if (i == count) {
-        node.flux = choking.massFlux; // ds/du vanishes at choking, so does dPhi/du
-        machIn_[i] = choking.inletMach;
-        machOut_[i] = choking.exitMach;
-        const double s = rootAt(1.0 - 1e-4 * spacing_);
-        chokeRootSlope_ = solve(1.0 - s * s).massFluxRootSlope;
-      } else if (i == 0) {
-        // No flow at s = 0; the limit slope from a point close to it (Phi/s is within O(s^2) of it).
-        const double s = 1e-4 * chokeRoot_;
-        node.fluxSlope = solve(1.0 - s * s).massFluxRootSlope * rootRate(0.0);
-      } else {
-        const double s = rootAt(u);
-        const ConduitSolution solution = solve(1.0 - s * s);
-        node.flux = solution.massFlux;
-        node.fluxSlope = solution.massFluxRootSlope * rootRate(u);
-        machIn_[i] = solution.machIn;
-        machOut_[i] = solution.machOut;
+    // Each node is a solution of its own (a root of the duct ODE's exit pressure, ~15 integrations
+    // of it), written to its own slot: they are solved on OpenMP's threads (a coupled run builds
+    // columns while the solid's threads wait), and the column is the same for any number of them.
+    // The first failure by node is the one reported.
+    std::vector<std::exception_ptr> failures(count + 1);
+    const auto last = static_cast<long>(count);
+#if defined(_OPENMP)
+#pragma omp parallel for schedule(dynamic, 1)
+#endif
+    for (long k = 0; k <= last; ++k) {
+      try {
+        solveNode(static_cast<std::size_t>(k), count, choking, solve);
+      } catch (...) {
+        failures[static_cast<std::size_t>(k)] = std::current_exception();
+      }
+    }
+    for (const auto &failure : failures) {
+      if (failure) {
+        std::rethrow_exception(failure);
       }
     }
     detail::limitMonotone(nodes_, spacing_, &Node::flux, &Node::fluxSlope); // monotone in u
@@ -154,14 +155,30 @@ public:
     detail::limitMonotone(nodes_, spacing_, &Node::flux, &Node::fluxSlope); // monotone in u
   }
 
-  [[nodiscard]] const ConduitChoking &choking() const { return choking_; }
-  [[nodiscard]] double chokeRoot() const { return chokeRoot_; }
-  [[nodiscard]] double chokeRootSlope() const { return chokeRootSlope_; }
-  [[nodiscard]] double chokeRootRate() const { return chokeRootRate_; }
-  [[nodiscard]] bool hasNonIdealitySlopes() const { return slopesBuilt_; }
-  [[nodiscard]] double spacing() const { return spacing_; }
-  [[nodiscard]] std::size_t intervals() const { return nodes_.size() - 1; }
-  [[nodiscard]] const Node &node(std::size_t i) const { return nodes_[i]; }
+  [[nodiscard]] const ConduitChoking &choking() const {
+    return choking_;
+  }
+  [[nodiscard]] double chokeRoot() const {
+    return chokeRoot_;
+  }
+  [[nodiscard]] double chokeRootSlope() const {
+    return chokeRootSlope_;
+  }
+  [[nodiscard]] double chokeRootRate() const {
+    return chokeRootRate_;
+  }
+  [[nodiscard]] bool hasNonIdealitySlopes() const {
+    return slopesBuilt_;
+  }
+  [[nodiscard]] double spacing() const {
+    return spacing_;
+  }
+  [[nodiscard]] std::size_t intervals() const {
+    return nodes_.size() - 1;
+  }
+  [[nodiscard]] const Node &node(std::size_t i) const {
+    return nodes_[i];
+  }
 
   // d/dv at fixed u by central differences of the columns at v -/+ dv (a, b), or one-sided at
   // v = 0 from this one and those at dv, 2 dv (a = nullptr): every column shares the u nodes.
@@ -207,8 +224,35 @@ public:
   }
 
 private:
-  [[nodiscard]] double rootAt(double u) const { return chokeRoot_ * u * (2.0 - u); }
-  [[nodiscard]] double rootRate(double u) const { return 2.0 * chokeRoot_ * (1.0 - u); } // ds/du
+  void solveNode(std::size_t i, std::size_t count, const ConduitChoking &choking,
+                 const std::function<ConduitSolution(double)> &solve) {
+    const double u = static_cast<double>(i) * spacing_;
+    Node &node = nodes_[i];
+    if (i == count) {
+      node.flux = choking.massFlux; // ds/du vanishes at choking, so does dPhi/du
+      machIn_[i] = choking.inletMach;
+      machOut_[i] = choking.exitMach;
+      const double s = rootAt(1.0 - 1e-4 * spacing_);
+      chokeRootSlope_ = solve(1.0 - s * s).massFluxRootSlope;
+    } else if (i == 0) {
+      // No flow at s = 0; the limit slope from a point close to it (Phi/s is within O(s^2) of it).
+      const double s = 1e-4 * chokeRoot_;
+      node.fluxSlope = solve(1.0 - s * s).massFluxRootSlope * rootRate(0.0);
+    } else {
+      const double s = rootAt(u);
+      const ConduitSolution solution = solve(1.0 - s * s);
+      node.flux = solution.massFlux;
+      node.fluxSlope = solution.massFluxRootSlope * rootRate(u);
+      machIn_[i] = solution.machIn;
+      machOut_[i] = solution.machOut;
+    }
+  }
+  [[nodiscard]] double rootAt(double u) const {
+    return chokeRoot_ * u * (2.0 - u);
+  }
+  [[nodiscard]] double rootRate(double u) const {
+    return 2.0 * chokeRoot_ * (1.0 - u);
+  } // ds/du
 
   ConduitChoking choking_;
   double chokeRoot_ = 0.0;      // s_c

@@ -16,11 +16,17 @@
 #include <boost/math/tools/roots.hpp>
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <memory>
 #include <string>
 #include <vector>
+
+#if defined(_OPENMP)
+#include <omp.h>
+#endif
 
 using namespace blast::gas;
 
@@ -374,4 +380,52 @@ TEST_CASE("real-gas characteristic: a crack's table blended from a grid in ln fL
       CHECK(worst < 1e-3);
     }
   }
+}
+
+TEST_CASE("real-gas characteristic: a table is the same on one thread as on several",
+          "[gas][conduit][real-gas]") {
+  // A column's nodes are solved on OpenMP's threads, each into its own slot: the fluxes and their
+  // slopes must not depend on the number of threads, to the bit (a coupled run's history does not
+  // depend on the machine's core count).
+  const auto eos = nitroglycerin();
+  const auto coarse = CharacteristicResolution::coarse();
+  const ConduitGeometry slit{1e-4, 1e-4, 0.5, 2e-4, 0.02};
+  const auto sample = [&](const RealGasCharacteristic &table) {
+    std::vector<double> out;
+    for (const double rho0 : {1.0, 450.0, 1500.0}) {
+      const double t0 = 3300.0;
+      const double v =
+          RealGasCharacteristic::nonIdeality(rho0, t0, eos->pressure(rho0, t0), eos->gasConstant());
+      for (int i = 0; i <= 20; ++i) {
+        const auto flux = table.evaluateFlux(0.999 * i / 20.0, v);
+        out.insert(out.end(), {flux.massFlux, flux.massFluxSlope, flux.massFluxNonIdealitySlope});
+      }
+    }
+    return out;
+  };
+#if defined(_OPENMP)
+  const int threads = omp_get_max_threads();
+  omp_set_num_threads(1);
+  const RealGasCharacteristic serial(slit, eos, FlowMode::consistent, coarse.nonIdealitySpacing,
+                                     coarse.intervals);
+  const auto one = sample(serial);
+  omp_set_num_threads(std::max(threads, 3));
+  const RealGasCharacteristic parallel(slit, eos, FlowMode::consistent, coarse.nonIdealitySpacing,
+                                       coarse.intervals);
+  const auto several = sample(parallel);
+  omp_set_num_threads(threads);
+  CHECK(parallel.builtColumns() == serial.builtColumns());
+  REQUIRE(one.size() == several.size());
+  for (std::size_t k = 0; k < one.size(); ++k) {
+    INFO("value " << k);
+    CHECK(std::memcmp(&one[k], &several[k], sizeof(double)) == 0);
+  }
+#else
+  // Built without OpenMP the nodes are solved in order: two builds give the same table.
+  const RealGasCharacteristic first(slit, eos, FlowMode::consistent, coarse.nonIdealitySpacing,
+                                    coarse.intervals);
+  const RealGasCharacteristic second(slit, eos, FlowMode::consistent, coarse.nonIdealitySpacing,
+                                     coarse.intervals);
+  CHECK(sample(first) == sample(second));
+#endif
 }

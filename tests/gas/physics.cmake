@@ -2,7 +2,12 @@
 blast_add_catch_test(test_gas_physics SOURCES EosTest.cpp FlowRelationsTest.cpp ConduitTest.cpp
                      LIBS blastfdem::gas LABELS gas)
 # Real-gas conduits (isentrope, duct flow, the Phi(Pb/P0, ln Z) table).
-blast_add_catch_test(test_gas_realgas SOURCES RealGasConduitTest.cpp LIBS blastfdem::gas LABELS gas)
+set(BLAST_GAS_REALGAS_TEST_LIBS blastfdem::gas)
+if(TARGET OpenMP::OpenMP_CXX)
+  list(APPEND BLAST_GAS_REALGAS_TEST_LIBS OpenMP::OpenMP_CXX) # its tables' columns on 1 and 3 threads
+endif()
+blast_add_catch_test(test_gas_realgas SOURCES RealGasConduitTest.cpp LIBS ${BLAST_GAS_REALGAS_TEST_LIBS}
+                     LABELS gas)
 
 if(TARGET blastfdem)
   # name; expected exit status; regex the output must match; arguments after `flow`.

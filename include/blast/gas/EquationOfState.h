@@ -2,7 +2,9 @@
 // Thermal and caloric equation of state of the detonation products. Every model here has
 // u = Cv T with Cv = R/(gamma-1): P is linear in T, so (du/dv)_T = T (dP/dT)_v - P = 0 and
 // u depends on T alone (Eq. 13; docs/physics.md). States outside the model's range throw
-// blast::SolverError; no function returns NaN.
+// blast::SolverError; no function returns NaN. The const functions are called from several
+// threads at once (a real-gas table's column solves its nodes in parallel): a model keeps no
+// mutable state.
 #include <span>
 #include <string>
 
