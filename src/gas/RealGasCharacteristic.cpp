@@ -16,11 +16,54 @@
 #include <utility>
 #include <vector>
 
+#if defined(_OPENMP)
+#include <omp.h>
+#endif
+
 namespace blast::gas {
 namespace {
 
 // Any temperature gives the same dimensionless characteristic (the EOS contract above).
 constexpr double referenceTemperature = 1000.0;
+
+// work(k) for k in [0, n) as tasks on OpenMP's threads: inside a parallel region (a code that
+// embeds the gas in its own) as tasks of its team, else in a region of their own. Each k writes only its own
+// results; the failure of the smallest k is rethrown, as a loop in order would have thrown it.
+template <class Work> void runTasks(std::size_t n, const Work &work) {
+  std::vector<std::exception_ptr> failures(n);
+  const auto guarded = [&](std::size_t k) {
+    try {
+      work(k);
+    } catch (...) {
+      failures[k] = std::current_exception();
+    }
+  };
+#if defined(_OPENMP)
+  const auto count = static_cast<long>(n);
+  if (omp_in_parallel() != 0) {
+#pragma omp taskloop grainsize(1)
+    for (long k = 0; k < count; ++k) {
+      guarded(static_cast<std::size_t>(k));
+    }
+  } else {
+#pragma omp parallel
+#pragma omp single
+#pragma omp taskloop grainsize(1)
+    for (long k = 0; k < count; ++k) {
+      guarded(static_cast<std::size_t>(k));
+    }
+  }
+#else
+  for (std::size_t k = 0; k < n; ++k) {
+    guarded(k);
+  }
+#endif
+  for (const auto &failure : failures) {
+    if (failure) {
+      std::rethrow_exception(failure);
+    }
+  }
+}
 
 // Cubic Hermite basis on [0, 1], h10 and h11 already times the spacing h.
 struct HermiteValue {
@@ -80,26 +123,9 @@ public:
     machIn_.assign(count + 1, 0.0);
     machOut_.assign(count + 1, 0.0);
     // Each node is a solution of its own (a root of the duct ODE's exit pressure, ~15 integrations
-    // of it), written to its own slot: they are solved on OpenMP's threads (a coupled run builds
-    // columns while the solid's threads wait), and the column is the same for any number of them.
-    // The first failure by node is the one reported.
-    std::vector<std::exception_ptr> failures(count + 1);
-    const auto last = static_cast<long>(count);
-#if defined(_OPENMP)
-#pragma omp parallel for schedule(dynamic, 1)
-#endif
-    for (long k = 0; k <= last; ++k) {
-      try {
-        solveNode(static_cast<std::size_t>(k), count, choking, solve);
-      } catch (...) {
-        failures[static_cast<std::size_t>(k)] = std::current_exception();
-      }
-    }
-    for (const auto &failure : failures) {
-      if (failure) {
-        std::rethrow_exception(failure);
-      }
-    }
+    // of it), written to its own slot: they are solved as tasks on OpenMP's threads (a coupled run
+    // builds columns while the solid's threads wait), and the column is the same for any number.
+    runTasks(count + 1, [&](std::size_t i) { solveNode(i, count, choking, solve); });
     detail::limitMonotone(nodes_, spacing_, &Node::flux, &Node::fluxSlope); // monotone in u
   }
 
@@ -155,30 +181,14 @@ public:
     detail::limitMonotone(nodes_, spacing_, &Node::flux, &Node::fluxSlope); // monotone in u
   }
 
-  [[nodiscard]] const ConduitChoking &choking() const {
-    return choking_;
-  }
-  [[nodiscard]] double chokeRoot() const {
-    return chokeRoot_;
-  }
-  [[nodiscard]] double chokeRootSlope() const {
-    return chokeRootSlope_;
-  }
-  [[nodiscard]] double chokeRootRate() const {
-    return chokeRootRate_;
-  }
-  [[nodiscard]] bool hasNonIdealitySlopes() const {
-    return slopesBuilt_;
-  }
-  [[nodiscard]] double spacing() const {
-    return spacing_;
-  }
-  [[nodiscard]] std::size_t intervals() const {
-    return nodes_.size() - 1;
-  }
-  [[nodiscard]] const Node &node(std::size_t i) const {
-    return nodes_[i];
-  }
+  [[nodiscard]] const ConduitChoking &choking() const { return choking_; }
+  [[nodiscard]] double chokeRoot() const { return chokeRoot_; }
+  [[nodiscard]] double chokeRootSlope() const { return chokeRootSlope_; }
+  [[nodiscard]] double chokeRootRate() const { return chokeRootRate_; }
+  [[nodiscard]] bool hasNonIdealitySlopes() const { return slopesBuilt_; }
+  [[nodiscard]] double spacing() const { return spacing_; }
+  [[nodiscard]] std::size_t intervals() const { return nodes_.size() - 1; }
+  [[nodiscard]] const Node &node(std::size_t i) const { return nodes_[i]; }
 
   // d/dv at fixed u by central differences of the columns at v -/+ dv (a, b), or one-sided at
   // v = 0 from this one and those at dv, 2 dv (a = nullptr): every column shares the u nodes.
@@ -247,12 +257,8 @@ private:
       machOut_[i] = solution.machOut;
     }
   }
-  [[nodiscard]] double rootAt(double u) const {
-    return chokeRoot_ * u * (2.0 - u);
-  }
-  [[nodiscard]] double rootRate(double u) const {
-    return 2.0 * chokeRoot_ * (1.0 - u);
-  } // ds/du
+  [[nodiscard]] double rootAt(double u) const { return chokeRoot_ * u * (2.0 - u); }
+  [[nodiscard]] double rootRate(double u) const { return 2.0 * chokeRoot_ * (1.0 - u); } // ds/du
 
   ConduitChoking choking_;
   double chokeRoot_ = 0.0;      // s_c
