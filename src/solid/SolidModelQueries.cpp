@@ -1,6 +1,7 @@
 // What a SolidModel reports of its state: an inverted triangle, element Jacobians, stresses and strain
 // energy, damage, the energy balance, boundary faces and the volume they enclose, reactions and loads, the
 // pressure work accounts, the crack network and the fragments.
+#include "OrderedSums.h"
 #include "blast/core/Error.h"
 #include "blast/core/NumberText.h"
 #include "blast/solid/ContactModel.h"
@@ -8,6 +9,7 @@
 #include "blast/solid/SolidModel.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 
@@ -75,19 +77,16 @@ std::vector<double> SolidModel::triangleDamage() const {
 EnergyBalance SolidModel::energies() const {
   EnergyBalance e;
   const auto n = static_cast<long>(mass_.size());
-  double kinetic = 0.0, gravityWork = 0.0;
   const double gx = settings_.gravity[0], gy = settings_.gravity[1];
-#pragma omp parallel for reduction(+ : kinetic, gravityWork) schedule(static) num_threads(threads_) if (threads_ > 1 && n > 20000)
-  for (long i = 0; i < n; ++i) {
-    kinetic += 0.5 * mass_[i] * (v_[2 * i] * v_[2 * i] + v_[2 * i + 1] * v_[2 * i + 1]);
-    gravityWork += mass_[i] * (gx * (x_[2 * i] - X_[2 * i]) + gy * (x_[2 * i + 1] - X_[2 * i + 1]));
-  }
+  const auto [kinetic, gravityWork] = detail::orderedSums<2>(n, threads_, 20000, [&](long i) {
+    return std::array<double, 2>{0.5 * mass_[i] * (v_[2 * i] * v_[2 * i] + v_[2 * i + 1] * v_[2 * i + 1]),
+                                 mass_[i] *
+                                     (gx * (x_[2 * i] - X_[2 * i]) + gy * (x_[2 * i + 1] - X_[2 * i + 1]))};
+  });
   const auto nt = static_cast<long>(topo_.triangles.size());
-  double strain = 0.0;
-#pragma omp parallel for reduction(+ : strain) schedule(static) num_threads(threads_) if (threads_ > 1 && nt > 20000)
-  for (long t = 0; t < nt; ++t) {
-    strain += eroded_[t] != 0 ? 0.0 : elementStrainEnergy(static_cast<std::size_t>(t));
-  }
+  const auto [strain] = detail::orderedSums<1>(nt, threads_, 20000, [&](long t) {
+    return std::array<double, 1>{eroded_[t] != 0 ? 0.0 : elementStrainEnergy(static_cast<std::size_t>(t))};
+  });
   e.kinetic = kinetic;
   e.strain = strain;
   for (const auto &face : interfaces_) {

@@ -5,7 +5,9 @@
 
 #include <catch2/catch.hpp>
 
+#include <array>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <map>
 #include <random>
@@ -150,6 +152,33 @@ TEST_CASE("a body given an initial velocity starts in balance", "[solid][energy]
   model.advanceTo(1e-4);
   // A rigid translation: no strain, kinetic energy constant to round-off.
   CHECK(model.energies().relativeError() < 1e-12);
+}
+
+TEST_CASE("the energies are the same to the bit on any number of threads", "[solid][energy]") {
+  // Summed on the threads in fixed blocks (OrderedSums.h): an OpenMP reduction's partial sums
+  // depend on the number of threads and are added in the order the threads finish. 150 x 150
+  // squares: 22 801 nodes and 45 000 triangles, above the size summed on one thread.
+  const auto energies = [](int threads) {
+    SolidSettings settings = concrete();
+    settings.threads = threads;
+    SolidModel model(Mesh::rectangle(0.0, 0.0, 1.0, 1.0, 150, 150), settings);
+    model.setDisplacement([](double x, double y) {
+      return std::array<double, 2>{1e-4 * std::sin(7.0 * x + 3.0 * y), 2e-4 * x * y * y};
+    });
+    model.setVelocity(0.3, -0.7);
+    model.advanceTo(2e-6);
+    return model.energies();
+  };
+  const auto two = energies(2);
+  REQUIRE(two.kinetic > 0.0);
+  REQUIRE(two.strain > 0.0);
+  for (const int threads : {3, 4}) {
+    const auto other = energies(threads);
+    INFO(threads << " threads");
+    CHECK(std::memcmp(&other.kinetic, &two.kinetic, sizeof(double)) == 0);
+    CHECK(std::memcmp(&other.strain, &two.strain, sizeof(double)) == 0);
+    CHECK(std::memcmp(&other.externalWork, &two.externalWork, sizeof(double)) == 0);
+  }
 }
 
 TEST_CASE("an inverted triangle stops the run and is named", "[solid][element]") {
