@@ -534,10 +534,7 @@ void ContactModel::processNode(std::size_t begin, std::size_t end, std::span<con
     const Vec2 ap{p.x - g.ax, p.y - g.ay};
     const double s = (ap.x * g.dx + ap.y * g.dy) / (g.length * g.length);
     const double depth = -(ap.x * g.dy - ap.y * g.dx) / g.length; // minus the gap along the outward normal
-    const double foot = std::clamp(s, 0.0, 1.0);
-    const Vec2 r{ap.x - foot * g.dx, ap.y - foot * g.dy};
-    hit.distanceSquared = dot(r, r);
-    hit.parameter = s;
+    hit.parameter = s; // the distance to the face only where a pair is penetrated (below)
     const bool behind =
         s >= 0.0 && s <= 1.0 && depth > 0.0 && depth <= parameters_.maxPenetrationRatio * g.length;
     // A new pair (its node or face just came onto the surface: a crack exposed it) found this deep
@@ -581,6 +578,15 @@ void ContactModel::processNode(std::size_t begin, std::size_t end, std::span<con
   // Flood each patch from its nearest face; only that face may be in contact. Only the patches
   // that hold a penetrated pair can select one: the flood stops once all of those are claimed.
   if (penetrated > 0) {
+    for (std::size_t i = 0; i < count; ++i) {
+      const FaceGeometry &g = faceGeometry_[static_cast<std::size_t>(candidates_[begin + i].face)];
+      if (g.length > 0.0) {
+        const Vec2 ap{p.x - g.ax, p.y - g.ay};
+        const double foot = std::clamp(hits[i].parameter, 0.0, 1.0);
+        const Vec2 r{ap.x - foot * g.dx, ap.y - foot * g.dy};
+        hits[i].distanceSquared = dot(r, r);
+      }
+    }
     // Nearest first (insertion sort: a handful of candidates per node).
     order.resize(count);
     for (std::size_t i = 0; i < count; ++i) {
