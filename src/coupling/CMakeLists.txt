@@ -3,5 +3,5 @@
 # depends on it.
 blast_add_library(coupling
                   SOURCES ChamberEnclosure.cpp EffectiveZone.cpp CrackGas.cpp CrackChambers.cpp LumpedCracks.cpp CoupledSimulation.cpp
-                          CoupledHistory.cpp CoupledModel.cpp CoupledRun.cpp
+                          CoupledSimulationRestart.cpp CoupledHistory.cpp CoupledModel.cpp CoupledRun.cpp
                   PUBLIC_DEPS blastfdem::gas blastfdem::solid blastfdem::io blastfdem::core)
