@@ -300,8 +300,8 @@ void CoupledSimulation::updateCracks(double t) {
     if (coupling.cracks == CrackFlow::none) {
       continue;
     }
-    const auto gas =
-        crackGas(*solid_, cracks, enclosures_[c].group(), coupling.part, coupling.zone, coupling.ventRamp);
+    const auto gas = crackGas(*solid_, cracks, gaps, enclosures_[c].group(), coupling.part, coupling.zone,
+                              coupling.ventRamp);
     lumped_[c].update(gas, coupling.chamber, loads_->faceChamber, loads_->faceShare);
     state.crackVolume = lumped_[c].volume();
     state.crackLength = gas.length;

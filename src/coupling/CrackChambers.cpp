@@ -1,7 +1,5 @@
 #include "blast/coupling/CrackChambers.h"
 
-#include "blast/core/Error.h"
-
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -119,10 +117,7 @@ void CrackChambers::update(const solid::SolidModel &solid, const solid::CrackNet
                            std::span<const std::array<double, 2>> gaps, gas::ChamberNetwork &network,
                            double t, std::span<const int> claimed, std::vector<int> &faceChamber,
                            std::vector<double> &faceShare) {
-  if (gaps.size() != cracks.faces.size()) {
-    throw Error("coupling: " + std::to_string(gaps.size()) + " crack end gaps for " +
-                std::to_string(cracks.faces.size()) + " crack faces");
-  }
+  requireEndGaps(cracks, gaps);
   const auto x = solid.positions();
   const bool axisymmetric = solid.settings().analysis == solid::Analysis::Axisymmetric;
   const double thickness = solid.settings().thickness;

@@ -6,13 +6,14 @@
 
 namespace blast::coupling {
 
-CrackGasState crackGas(const solid::SolidModel &solid, const solid::CrackNetwork &network, int chamberGroup,
+CrackGasState crackGas(const solid::SolidModel &solid, const solid::CrackNetwork &network,
+                       std::span<const std::array<double, 2>> gaps, int chamberGroup,
                        const BoundaryPart &part, const EffectiveZone &zone, double ventRamp) {
+  requireEndGaps(network, gaps);
   CrackGasState state;
   state.faceVolume.assign(network.faces.size(), 0.0);
   state.share.assign(network.faces.size(), 0.0);
   const auto x = solid.positions();
-  const auto gaps = crackEndGaps(network);
   const bool axisymmetric = solid.settings().analysis == solid::Analysis::Axisymmetric;
   const double thickness = solid.settings().thickness;
   // Out-of-plane measure of a slit at radius r.

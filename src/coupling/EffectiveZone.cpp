@@ -7,6 +7,7 @@
 #include <cmath>
 #include <span>
 #include <sstream>
+#include <string>
 
 namespace blast::coupling {
 
@@ -164,6 +165,13 @@ std::vector<std::array<double, 2>> crackEndGaps(const solid::CrackNetwork &crack
     }
   }
   return gaps;
+}
+
+void requireEndGaps(const solid::CrackNetwork &cracks, std::span<const std::array<double, 2>> gaps) {
+  if (gaps.size() != cracks.faces.size()) {
+    throw Error("coupling: " + std::to_string(gaps.size()) + " crack end gaps for " +
+                std::to_string(cracks.faces.size()) + " crack faces");
+  }
 }
 
 FaceInZone faceInZone(const EffectiveZone &zone, const solid::CrackFace &face, std::span<const double> x,

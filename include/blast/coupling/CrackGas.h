@@ -36,9 +36,9 @@ struct CrackGasState {
 
 // The cracks of `network` reached from boundary group `chamberGroup` (whose mouth lies in `part`)
 // within `zone` (faces across its boundary clipped there: faceInZone); a vent opens over `ventRamp`
-// (m) of crack beyond the zone (ventOpening).
+// (m) of crack beyond the zone (ventOpening). `gaps`: crackEndGaps(network).
 [[nodiscard]] CrackGasState crackGas(const solid::SolidModel &solid, const solid::CrackNetwork &network,
-                                     int chamberGroup, const BoundaryPart &part, const EffectiveZone &zone,
-                                     double ventRamp);
+                                     std::span<const std::array<double, 2>> gaps, int chamberGroup,
+                                     const BoundaryPart &part, const EffectiveZone &zone, double ventRamp);
 
 } // namespace blast::coupling

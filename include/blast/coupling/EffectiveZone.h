@@ -50,6 +50,9 @@ private:
 // normal to itself, so at a kink of the crack its neighbours' openings differ; this mean is shared
 // (the distance between the nodes would be shared too, but counts sliding as opening).
 [[nodiscard]] std::vector<std::array<double, 2>> crackEndGaps(const solid::CrackNetwork &cracks);
+// Throws blast::Error unless `gaps` has one entry per face of `cracks` (crackEndGaps(cracks) given
+// on to the code that reads them).
+void requireEndGaps(const solid::CrackNetwork &cracks, std::span<const std::array<double, 2>> gaps);
 
 // A crack face against the zone: the share of its midline (between the middles of its two ends)
 // inside, and, if the midline crosses the boundary, the aperture where it leaves the zone from its
