@@ -115,20 +115,38 @@ void SurfaceLoads::addForces(const State &state, bool accumulateWork, bool repla
     push(a, b, fx, fy, ax, ay, lf.account);
   }
   if (crackPressure_) {
+    // The faces loaded now or over the last step first, on what is read in face order (many
+    // cracks hold no gas); then those, whose nodes lie scattered, with a later face's nodes fetched
+    // while one computes (late in Example 3 thousands of faces hold gas at every step).
+    liveCracks_.clear();
     for (std::size_t i = 0; i < state.interfaces.size(); ++i) {
-      // Idle faces first, on what is read in face order (most cracks hold no gas): the face's edge
-      // and triangles lie scattered.
       const double p = crackPressure_(state.time, static_cast<int>(i));
-      if (p == 0.0 && idle(crackLoads_[i][0]) && idle(crackLoads_[i][1])) {
-        continue; // no load now nor over the last step: no force, work or swept volume to add
+      if (p != 0.0 || !idle(crackLoads_[i][0]) || !idle(crackLoads_[i][1])) {
+        liveCracks_.push_back({static_cast<int>(i), p});
       }
+    }
+    constexpr std::size_t prefetchAhead = 8;
+    for (std::size_t k = 0; k < liveCracks_.size(); ++k) {
+      if (k + prefetchAhead < liveCracks_.size()) {
+        for (const auto &end :
+             state.interfaces.ends(static_cast<std::size_t>(liveCracks_[k + prefetchAhead].face))) {
+          for (const int node : end) {
+            __builtin_prefetch(&state.x[2 * static_cast<std::size_t>(node)]);
+            __builtin_prefetch(&state.v[2 * static_cast<std::size_t>(node)]);
+            __builtin_prefetch(&force[2 * static_cast<std::size_t>(node)], 1);
+          }
+        }
+      }
+      const auto i = static_cast<std::size_t>(liveCracks_[k].face);
+      const double p = liveCracks_[k].pressure;
       const auto &face = state.interfaces[i];
       const auto &tri = state.topology.edgeTriangle[face.edge];
       if (state.eroded[tri[0]] != 0 || state.eroded[tri[1]] != 0) {
         continue; // no crack left there: the network reports it closed
       }
-      const auto sideA = state.topology.edgeNodes(tri[0], state.topology.edgeLocal[face.edge][0]);
-      const auto sideB = state.topology.edgeNodes(tri[1], state.topology.edgeLocal[face.edge][1]);
+      const auto &ends = state.interfaces.ends(i);
+      const std::array<int, 2> sideA{ends[0][0], ends[1][0]};
+      const std::array<int, 2> sideB{ends[1][1], ends[0][1]};
       for (int side = 0; side < 2; ++side) {
         const auto &s = side == 0 ? sideA : sideB;
         const double dx = state.x[2 * s[1]] - state.x[2 * s[0]],

@@ -69,6 +69,10 @@ public:
   // Whether face i has been handed over to general contact (faces()[i].handedOver, read without
   // touching the face's state).
   [[nodiscard]] bool handedOver(std::size_t i) const { return handedOver_[i] != 0; }
+  // Face i's end node pairs (p, q), p on its first triangle's side, q on the second's facing it:
+  // the first side runs ends[0][0] -> ends[1][0], the second ends[1][1] -> ends[0][1]. Current
+  // once relink() has followed the last node split.
+  [[nodiscard]] const std::array<std::array<int, 2>, 2> &ends(std::size_t i) const { return cached_[i].ends; }
 
   [[nodiscard]] double criticalOpening() const;                     // infinite without fracture (joints only)
   [[nodiscard]] double damage(const CohesiveInterface &face) const; // max opening / critical; 1 separated

@@ -104,6 +104,11 @@ private:
   std::vector<LoadFace> loadFaces_;
   FacePressure crackPressure_;
   std::vector<std::array<LoadAccount, 2>> crackLoads_; // per interface: the crack pressure on its sides
+  struct LiveCrack {
+    int face = -1;
+    double pressure = 0.0;
+  };
+  std::vector<LiveCrack> liveCracks_; // addForces' scratch: the interfaces loaded now or at the last step
 };
 
 } // namespace blast::solid
