@@ -504,9 +504,11 @@ void ContactModel::processNode(std::size_t begin, std::size_t end, std::span<con
   // face with its foot inside the face. Being merely behind some face's line is not enough: next to
   // a sharp corner a node outside the body is behind the far flank.
   hits.resize(count);
-  // The faces' geometry is read in face order, scattered over the surface: fetch it all at once
-  // rather than one miss after the other.
-  for (std::size_t c = begin; c < end; ++c) {
+  // The faces' geometry is read in face order, scattered over the surface: fetch that of the pairs
+  // a few nodes on (the next groups of this thread's run) while this one computes.
+  constexpr std::size_t prefetchAhead = 24;
+  const std::size_t prefetchEnd = std::min(end + prefetchAhead, candidates_.size());
+  for (std::size_t c = begin + prefetchAhead; c < prefetchEnd; ++c) {
     __builtin_prefetch(&faceGeometry_[static_cast<std::size_t>(candidates_[c].face)]);
   }
   // Whether the node was in contact at the previous call with a face joined to `face`.
