@@ -279,7 +279,7 @@ void CoupledSimulation::updateCracks(double t) {
   if (!anyCracks || solid_->failedEdgeCount() == 0) {
     return;
   }
-  const auto cracks = solid_->crackNetwork();
+  const auto &cracks = solid_->crackNetwork();
   const auto gaps = crackEndGaps(cracks);
   const std::vector<int> claimed = std::move(loads_->faceChamber);
   loads_->faceChamber.assign(cracks.faces.size(), -1);

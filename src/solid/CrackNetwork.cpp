@@ -167,6 +167,8 @@ void measureCracks(CrackNetwork &network, std::span<const double> positions,
     out.length = 0.5 * twice;
     tx /= twice;
     ty /= twice;
+    out.opening = {};
+    out.sliding = {};
     for (int k = 0; k < 2 && !state[i].shut; ++k) {
       const int p = out.sideA[k], q = out.sideB[k];
       const double gx = x[2 * q] - x[2 * p], gy = x[2 * q + 1] - x[2 * p + 1];
@@ -177,6 +179,9 @@ void measureCracks(CrackNetwork &network, std::span<const double> positions,
     out.damage = state[i].damage;
   }
   for (auto &crack : network.cracks) {
+    crack.length = 0.0;
+    crack.area = 0.0;
+    crack.meanOpening = 0.0;
     for (int i : crack.faces) {
       const auto &f = network.faces[static_cast<std::size_t>(i)];
       crack.length += f.length;

@@ -65,7 +65,7 @@ void SolidHistory::write(const SolidModel &model) {
   writer_.write(work_, e.externalWork);
   writer_.write(residual_, e.residual());
   writer_.write(relative_, e.relativeError());
-  const auto network = model.crackNetwork();
+  const auto &network = model.crackNetwork();
   double separated = 0.0;
   for (const auto &f : network.faces) {
     separated += f.separated ? 1.0 : 0.0;

@@ -175,23 +175,22 @@ std::vector<PressureWork> SolidModel::crackPressureWork() const {
   return surfaceLoads_.crackPressureWork(loadState());
 }
 
-CrackNetwork SolidModel::crackNetwork() const {
+const CrackNetwork &SolidModel::crackNetwork() const {
   if (interfaces_.empty()) {
-    return {};
+    crackNetwork_ = {};
+    return crackNetwork_;
   }
   // Which faces form which crack changes only when an edge fails or a node splits: the rest is
   // the faces' state, read afresh each time.
-  if (crackTopologyVersion_ != topo_.version || crackTopology_.faces.size() != interfaces_.size()) {
+  if (crackTopologyVersion_ != topo_.version || crackNetwork_.faces.size() != interfaces_.size()) {
     std::vector<int> failed;
     failed.reserve(interfaces_.size());
     for (const auto &face : interfaces_) {
       failed.push_back(face.edge);
     }
-    crackTopology_ =
-        crackTopology(failed, topo_.edges(), topo_.meshNode, topo_.meshNodeGroups, crackOrigins_);
+    crackNetwork_ = crackTopology(failed, topo_.edges(), topo_.meshNode, topo_.meshNodeGroups, crackOrigins_);
     crackTopologyVersion_ = topo_.version;
   }
-  CrackNetwork network = crackTopology_;
   std::vector<CrackFaceState> state(interfaces_.size());
   for (std::size_t i = 0; i < interfaces_.size(); ++i) {
     const auto &face = interfaces_[i];
@@ -202,8 +201,8 @@ CrackNetwork SolidModel::crackNetwork() const {
     // otherwise open a gap as its neighbour moves on).
     state[i].shut = eroded_[tri[0]] != 0 || eroded_[tri[1]] != 0;
   }
-  measureCracks(network, x_, state);
-  return network;
+  measureCracks(crackNetwork_, x_, state);
+  return crackNetwork_;
 }
 
 std::vector<FragmentSummary> SolidModel::fragments() const {

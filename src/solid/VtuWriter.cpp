@@ -128,7 +128,7 @@ void VtuWriter::write(const SolidModel &model, std::span<const double> crackPres
   }
   {
     // Crack faces: one line cell per face side, at the current positions.
-    const auto network = model.crackNetwork();
+    const auto &network = model.crackNetwork();
     AppendedData data;
     std::ostringstream xml;
     const std::size_t faces = network.faces.size();

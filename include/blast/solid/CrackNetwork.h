@@ -59,8 +59,9 @@ struct CrackFaceState {
   bool shut = false;
 };
 
-// Fills the faces' current length, end openings and sliding from the node positions, and each
-// crack's length, mean opening and area (the integral of the opening, closed ends counting 0).
+// Sets the faces' current length, end openings and sliding from the node positions, and each
+// crack's length, mean opening and area (the integral of the opening, closed ends counting 0),
+// whatever they held before.
 void measureCracks(CrackNetwork &network, std::span<const double> positions,
                    std::span<const CrackFaceState> state);
 

@@ -134,7 +134,9 @@ public:
 
   // --- fracture and fragments ---
   [[nodiscard]] std::size_t failedEdgeCount() const { return interfaces_.size(); }
-  [[nodiscard]] CrackNetwork crackNetwork() const;
+  // The cracks, measured at the current positions. The reference stays valid, its values those of
+  // the last call, until the model is destroyed; call again after a step.
+  [[nodiscard]] const CrackNetwork &crackNetwork() const;
   // Boundary groups that crackNetwork orders a crack's faces from, by preference (a coupling's
   // chamber walls: the gas enters a crack there, whichever boundary it touched first).
   void setCrackOrigins(std::vector<int> groups);
@@ -229,10 +231,11 @@ private:
   std::vector<TimeFunction> velocityFunctions_;
   std::vector<Constraint> constraints_;
   std::unique_ptr<ContactModel> contact_;
-  // Which faces form which crack (crackNetwork's topology), rebuilt when an edge fails or a node
-  // splits (topo_.version counts both).
+  // What crackNetwork() returns: which faces form which crack, rebuilt when an edge fails or a node
+  // splits (topo_.version counts both), and the faces' geometry, measured at each call in place (a
+  // copy of thousands of faces per call was a tenth of a coupled run's crack update).
   mutable std::uint64_t crackTopologyVersion_ = ~std::uint64_t{0};
-  mutable CrackNetwork crackTopology_;
+  mutable CrackNetwork crackNetwork_;
   std::vector<int> crackOrigins_;
   // energy bookkeeping
   double externalWork_ = 0.0, dampingDissipated_ = 0.0, initialEnergy_ = 0.0;
