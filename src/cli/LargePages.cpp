@@ -24,7 +24,7 @@ std::string firstLine(const char *path) {
 // Only where it helps and costs nothing: THP given on request ("[madvise]"; with "[always]" the
 // kernel does it anyway), no limit on the address space or data size that the reserve would count
 // against, no strict overcommit that would charge it, and not switched off by the user.
-bool worthIt() {
+[[maybe_unused]] bool worthIt() { // unused where the heap is not ours to advise (ASan)
   const char *off = std::getenv("BLASTFDEM_NO_LARGE_PAGES");
   if (off != nullptr && *off != '\0' && std::string(off) != "0") {
     return false;

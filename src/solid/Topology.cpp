@@ -87,8 +87,8 @@ std::vector<std::vector<int>> Topology::fanGroups(int node) const {
     const int t = fan[f];
     const int local =
         static_cast<int>(std::find(triangles[t].begin(), triangles[t].end(), node) - triangles[t].begin());
-    for (int edgeLocal : {local, (local + 2) % 3}) { // the two edges of t at the node
-      const int e = triangleEdge[t][edgeLocal];
+    for (int side : {local, (local + 2) % 3}) { // the two edges of t at the node
+      const int e = triangleEdge[t][side];
       if (edgeTriangle[e][1] < 0 || edgeInterface[e] >= 0) {
         continue;
       }
