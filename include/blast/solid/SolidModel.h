@@ -233,7 +233,7 @@ private:
   std::unique_ptr<ContactModel> contact_;
   // What crackNetwork() returns: which faces form which crack, rebuilt when an edge fails or a node
   // splits (topo_.version counts both), and the faces' geometry, measured at each call in place (a
-  // copy of thousands of faces per call was a tenth of a coupled run's crack update).
+  // copy of thousands of faces per call was ~4 % of a coupled run's crack update at 300 us).
   mutable std::uint64_t crackTopologyVersion_ = ~std::uint64_t{0};
   mutable CrackNetwork crackNetwork_;
   std::vector<int> crackOrigins_;
