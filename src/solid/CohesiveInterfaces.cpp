@@ -204,7 +204,7 @@ CohesiveInterfaces::Changes CohesiveInterfaces::addForces(std::span<const double
   return changes;
 }
 
-bool CohesiveInterfaces::addSpringStiffness(std::span<double> stiffness) const {
+bool CohesiveInterfaces::addSpringStiffness(std::span<double> rowBound) const {
   bool anySpring = false;
   for (std::size_t i = 0; i < faces_.size(); ++i) {
     if (handedOver_[i] != 0) {
@@ -216,9 +216,9 @@ bool CohesiveInterfaces::addSpringStiffness(std::span<double> stiffness) const {
       if (p == q) {
         continue;
       }
-      const double spring = face.penalty * face.weight[k];
-      stiffness[p] += spring;
-      stiffness[q] += spring;
+      const double bound = 2.0 * face.penalty * face.weight[k];
+      rowBound[p] += bound;
+      rowBound[q] += bound;
       anySpring = true;
     }
   }

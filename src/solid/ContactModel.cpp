@@ -406,7 +406,6 @@ void ContactModel::addForces(std::span<const double> positions, std::span<const 
   activeContacts_ = 0;
   penaltyEnergy_ = 0.0;
   if (surfaceNodes_.empty()) {
-    maxNodalStiffness_ = 0.0;
     return;
   }
   const double buffer = parameters_.searchBuffer;
@@ -429,10 +428,6 @@ void ContactModel::addForces(std::span<const double> positions, std::span<const 
   }
 
   computeTributary(positions, tributary_, shortestFace_, &faceGeometry_);
-  maxNodalStiffness_ = 0.0;
-  for (std::size_t slot = 0; slot < surfaceNodes_.size(); ++slot) {
-    maxNodalStiffness_ = std::max(maxNodalStiffness_, nodeStiffnessBound(slot, tributary_, shortestFace_));
-  }
 
   // Node groups are independent (each owns its candidates' state), so they run in parallel; the
   // forces are scattered afterwards in candidate order, so the result does not depend on threads.

@@ -62,7 +62,7 @@ void ContactModel::saveState(io::RestartWriter &out, const std::string &prefix) 
                       static_cast<std::int64_t>(nodeCount_), called_ ? 1 : 0, searchNeeded_ ? 1 : 0,
                       incrementalPending_ ? 1 : 0, static_cast<std::int64_t>(activeContacts_),
                       static_cast<std::int64_t>(searches_), static_cast<std::int64_t>(partialSearches_)});
-  out.put(prefix + ".totals", std::vector<double>{frictionDissipated_, penaltyEnergy_, maxNodalStiffness_});
+  out.put(prefix + ".totals", std::vector<double>{frictionDissipated_, penaltyEnergy_});
 }
 
 void ContactModel::restoreState(const io::RestartReader &in, const std::string &prefix) {
@@ -106,10 +106,9 @@ void ContactModel::restoreState(const io::RestartReader &in, const std::string &
   searches_ = static_cast<std::size_t>(counts[5]);
   partialSearches_ = static_cast<std::size_t>(counts[6]);
   const auto totals = in.reals(prefix + ".totals");
-  in.expectCount(prefix + ".totals", 3, totals.size());
+  in.expectCount(prefix + ".totals", 2, totals.size());
   frictionDissipated_ = totals[0];
   penaltyEnergy_ = totals[1];
-  maxNodalStiffness_ = totals[2];
   // Sizes and indices must fit together: the contact loops index by them without checks.
   const std::size_t slots = surfaceNodes_.size();
   bool fits = faceFragment_.size() == faces_.size() && nodeSlot_.size() == nodeCount_ &&

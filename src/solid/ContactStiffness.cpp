@@ -1,6 +1,5 @@
 // The contact's stiffness for the stable step: each surface node's tributary length (or ring area)
-// and shortest own face, the Gershgorin bound 4 k_n on its penalty springs, and the step
-// 2 / sqrt(4 k_n / m) that explicit time integration allows with them.
+// and shortest own face, and the Gershgorin bound 4 k_n on its penalty springs (StableTimeStep.h).
 #include "ContactGeometry.h"
 #include "blast/solid/ContactModel.h"
 
@@ -58,7 +57,11 @@ double ContactModel::nodeStiffnessBound(std::size_t slot, std::span<const double
 }
 
 double ContactModel::maxNodalStiffness() const {
-  return maxNodalStiffness_;
+  double k = 0.0;
+  for (std::size_t slot = 0; slot < tributary_.size(); ++slot) {
+    k = std::max(k, nodeStiffnessBound(slot, tributary_, shortestFace_));
+  }
+  return k;
 }
 
 double ContactModel::maxNodalStiffness(std::span<const double> positions) const {
@@ -75,23 +78,16 @@ double ContactModel::maxNodalStiffness(std::span<const double> positions) const 
   return k;
 }
 
-double ContactModel::stableTimeStep(std::span<const double> positions,
-                                    std::span<const double> nodeMass) const {
-  if (positions.size() < 2 * nodeCount_ || nodeMass.size() < nodeCount_) {
-    throw Error("contact: positions need 2 values and masses 1 value per node");
+void ContactModel::addNodalStiffness(std::span<const double> positions, std::span<double> rowBound) const {
+  if (positions.size() < 2 * nodeCount_ || rowBound.size() < nodeCount_) {
+    throw Error("contact: positions need 2 values and the row bounds 1 value per node");
   }
   std::vector<double> tributary(surfaceNodes_.size());
   std::vector<double> shortest(surfaceNodes_.size());
   computeTributary(positions, tributary, shortest);
-  double step = std::numeric_limits<double>::infinity();
   for (std::size_t slot = 0; slot < surfaceNodes_.size(); ++slot) {
-    const double k = nodeStiffnessBound(slot, tributary, shortest);
-    const double m = nodeMass[static_cast<std::size_t>(surfaceNodes_[slot])];
-    if (k > 0.0 && m > 0.0) {
-      step = std::min(step, 2.0 / std::sqrt(k / m));
-    }
+    rowBound[static_cast<std::size_t>(surfaceNodes_[slot])] += nodeStiffnessBound(slot, tributary, shortest);
   }
-  return step;
 }
 
 } // namespace blast::solid

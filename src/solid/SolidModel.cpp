@@ -117,7 +117,7 @@ SolidModel::SolidModel(Mesh mesh, SolidSettings settings)
     contact_ = std::make_unique<ContactModel>(p);
     updateContactSurface();
   }
-  updateTimeStep(true);
+  updateTimeStep();
 }
 
 SolidModel::~SolidModel() = default;
@@ -305,16 +305,16 @@ double SolidModel::criticalTimeStep() const {
   return stableTimeStep_ / settings_.timeStepSafety;
 }
 
-void SolidModel::updateTimeStep(bool contactChanged) {
-  // The cohesive springs' stiffness at each node (StableTimeStep.h).
-  springStiffness_.assign(mass_.size(), 0.0);
-  const bool anySpring = interfaces_.addSpringStiffness(springStiffness_);
-  if (contact_ && contactChanged) {
-    contactTimeStep_ = contact_->stableTimeStep(x_, mass_);
+void SolidModel::updateTimeStep() {
+  // Each node's row bound on the cohesive and contact springs (StableTimeStep.h), the contact's at
+  // the current positions.
+  springRowBound_.assign(mass_.size(), 0.0);
+  interfaces_.addSpringStiffness(springRowBound_);
+  if (contact_) {
+    contact_->addNodalStiffness(x_, springRowBound_);
   }
-  stableTimeStep_ =
-      combinedTimeStep(settings_.timeStepSafety, elementTimeStep_,
-                       anySpring ? springFrequencySquared(springStiffness_, mass_) : 0.0, contactTimeStep_);
+  stableTimeStep_ = combinedTimeStep(settings_.timeStepSafety, elementTimeStep_,
+                                     springFrequencySquared(springRowBound_, mass_));
 }
 
 // ----------------------------------------------------------------------------------------------
@@ -567,14 +567,14 @@ double SolidModel::stepWith(double dt) {
   if (settings_.fracture.enabled && steps_ > 0 &&
       steps_ % std::max(1, settings_.fracture.checkInterval) == 0 && insertCracks()) {
     // Duplicated nodes invalidate the contact surface's node ids: renew it at once (a stale face
-    // would pair a node with a face it no longer belongs to). New stiff cohesive springs and
-    // smaller node masses change the stable step from the next step on.
+    // would pair a node with a face it no longer belongs to). New stiff cohesive springs, new
+    // contact faces and smaller node masses change the stable step from the next step on.
     const bool renewContact = contact_ != nullptr && nodesDuplicated_;
     nodesDuplicated_ = false;
     if (renewContact) {
       updateContactSurface();
     }
-    updateTimeStep(renewContact);
+    updateTimeStep();
   }
   const auto dofs = static_cast<long>(x_.size());
   double *x = x_.data();
@@ -598,7 +598,7 @@ double SolidModel::stepWith(double dt) {
   if (surfaceDirty_ && (steps_ % std::max(1, settings_.fracture.surfaceUpdateInterval) == 0 || !contact_)) {
     surfaceDirty_ = false;
     updateContactSurface();
-    updateTimeStep(true);
+    updateTimeStep();
   }
   kick(0.5 * dt);
   freezeErodedNodes();

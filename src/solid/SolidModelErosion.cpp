@@ -65,7 +65,7 @@ void SolidModel::erodeDebris() {
   fragmentsDirty_ = false;
   updateFragments();
   updateContactSurface();
-  updateTimeStep(true);
+  updateTimeStep();
   computeForces(false);
   erodedEnergy_ += before - energies().residual();
 }

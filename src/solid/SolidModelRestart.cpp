@@ -11,7 +11,7 @@ namespace blast::solid {
 
 void SolidModel::saveState(io::RestartWriter &out, const std::string &prefix) const {
   out.put(prefix + ".times", std::vector<double>{time_, fixedTimeStep_, stableTimeStep_, elementTimeStep_,
-                                                 contactTimeStep_, lastTimeStep_, minimumMass_});
+                                                 lastTimeStep_, minimumMass_});
   out.putIntegers(prefix + ".counters",
                   std::vector<std::int64_t>{steps_, started_ ? 1 : 0, surfaceDirty_ ? 1 : 0,
                                             nodesDuplicated_ ? 1 : 0, fragmentsDirty_ ? 1 : 0, threads_,
@@ -56,7 +56,7 @@ void SolidModel::saveState(io::RestartWriter &out, const std::string &prefix) co
 
 void SolidModel::restoreState(const io::RestartReader &in, const std::string &prefix) {
   const auto times = in.reals(prefix + ".times");
-  in.expectCount(prefix + ".times", 7, times.size());
+  in.expectCount(prefix + ".times", 6, times.size());
   const auto counters = in.integers(prefix + ".counters");
   in.expectCount(prefix + ".counters", 7, counters.size());
   const auto energies = in.reals(prefix + ".energies");
@@ -84,9 +84,8 @@ void SolidModel::restoreState(const io::RestartReader &in, const std::string &pr
   fixedTimeStep_ = times[1];
   stableTimeStep_ = times[2];
   elementTimeStep_ = times[3];
-  contactTimeStep_ = times[4];
-  lastTimeStep_ = times[5];
-  minimumMass_ = times[6];
+  lastTimeStep_ = times[4];
+  minimumMass_ = times[5];
   steps_ = counters[0];
   started_ = counters[1] != 0;
   surfaceDirty_ = counters[2] != 0;

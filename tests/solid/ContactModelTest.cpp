@@ -347,9 +347,11 @@ TEST_CASE("contact stiffness bound and stable step", "[solid][contact]") {
   CHECK(contact.maxNodalStiffness() == 0.0); // nothing evaluated yet
   (void)scene.forces(contact);
   CHECK(contact.maxNodalStiffness() == Approx(expected).epsilon(roundOff));
-  const std::vector<double> mass(scene.nodeCount(), 2.0);
-  CHECK(contact.stableTimeStep(scene.positions, mass) ==
-        Approx(2.0 / std::sqrt(expected / 2.0)).epsilon(roundOff));
+  // Each surface node's row bound, added to what the array holds; the largest is the bound above.
+  std::vector<double> rowBound(scene.nodeCount(), 1.0);
+  contact.addNodalStiffness(scene.positions, rowBound);
+  CHECK(*std::max_element(rowBound.begin(), rowBound.end()) == Approx(expected + 1.0).epsilon(roundOff));
+  CHECK(rowBound[static_cast<std::size_t>(scene.tip + 1)] == Approx(expected + 1.0).epsilon(roundOff));
 }
 
 TEST_CASE("contact rejects bad parameters and surfaces", "[solid][contact]") {

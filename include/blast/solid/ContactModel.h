@@ -89,12 +89,11 @@ public:
   // at `positions` without changing any state.
   [[nodiscard]] double maxNodalStiffness() const;
   [[nodiscard]] double maxNodalStiffness(std::span<const double> positions) const;
-  // Stable step of the contact springs alone, min over surface nodes of 2 / sqrt(4 k_n / m_node)
-  // (s; +infinity when there is no surface or no penalty). `nodeMass` has one entry per node (kg;
-  // axisymmetric: the ring mass). This and the overload above evaluate the geometry afresh (and
-  // allocate): call them when the step is recomputed, not every step.
-  [[nodiscard]] double stableTimeStep(std::span<const double> positions,
-                                      std::span<const double> nodeMass) const;
+  // Adds each surface node's bound 4 k_n above (N/m; axisymmetric: with the ring weight) to
+  // `rowBound` (one entry per node), its Gershgorin row bound on the penalty springs: alone, they
+  // allow the step 2 / sqrt(4 k_n / m_node). This and the overload above evaluate the geometry
+  // afresh (and allocate): call them when the step is recomputed, not every step.
+  void addNodalStiffness(std::span<const double> positions, std::span<double> rowBound) const;
 
   [[nodiscard]] double frictionDissipated() const; // J (per unit thickness in plane strain)
   // J stored now in the normal penalty springs and in the tangential stick springs (recoverable).
@@ -251,7 +250,6 @@ private:
 
   double frictionDissipated_ = 0.0;
   double penaltyEnergy_ = 0.0;
-  double maxNodalStiffness_ = 0.0;
   std::size_t activeContacts_ = 0;
   std::size_t searches_ = 0;
   std::size_t partialSearches_ = 0;

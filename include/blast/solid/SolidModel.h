@@ -188,7 +188,7 @@ private:
   void duplicateNode(int node);
   void updateFragments();
   void updateContactSurface();
-  void updateTimeStep(bool contactChanged);
+  void updateTimeStep();
   [[nodiscard]] double planeJacobian(std::size_t t) const;
   [[nodiscard]] std::string invertedMessage(std::size_t t, double jacobian, const std::string &why) const;
   [[nodiscard]] bool isFreeDebris(std::size_t t) const;
@@ -210,7 +210,6 @@ private:
   double fixedTimeStep_ = 0.0;
   double stableTimeStep_ = 0.0;
   double elementTimeStep_ = 0.0;
-  double contactTimeStep_ = std::numeric_limits<double>::infinity();
 
   // nodes (interleaved x, y)
   std::vector<double> X_, x_, v_, force_, mass_, invMass_;
@@ -246,9 +245,9 @@ private:
   bool fragmentsDirty_ = false;
   int threads_ = 1;
   double minimumMass_ = 0.0;
-  std::vector<char> flagged_;           // insertion candidates (scratch)
-  std::vector<double> springStiffness_; // the cohesive springs' stiffness at each node (scratch)
-  std::vector<char> eroded_;            // per triangle
+  std::vector<char> flagged_;          // insertion candidates (scratch)
+  std::vector<double> springRowBound_; // per node, the cohesive and contact springs' row bound (scratch)
+  std::vector<char> eroded_;           // per triangle
   std::vector<int> erodedNodes_;
   std::vector<std::size_t> debris_; // free debris to erode at the end of the step
   double erodedEnergy_ = 0.0;
