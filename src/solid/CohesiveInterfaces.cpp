@@ -204,8 +204,7 @@ CohesiveInterfaces::Changes CohesiveInterfaces::addForces(std::span<const double
   return changes;
 }
 
-bool CohesiveInterfaces::addSpringStiffness(std::span<double> rowBound) const {
-  bool anySpring = false;
+void CohesiveInterfaces::addSpringStiffness(std::span<double> rowBound) const {
   for (std::size_t i = 0; i < faces_.size(); ++i) {
     if (handedOver_[i] != 0) {
       continue; // separated faces keep their pair penalty until handed over to contact
@@ -219,10 +218,8 @@ bool CohesiveInterfaces::addSpringStiffness(std::span<double> rowBound) const {
       const double bound = 2.0 * face.penalty * face.weight[k];
       rowBound[p] += bound;
       rowBound[q] += bound;
-      anySpring = true;
     }
   }
-  return anySpring;
 }
 
 void CohesiveInterfaces::handOver(std::size_t i) {

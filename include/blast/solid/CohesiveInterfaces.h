@@ -60,9 +60,9 @@ public:
   // force buffer of its own). Shares interleave in blocks, since faces inserted late are still
   // cohesive and cost more than the separated ones inserted early.
   Changes addForces(std::span<const double> x, std::span<double> force, std::size_t part, std::size_t parts);
-  // Adds each spring's Gershgorin row bound, twice its stiffness (penalty x tributary area), to its
-  // two nodes (StableTimeStep.h); false when no spring acts.
-  bool addSpringStiffness(std::span<double> rowBound) const;
+  // Adds each spring's Gershgorin row bound, twice its stiffness (penalty x tributary area, N/m), to
+  // its two nodes (StableTimeStep.h).
+  void addSpringStiffness(std::span<double> rowBound) const;
   // Eroded debris: the face leaves the pair's penalty, its stored energy goes with the debris.
   void handOver(std::size_t i);
 
