@@ -25,11 +25,7 @@ int CohesiveInterfaces::insert(const MeshEdges &edges, int edge, double length0,
   face.length0 = length0;
   face.weight = weight;
   face.maxOpening = {face.initialOpening, face.initialOpening};
-  faces_.push_back(face);
-  cached_.emplace_back();
-  handedOver_.push_back(0);
-  link(faces_.size() - 1, edges);
-  cacheLaw(faces_.size() - 1);
+  append(face, edges);
   // The preloaded initial branch stores f_t d0 / 2 per area at insertion: booked as work done
   // on the solid so that the balance stays closed (it is ~1e-4 of G_f).
   insertionEnergy_ += cached_.back().preload * (face.weight[0] + face.weight[1]);
@@ -46,12 +42,22 @@ int CohesiveInterfaces::addJoint(const MeshEdges &edges, int edge, double length
   face.initialOpening = 0.0;
   face.weight = weight;
   face.separated = true;
+  append(face, edges);
+  return static_cast<int>(faces_.size()) - 1;
+}
+
+void CohesiveInterfaces::append(const CohesiveInterface &face, const MeshEdges &edges) {
   faces_.push_back(face);
   cached_.emplace_back();
+  ends_.emplace_back();
+  springBound_.push_back(springBoundOf(face));
   handedOver_.push_back(0);
   link(faces_.size() - 1, edges);
   cacheLaw(faces_.size() - 1);
-  return static_cast<int>(faces_.size()) - 1;
+}
+
+std::array<double, 2> CohesiveInterfaces::springBoundOf(const CohesiveInterface &face) {
+  return {2.0 * face.penalty * face.weight[0], 2.0 * face.penalty * face.weight[1]};
 }
 
 void CohesiveInterfaces::link(std::size_t i, const MeshEdges &edges) {
@@ -60,14 +66,14 @@ void CohesiveInterfaces::link(std::size_t i, const MeshEdges &edges) {
   const auto sideA = edges.nodes(tri[0], edges.edgeLocal[edge][0]);
   const auto sideB = edges.nodes(tri[1], edges.edgeLocal[edge][1]);
   // The two sides run in opposite directions: side A's first node faces side B's second.
-  cached_[i].ends = {{{sideA[0], sideB[1]}, {sideA[1], sideB[0]}}};
+  ends_[i] = {{{sideA[0], sideB[1]}, {sideA[1], sideB[0]}}};
 }
 
 void CohesiveInterfaces::cacheLaw(std::size_t i) {
   const auto &face = faces_[i];
   auto &cached = cached_[i];
   if (!law_ || !(face.initialOpening > 0.0)) {
-    cached = {cached.ends, {0.0, 0.0}, 0.0, {}}; // a joint: no initial branch, no cohesion
+    cached = {}; // a joint: no initial branch, no cohesion
     return;
   }
   cached.initial = law_->initialBranch(face.initialOpening);
@@ -112,7 +118,7 @@ CohesiveInterfaces::Changes CohesiveInterfaces::addForces(std::span<const double
       if (i + prefetchAhead < last && handedOver_[i + prefetchAhead] == 0) {
         // The end nodes of a face are scattered over the node arrays (copies are appended as edges
         // fail): fetch a later face's positions and forces while this one computes.
-        for (const auto &end : cached_[i + prefetchAhead].ends) {
+        for (const auto &end : ends_[i + prefetchAhead]) {
           __builtin_prefetch(&x[2 * static_cast<std::size_t>(end[0])]);
           __builtin_prefetch(&x[2 * static_cast<std::size_t>(end[1])]);
           __builtin_prefetch(&force[2 * static_cast<std::size_t>(end[0])], 1);
@@ -124,7 +130,7 @@ CohesiveInterfaces::Changes CohesiveInterfaces::addForces(std::span<const double
       }
       auto &face = faces_[i];
       auto &cached = cached_[i];
-      const auto &ends = cached.ends;
+      const auto &ends = ends_[i];
       // A zipped end (node not yet duplicated) holds the insertion preload and no force.
       if (ends[0][0] == ends[0][1] && ends[1][0] == ends[1][1]) {
         face.stored = {face.weight[0] * cached.preload, face.weight[1] * cached.preload};
@@ -205,19 +211,19 @@ CohesiveInterfaces::Changes CohesiveInterfaces::addForces(std::span<const double
 }
 
 void CohesiveInterfaces::addSpringStiffness(std::span<double> rowBound) const {
+  // Called at every change of the step (every step while a block breaks up): it reads only the
+  // compact arrays, not the faces' state.
   for (std::size_t i = 0; i < faces_.size(); ++i) {
     if (handedOver_[i] != 0) {
       continue; // separated faces keep their pair penalty until handed over to contact
     }
-    const auto &face = faces_[i];
-    for (int k = 0; k < 2; ++k) {
-      const auto [p, q] = cached_[i].ends[k];
+    for (std::size_t k = 0; k < 2; ++k) {
+      const auto [p, q] = ends_[i][k];
       if (p == q) {
         continue;
       }
-      const double bound = 2.0 * face.penalty * face.weight[k];
-      rowBound[p] += bound;
-      rowBound[q] += bound;
+      rowBound[static_cast<std::size_t>(p)] += springBound_[i][k];
+      rowBound[static_cast<std::size_t>(q)] += springBound_[i][k];
     }
   }
 }
@@ -242,9 +248,12 @@ void CohesiveInterfaces::restore(std::vector<CohesiveInterface> faces, double in
   faces_ = std::move(faces);
   insertionEnergy_ = insertionEnergy;
   cached_.assign(faces_.size(), Cached{});
+  ends_.assign(faces_.size(), {});
+  springBound_.resize(faces_.size());
   handedOver_.resize(faces_.size());
   for (std::size_t i = 0; i < faces_.size(); ++i) {
     cacheLaw(i);
+    springBound_[i] = springBoundOf(faces_[i]);
     handedOver_[i] = faces_[i].handedOver ? 1 : 0;
   }
 }

@@ -417,15 +417,29 @@ void SolidModel::computeForces(bool accumulateWork) {
         changes.handedOver = changes.handedOver || faces.handedOver;
       }
 #pragma omp barrier
-      // Race-free scatter: each thread filled its own buffer; sum and clear them here.
+      // Race-free scatter: each thread filled its own buffer; sum and clear them here (two
+      // buffers, the usual case, through plain pointers so that the loop vectorises; the same sums
+      // in the same order).
+      if (threads == 2) {
+        double *first = threadForces_[0].data();
+        double *second = threadForces_[1].data();
+        double *total = force_.data();
 #pragma omp for schedule(static)
-      for (long i = 0; i < dofs; ++i) {
-        double sum = 0.0;
-        for (auto &buffer : threadForces_) {
-          sum += buffer[i];
-          buffer[i] = 0.0;
+        for (long i = 0; i < dofs; ++i) {
+          total[i] = (0.0 + first[i]) + second[i];
+          first[i] = 0.0;
+          second[i] = 0.0;
         }
-        force_[i] = sum;
+      } else {
+#pragma omp for schedule(static)
+        for (long i = 0; i < dofs; ++i) {
+          double sum = 0.0;
+          for (auto &buffer : threadForces_) {
+            sum += buffer[i];
+            buffer[i] = 0.0;
+          }
+          force_[i] = sum;
+        }
       }
     }
     fragmentsDirty_ = fragmentsDirty_ || changes.separated;

@@ -72,7 +72,7 @@ public:
   // Face i's end node pairs (p, q), p on its first triangle's side, q on the second's facing it:
   // the first side runs ends[0][0] -> ends[1][0], the second ends[1][1] -> ends[0][1]. Current
   // once relink() has followed the last node split.
-  [[nodiscard]] const std::array<std::array<int, 2>, 2> &ends(std::size_t i) const { return cached_[i].ends; }
+  [[nodiscard]] const std::array<std::array<int, 2>, 2> &ends(std::size_t i) const { return ends_[i]; }
 
   [[nodiscard]] double criticalOpening() const;                     // infinite without fracture (joints only)
   [[nodiscard]] double damage(const CohesiveInterface &face) const; // max opening / critical; 1 separated
@@ -89,14 +89,15 @@ public:
 
 private:
   // What each step of a face needs besides its state, kept beside faces_ (the state is what a
-  // restart stores): its end node pairs (p, q), each end's secant stiffness at its largest opening
-  // so far (it changes only when that opening grows), and the law's constants of its initial branch.
+  // restart stores): each end's secant stiffness at its largest opening so far (it changes only
+  // when that opening grows), and the law's constants of its initial branch.
   struct Cached {
-    std::array<std::array<int, 2>, 2> ends{};
     std::array<double, 2> stiffness{};
     double preload = 0.0;               // stored energy per area of the initial branch (a zipped end's)
     CohesiveLaw::InitialBranch initial; // the law's constants of this face's initial branch
   };
+  void append(const CohesiveInterface &face, const MeshEdges &edges);
+  [[nodiscard]] static std::array<double, 2> springBoundOf(const CohesiveInterface &face);
   void link(std::size_t face, const MeshEdges &edges);
   void cacheLaw(std::size_t face);
 
@@ -104,6 +105,10 @@ private:
   std::optional<CohesiveLaw> law_; // with fracture; joints need none
   std::vector<CohesiveInterface> faces_;
   std::vector<Cached> cached_;
+  // Each face's end node pairs (p, q) and each end's spring row bound 2 x penalty x weight (N/m),
+  // apart from cached_: the step's bound reads only these.
+  std::vector<std::array<std::array<int, 2>, 2>> ends_;
+  std::vector<std::array<double, 2>> springBound_;
   // faces_[i].handedOver, one byte per face: the per-step loops skip handed-over faces (most of a
   // shattered block's) without loading their state.
   std::vector<char> handedOver_;
