@@ -119,6 +119,10 @@ solver:
   end_time: 1.5e-2             # s
   relative_tolerance: 1.0e-6
   absolute_tolerance: 1.0e-8
+  # The crack chambers' small masses make the gas's steps Newton-bound: stages started from the
+  # extrapolated interpolant take the gas to 3 ms in 31 679 steps and 7232 Jacobians instead of
+  # 146 657 and 124 376 (its time 17.4 s instead of 91.6 s).
+  newton_predictor: extrapolated
 output:
   interval: 1.0e-6             # s
   snapshot_interval: 5.0e-5    # s

@@ -267,6 +267,12 @@ GasModel loadGasModel(const io::InputNode &root, const EosRegistry &registry,
       solver.number("absolute_tolerance", 1e-10, Range::open(0.0, 1e-2), "1");
   model.integrator.maxStep = solver.number("max_step", 0.0, Range::nonNegative(), "s");
   model.integrator.initialStep = solver.number("initial_step", 0.0, Range::nonNegative(), "s");
+  model.integrator.maxNewtonIterations =
+      static_cast<int>(solver.integer("max_newton_iterations", 3, Range::closed(1, 50)));
+  model.integrator.predictor =
+      solver.choice("newton_predictor", "previous", {"previous", "extrapolated"}) == "extrapolated"
+          ? gas::NewtonPredictor::extrapolated
+          : gas::NewtonPredictor::previousSolution;
   model.outputInterval = model.endTime / 1000.0;
   if (const auto output = root.optionalChild("output")) {
     model.outputInterval =

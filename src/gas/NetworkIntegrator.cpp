@@ -63,6 +63,8 @@ struct NetworkIntegrator::Impl {
   // The first exception thrown inside a callback; rethrown once ARKODE returns.
   std::exception_ptr failure;
   std::string lastRecoverable;
+  std::vector<int> chamberSlots; // the state entries (mass; energy next) of each chamber with a state
+  std::vector<double> accepted;  // the last accepted state (with the extrapolated predictor)
 
   Impl(ChamberNetwork &net, const IntegratorOptions &opts) : network(net), options(opts) {}
   ~Impl() {
@@ -130,6 +132,42 @@ struct NetworkIntegrator::Impl {
       std::span<double> values(SUNSparseMatrix_Data(matrix), pattern.rowIndex.size());
       self->network.implicitJacobian(time, self->view(state), values);
     });
+  }
+  // The last accepted state, which the stage predictor keeps its predictions near.
+  static int afterStep(sunrealtype /*time*/, N_Vector state, void *user) noexcept {
+    auto *self = static_cast<Impl *>(user);
+    const auto y = self->view(state);
+    self->accepted.assign(y.begin(), y.end());
+    return 0;
+  }
+  // The extrapolated predictor runs a chamber that empties or cools fast (a crack chamber of a few
+  // micrograms beside a vent) below zero mass or energy, where Newton's first evaluation fails and
+  // the step is cut again and again (Example 3 at 14.05 ms). Where it would more than halve a
+  // chamber's mass or energy, the stage starts from the last accepted state instead.
+  static int predictStage(sunrealtype /*time*/, N_Vector prediction, void *user) noexcept {
+    auto *self = static_cast<Impl *>(user);
+    const auto z = self->view(prediction);
+    if (self->accepted.size() != z.size()) {
+      return 0;
+    }
+    for (const int slot : self->chamberSlots) {
+      const auto m = static_cast<std::size_t>(slot), e = m + 1;
+      if (z[m] < 0.5 * self->accepted[m] || z[e] < 0.5 * self->accepted[e]) {
+        z[m] = self->accepted[m];
+        z[e] = self->accepted[e];
+      }
+    }
+    return 0;
+  }
+  void followLayout() {
+    chamberSlots.clear();
+    for (int i = 0; i < network.chamberCount(); ++i) {
+      if (network.chamberSlot(i) >= 0) {
+        chamberSlots.push_back(network.chamberSlot(i));
+      }
+    }
+    const auto state = view(y);
+    accepted.assign(state.begin(), state.end());
   }
   static int roots(sunrealtype time, N_Vector state, sunrealtype *g, void *user) noexcept {
     auto *self = static_cast<Impl *>(user);
@@ -213,6 +251,11 @@ struct NetworkIntegrator::Impl {
       check(ARKStepSetInitStep(arkode, step), "ARKStepSetInitStep");
     }
     initRoots();
+    followLayout();
+    if (options.predictor == NewtonPredictor::extrapolated) {
+      check(ARKStepSetPostprocessStepFn(arkode, afterStep), "ARKStepSetPostprocessStepFn");
+      check(ARKStepSetStagePredictFn(arkode, predictStage), "ARKStepSetStagePredictFn");
+    }
   }
 
   // After a record: the method starts afresh from the step it was about to take.
@@ -247,6 +290,12 @@ struct NetworkIntegrator::Impl {
       tol[i] = options.absoluteTolerance * scales[i];
     }
     check(ARKStepSVtolerances(arkode, options.relativeTolerance, tolerances), "ARKStepSVtolerances");
+    // Set with the tolerances: after a resize ARKODE's Newton solver is a new one.
+    check(ARKStepSetMaxNonlinIters(arkode, options.maxNewtonIterations), "ARKStepSetMaxNonlinIters");
+    // ARKODE's predictor 1 extrapolates the last step's interpolant to the stage; 0 starts each
+    // stage's Newton iteration from the last step's solution.
+    check(ARKStepSetPredictorMethod(arkode, options.predictor == NewtonPredictor::extrapolated ? 1 : 0),
+          "ARKStepSetPredictorMethod");
   }
 
   // A new matrix and a new KLU solver for the network's current pattern: KLU's symbolic analysis
@@ -341,6 +390,7 @@ struct NetworkIntegrator::Impl {
     if (network.rootCount() != rootCount) {
       initRoots();
     }
+    followLayout();
     ++restarts;
   }
 
@@ -362,6 +412,7 @@ struct NetworkIntegrator::Impl {
     check(ARKStepSetInitStep(arkode, options.initialStep > 0.0 ? options.initialStep : 0.0),
           "ARKStepSetInitStep");
     check(ARKStepReset(arkode, t, y), "ARKStepReset");
+    followLayout();
     ++restarts;
   }
 

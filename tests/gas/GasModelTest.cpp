@@ -97,6 +97,12 @@ TEST_CASE("Bad model files end with one located message", "[gas][model][input]")
   // An unknown flow mode, and an override of a path that does not exist.
   CHECK_THAT(errorOf(std::string(kValid) + "flow_mode: fast\n"), Catch::Contains("consistent, paper"));
   CHECK_THAT(errorOf(kValid, {"conduits.n.frictin=1"}), Catch::Contains("conduits.n.frictin"));
+  // The Newton iterations per stage: a whole number in [1, 50].
+  CHECK_THAT(errorOf(kValid, {"solver.max_newton_iterations=0"}),
+             Catch::Contains("solver.max_newton_iterations") && Catch::Contains("[1, 50]"));
+  CHECK_THAT(errorOf(kValid, {"solver.max_newton_iterations=2.5"}), Catch::Contains("whole number"));
+  CHECK_THAT(errorOf(kValid, {"solver.newton_predictor=guess"}),
+             Catch::Contains("solver.newton_predictor") && Catch::Contains("previous, extrapolated"));
 }
 
 TEST_CASE("Charges need exactly one of specific energy, temperature and pressure", "[gas][model][input]") {

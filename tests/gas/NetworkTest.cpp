@@ -13,6 +13,7 @@
 #include <cmath>
 #include <memory>
 #include <span>
+#include <utility>
 #include <vector>
 
 using namespace blast::gas;
@@ -111,6 +112,46 @@ TEST_CASE("Two closed vessels equalise pressure and conserve mass and energy",
   // The final pressure of adiabatic ideal-gas vessels joined together: U_total = P (Va + Vb) / (gamma-1).
   const double uTotal = y0[1] + y0[3];
   CHECK_THAT(sa.pressure, WithinRel(0.4 * uTotal / 0.003, 1e-6));
+}
+
+namespace {
+// Three vessels through short wide ducts: stiff (the small vessel's time constant ~1e-6 s) and
+// nonlinear (choked, then subsonic) over the 0.05 s taken.
+std::pair<IntegratorStatistics, double> stiffChain(int iterations, NewtonPredictor predictor) {
+  ChamberNetwork net(air(), FlowMode::consistent);
+  const int a = vessel(net, "a", 1e-3, 5e6, 400.0);
+  const int b = vessel(net, "b", 1e-5, 1e5, 300.0);
+  const int c = vessel(net, "c", 1e-4, 1e5, 300.0);
+  connect(net, a, b, duct(1e-4, 0.01));
+  connect(net, b, c, duct(1e-4, 0.01));
+  IntegratorOptions options;
+  options.relativeTolerance = 1e-6;
+  options.absoluteTolerance = 1e-8;
+  options.maxNewtonIterations = iterations;
+  options.predictor = predictor;
+  NetworkIntegrator integrator(net, options);
+  integrator.advanceTo(0.05);
+  return {integrator.statistics(), net.chamberState(c, 0.05, integrator.state()).pressure};
+}
+} // namespace
+
+TEST_CASE("The Newton iterations allowed per stage reach ARKODE and change only the cost",
+          "[gas][network][solver]") {
+  // Two iterations a stage often fail where five converge (one alone lets the step collapse); each
+  // failure cuts the step.
+  const auto [two, pressureTwo] = stiffChain(2, NewtonPredictor::previousSolution);
+  const auto [five, pressureFive] = stiffChain(5, NewtonPredictor::previousSolution);
+  CHECK(two.steps > 2 * five.steps); // 316 against 79 when measured
+  // The same solution to the tolerances (rtol 1e-6 over a few hundred steps).
+  CHECK_THAT(pressureTwo, WithinRel(pressureFive, 1e-4));
+}
+
+TEST_CASE("The Newton predictor reaches ARKODE and changes only the cost", "[gas][network][solver]") {
+  const auto [previous, pressurePrevious] = stiffChain(3, NewtonPredictor::previousSolution);
+  const auto [extrapolated, pressureExtrapolated] = stiffChain(3, NewtonPredictor::extrapolated);
+  // Extrapolated stages start nearer the solution: 2485 Newton iterations against 3007 measured.
+  CHECK(extrapolated.newtonIterations < previous.newtonIterations);
+  CHECK_THAT(pressureExtrapolated, WithinRel(pressurePrevious, 1e-4));
 }
 
 TEST_CASE("Flow reverses when the downstream chamber has the higher pressure", "[gas][network][reversal]") {

@@ -29,13 +29,26 @@
 
 namespace blast::gas {
 
+// Where each implicit stage's Newton iteration starts.
+enum class NewtonPredictor {
+  previousSolution, // the last step's solution (ARKODE's default, its "trivial" predictor)
+  // the last step's interpolant extrapolated to the stage (ARKODE's maximum-order predictor): a
+  // network of small crack chambers converges in fewer iterations and fails fewer steps, but a
+  // chamber emptied into a vacuum is followed far longer before its step collapses
+  extrapolated,
+};
+
 struct IntegratorOptions {
   double startTime = 0.0;           // s
   double relativeTolerance = 1e-8;  // 1
   double absoluteTolerance = 1e-10; // 1, relative to each component's scale (ChamberNetwork::stateScales)
   double maxStep = 0.0;             // s, 0: no limit
   double initialStep = 0.0;         // s, 0: ARKODE's estimate
-  long maxSteps = 10000000;         // per advanceTo
+  // Newton iterations per implicit stage before ARKODE calls it a convergence failure (cuts the
+  // step 4x and takes a new Jacobian); ARKODE's default 3.
+  int maxNewtonIterations = 3;
+  NewtonPredictor predictor = NewtonPredictor::previousSolution;
+  long maxSteps = 10000000; // per advanceTo
 };
 
 struct IntegratorStatistics {
