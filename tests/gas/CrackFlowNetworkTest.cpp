@@ -63,10 +63,14 @@ TEST_CASE("crack network: the analytic Jacobian matches finite differences with 
   blast::gas::testing::checkJacobian(net, y, 1e-5);
 }
 
-TEST_CASE("crack network: the near-equilibrium regularisation changes Phi by less than 1e-3",
-          "[gas][network][friction]") {
-  // The worst case: an orifice (no friction) at a gamma close to 1, Phi ~ sqrt(2/gamma) s.
-  const double gamma = 1.05;
+namespace {
+// The worst case of a conduit's linear band: an orifice (no friction) at a gamma close to 1, Phi ~
+// sqrt(2/gamma) s. The largest change of Phi against the exact orifice within the band and outside.
+struct BandError {
+  double inside = 0.0;
+  double outside = 0.0;
+};
+BandError bandError(double gamma, double band) {
   ChamberNetwork net(std::make_shared<IdealGas>(gamma, 287.0), FlowMode::consistent);
   const int a = vessel(net, "a", 1e-3, 1e5);
   const double area = 1e-6;
@@ -75,9 +79,10 @@ TEST_CASE("crack network: the near-equilibrium regularisation changes Phi by les
   spec.from = a;
   spec.to = vessel(net, "b", 1e-3, 1e5);
   spec.geometry = {area, area, 0.0, 0.0, 0.0};
+  spec.linearFlowDeficit = band;
   const int k = net.addConduit(spec);
-  double worst = 0.0;
-  for (double deficit = 1e-9; deficit < 1e-4; deficit *= 1.2) {
+  BandError error;
+  for (double deficit = 1e-9; deficit < 0.5; deficit *= 1.2) {
     auto y = net.initialState();
     y[2] *= 1.0 - deficit; // chamber b: mass and energy scaled at fixed T -> P scaled
     y[3] *= 1.0 - deficit;
@@ -86,48 +91,33 @@ TEST_CASE("crack network: the near-equilibrium regularisation changes Phi by les
     const double exact =
         solveConduit(spec.geometry, gamma, down.pressure / up.pressure, FlowMode::consistent).massFlux;
     const double network = net.conduitFlow(k, 0.0, y).massFlow / (area * up.density * up.soundSpeed);
+    double &worst = deficit < band ? error.inside : error.outside;
     worst = std::max(worst, std::abs(network - exact));
   }
+  return error;
+}
+} // namespace
+
+TEST_CASE("crack network: the near-equilibrium regularisation changes Phi by less than 1e-3",
+          "[gas][network][friction]") {
+  const BandError error = bandError(1.05, ConduitSpec{}.linearFlowDeficit);
   // c sqrt(delta)/4 = sqrt(2/1.05) sqrt(4e-6)/4 = 6.9e-4 in theory; plus the table's 1e-7.
-  CHECK(worst < 1e-3);
-  CHECK(worst > 1e-4); // the regularisation is there (else the bound would be vacuous)
+  CHECK(error.inside < 1e-3);
+  CHECK(error.inside > 1e-4); // the regularisation is there (else the bound would be vacuous)
+  CHECK(error.outside < 1e-6);
 }
 
 TEST_CASE("crack network: the crack conduits' wider band changes Phi by less than its bound",
           "[gas][network][friction]") {
-  // The same worst case as above at the crack conduits' band (kCrackLinearFlowDeficit).
   const double gamma = 1.05;
-  ChamberNetwork net(std::make_shared<IdealGas>(gamma, 287.0), FlowMode::consistent);
-  const int a = vessel(net, "a", 1e-3, 1e5);
-  const double area = 1e-6;
-  ConduitSpec spec;
-  spec.name = "orifice";
-  spec.from = a;
-  spec.to = vessel(net, "b", 1e-3, 1e5);
-  spec.geometry = {area, area, 0.0, 0.0, 0.0};
-  spec.linearFlowDeficit = kCrackLinearFlowDeficit;
-  const int k = net.addConduit(spec);
-  double inside = 0.0;
-  double outside = 0.0;
-  for (double deficit = 1e-9; deficit < 0.5; deficit *= 1.2) {
-    auto y = net.initialState();
-    y[2] *= 1.0 - deficit;
-    y[3] *= 1.0 - deficit;
-    const ChamberState up = net.chamberState(a, 0.0, y);
-    const ChamberState down = net.chamberState(1, 0.0, y);
-    const double exact =
-        solveConduit(spec.geometry, gamma, down.pressure / up.pressure, FlowMode::consistent).massFlux;
-    const double network = net.conduitFlow(k, 0.0, y).massFlow / (area * up.density * up.soundSpeed);
-    double &worst = deficit < kCrackLinearFlowDeficit ? inside : outside;
-    worst = std::max(worst, std::abs(network - exact));
-  }
+  const BandError error = bandError(gamma, kCrackLinearFlowDeficit);
   // c sqrt(delta)/4 with c = sqrt(2/gamma): 1.09e-2 at delta = 1e-3, to leading order in delta
   // (the next order adds 0.3 % at delta = 1e-2, measured).
   const double bound = std::sqrt(2.0 / gamma) * std::sqrt(kCrackLinearFlowDeficit) / 4.0;
-  CHECK(inside < 1.01 * bound);
-  CHECK(inside > 0.5 * bound);
+  CHECK(error.inside < 1.01 * bound);
+  CHECK(error.inside > 0.5 * bound);
   // Outside the band the flux is the conduit's own (the table's error only).
-  CHECK(outside < 1e-6);
+  CHECK(error.outside < 1e-6);
 }
 
 TEST_CASE("crack network: vessels equalising through a laminar crack conserve mass and energy",
