@@ -159,15 +159,24 @@ struct NetworkIntegrator::Impl {
     }
     return 0;
   }
+  // What predictStage reads, after a start or a resize (the chambers' slots) and a reset (the state).
   void followLayout() {
+    if (options.predictor != NewtonPredictor::extrapolated) {
+      return;
+    }
     chamberSlots.clear();
     for (int i = 0; i < network.chamberCount(); ++i) {
       if (network.chamberSlot(i) >= 0) {
         chamberSlots.push_back(network.chamberSlot(i));
       }
     }
-    const auto state = view(y);
-    accepted.assign(state.begin(), state.end());
+    keepAccepted();
+  }
+  void keepAccepted() {
+    if (options.predictor == NewtonPredictor::extrapolated) {
+      const auto state = view(y);
+      accepted.assign(state.begin(), state.end());
+    }
   }
   static int roots(sunrealtype time, N_Vector state, sunrealtype *g, void *user) noexcept {
     auto *self = static_cast<Impl *>(user);
@@ -412,7 +421,7 @@ struct NetworkIntegrator::Impl {
     check(ARKStepSetInitStep(arkode, options.initialStep > 0.0 ? options.initialStep : 0.0),
           "ARKStepSetInitStep");
     check(ARKStepReset(arkode, t, y), "ARKStepReset");
-    followLayout();
+    keepAccepted(); // the layout is the same
     ++restarts;
   }
 
