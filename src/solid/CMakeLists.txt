@@ -2,7 +2,7 @@
 include(${CMAKE_CURRENT_SOURCE_DIR}/contact.cmake)
 set(BLAST_SOLID_SOURCES
     Mesh.cpp MeshGenerator.cpp GmshApi.cpp ElasticMaterial.cpp CohesiveLaw.cpp RankineCriterion.cpp CrackInitiation.cpp TimeTable.cpp
-    BoundaryConditions.cpp EnergyBalance.cpp CrackNetwork.cpp CohesiveInterfaces.cpp JointPath.cpp SurfaceLoads.cpp Topology.cpp RegionMotion.cpp SolidModel.cpp SolidModelErosion.cpp SolidModelFracture.cpp SolidModelQueries.cpp SolidModelRestart.cpp SolidHistory.cpp VtuWriter.cpp SolidRun.cpp)
+    BoundaryConditions.cpp EnergyBalance.cpp CrackNetwork.cpp CrackTopology.cpp CohesiveInterfaces.cpp JointPath.cpp SurfaceLoads.cpp Topology.cpp RegionMotion.cpp SolidModel.cpp SolidModelErosion.cpp SolidModelFracture.cpp SolidModelQueries.cpp SolidModelRestart.cpp SolidHistory.cpp VtuWriter.cpp SolidRun.cpp)
 # Gmsh is opened with dlopen on the first mesh job (GmshApi), not linked: loading it and its ~90
 # libraries costs every process ~0.19 s of CPU, also those that mesh nothing.
 set(BLAST_SOLID_PRIVATE_DEPS ${CMAKE_DL_LIBS})

@@ -169,7 +169,8 @@ void SolidModel::updateContactSurface() {
 
 void SolidModel::setCrackOrigins(std::vector<int> groups) {
   crackOrigins_ = std::move(groups);
-  crackTopologyVersion_ = ~std::uint64_t{0}; // ordered anew
+  crackTopology_.reset(); // every crack ordered anew from the new origins
+  crackTopologyVersion_ = ~std::uint64_t{0};
 }
 
 std::array<double, 2> SolidModel::endWeights(int a, int b, double length0) const {

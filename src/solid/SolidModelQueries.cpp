@@ -177,20 +177,21 @@ std::vector<PressureWork> SolidModel::crackPressureWork() const {
 
 const CrackNetwork &SolidModel::crackNetwork() const {
   if (interfaces_.empty()) {
-    crackNetwork_ = {};
-    return crackNetwork_;
+    crackTopology_.reset();
+    return crackTopology_.network();
   }
   // Which faces form which crack changes only when an edge fails or a node splits: the rest is
   // the faces' state, read afresh each time.
-  if (crackTopologyVersion_ != topo_.version || crackNetwork_.faces.size() != interfaces_.size()) {
+  if (crackTopologyVersion_ != topo_.version || crackTopology_.network().faces.size() != interfaces_.size()) {
     std::vector<int> failed;
     failed.reserve(interfaces_.size());
     for (const auto &face : interfaces_) {
       failed.push_back(face.edge);
     }
-    crackNetwork_ = crackTopology(failed, topo_.edges(), topo_.meshNode, topo_.meshNodeGroups, crackOrigins_);
+    crackTopology_.extend(failed, topo_.edges(), topo_.meshNode, topo_.meshNodeGroups, crackOrigins_);
     crackTopologyVersion_ = topo_.version;
   }
+  auto &network = crackTopology_.network();
   std::vector<CrackFaceState> state(interfaces_.size());
   for (std::size_t i = 0; i < interfaces_.size(); ++i) {
     const auto &face = interfaces_[i];
@@ -201,8 +202,8 @@ const CrackNetwork &SolidModel::crackNetwork() const {
     // otherwise open a gap as its neighbour moves on).
     state[i].shut = eroded_[tri[0]] != 0 || eroded_[tri[1]] != 0;
   }
-  measureCracks(crackNetwork_, x_, state);
-  return crackNetwork_;
+  measureCracks(network, x_, state);
+  return network;
 }
 
 std::vector<FragmentSummary> SolidModel::fragments() const {

@@ -92,7 +92,8 @@ void SolidModel::restoreState(const io::RestartReader &in, const std::string &pr
   nodesDuplicated_ = counters[3] != 0;
   fragmentsDirty_ = counters[4] != 0;
   topo_.version = static_cast<std::uint64_t>(counters[6]);
-  crackTopologyVersion_ = ~std::uint64_t{0}; // the crack graph is rebuilt from the topology
+  crackTopology_.reset(); // the crack graph is rebuilt from the topology
+  crackTopologyVersion_ = ~std::uint64_t{0};
   externalWork_ = energies[0];
   dampingDissipated_ = energies[1];
   initialEnergy_ = energies[2];

@@ -1,5 +1,5 @@
 # Solid verification tests (closed forms); contact/fragment tests come from contact.cmake.
-blast_add_catch_test(test_solid SOURCES SolidElementTest.cpp SolidLameTest.cpp SolidFractureTest.cpp SolidMeshTest.cpp SolidRunTest.cpp SolidJointTest.cpp StableTimeStepTest.cpp
+blast_add_catch_test(test_solid SOURCES SolidElementTest.cpp SolidLameTest.cpp SolidFractureTest.cpp CrackTopologyTest.cpp SolidMeshTest.cpp SolidRunTest.cpp SolidJointTest.cpp StableTimeStepTest.cpp
                      LIBS blastfdem::solid LABELS solid)
 include(${CMAKE_CURRENT_SOURCE_DIR}/contact.cmake OPTIONAL)
 

@@ -18,6 +18,7 @@
 #include "blast/solid/CohesiveInterfaces.h"
 #include "blast/solid/CorotationalTriangle.h"
 #include "blast/solid/CrackNetwork.h"
+#include "blast/solid/CrackTopology.h"
 #include "blast/solid/EnergyBalance.h"
 #include "blast/solid/Mesh.h"
 #include "blast/solid/SolidSettings.h"
@@ -230,11 +231,12 @@ private:
   std::vector<TimeFunction> velocityFunctions_;
   std::vector<Constraint> constraints_;
   std::unique_ptr<ContactModel> contact_;
-  // What crackNetwork() returns: which faces form which crack, rebuilt when an edge fails or a node
-  // splits (topo_.version counts both), and the faces' geometry, measured at each call in place (a
-  // copy of thousands of faces per call was ~4 % of a coupled run's crack update at 300 us).
+  // What crackNetwork() returns: which faces form which crack, extended when an edge fails or a
+  // node splits (topo_.version counts both), and the faces' geometry, measured at each call in
+  // place (a copy of thousands of faces per call was ~4 % of a coupled run's crack update at
+  // 300 us).
   mutable std::uint64_t crackTopologyVersion_ = ~std::uint64_t{0};
-  mutable CrackNetwork crackNetwork_;
+  mutable CrackTopology crackTopology_;
   std::vector<int> crackOrigins_;
   // energy bookkeeping
   double externalWork_ = 0.0, dampingDissipated_ = 0.0, initialEnergy_ = 0.0;
