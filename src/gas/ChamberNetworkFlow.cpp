@@ -107,7 +107,8 @@ void ChamberNetwork::buildCharacteristics(ConduitEntry &entry) const {
     return;
   }
   if (realGas_) {
-    entry.realForward = tables_.realGas(entry.spec.geometry, entry.spec.resolution);
+    entry.realForward =
+        tables_.realGas(entry.spec.geometry, entry.spec.resolution, std::move(entry.realForward));
     entry.realReverse.reset();
     return;
   }

@@ -82,8 +82,9 @@ std::shared_ptr<const ConduitCharacteristic> FlowTables::perfectGas(const Condui
                                         {1.0 - cell.weight, cell.weight, 0.0, 0.0});
 }
 
-std::shared_ptr<const RealGasCharacteristic> FlowTables::realGas(const ConduitGeometry &geometry,
-                                                                 const CharacteristicResolution &resolution) {
+std::shared_ptr<const RealGasCharacteristic>
+FlowTables::realGas(const ConduitGeometry &geometry, const CharacteristicResolution &resolution,
+                    std::shared_ptr<const RealGasCharacteristic> previous) {
   // The key to 30 significant bits: equal geometries computed along different paths (a grid node's
   // fL/D from exp(k h), the same from a conduit's L and D) differ in their last bits.
   const double ratio = roundedKey(geometry.outletArea / geometry.inletArea);
@@ -109,8 +110,13 @@ std::shared_ptr<const RealGasCharacteristic> FlowTables::realGas(const ConduitGe
   std::vector<RealGasCharacteristic::Corner> corners;
   corners.emplace_back(odeTable(cell.lower), 1.0 - cell.weight);
   corners.emplace_back(odeTable(cell.upper), cell.weight);
-  // The conduit's own: a crack whose length changes keeps no table of each length.
-  return std::make_shared<const RealGasCharacteristic>(keyDuct(ratio, friction), std::move(corners));
+  // The conduit's own: a crack whose length changes keeps no table of each length. Its last blend,
+  // held by it alone (made here, not const), takes the new weights when its cell is the same.
+  if (previous && previous.use_count() == 1 &&
+      std::const_pointer_cast<RealGasCharacteristic>(previous)->reweight(keyDuct(ratio, friction), corners)) {
+    return previous;
+  }
+  return std::make_shared<RealGasCharacteristic>(keyDuct(ratio, friction), std::move(corners));
 }
 
 void FlowTables::shareCrackCharacteristics(double logStep) {

@@ -131,8 +131,14 @@ public:
 
   // The weighted geometric mean of columns that share the u nodes: ln Phi blended and dPhi/du its
   // exact derivative (at u = 0, where Phi = 0, ln dPhi/du blended: Phi ~ u dPhi/du there).
-  explicit Column(const std::vector<std::pair<const Column *, double>> &parts)
-      : choking_(parts.front().first->choking_), spacing_(parts.front().first->spacing_) {
+  explicit Column(const std::vector<std::pair<const Column *, double>> &parts) { blend(parts); }
+
+  // The blend of `parts` (anew: other weights of the same columns), in this column's storage.
+  void blend(const std::vector<std::pair<const Column *, double>> &parts) {
+    choking_ = parts.front().first->choking_;
+    spacing_ = parts.front().first->spacing_;
+    chokeRootRate_ = 0.0;
+    slopesBuilt_ = false;
     const std::size_t count = parts.front().first->nodes_.size();
     nodes_.assign(count, Node{});
     machIn_.assign(count, 0.0);
@@ -315,8 +321,38 @@ const RealGasCharacteristic &RealGasCharacteristic::firstCorner(const std::vecto
 }
 
 int RealGasCharacteristic::builtColumns() const {
-  return static_cast<int>(
-      std::count_if(columns_.begin(), columns_.end(), [](const auto &c) { return c != nullptr; }));
+  int built = 0;
+  for (std::size_t j = 0; j < columns_.size(); ++j) {
+    built += columns_[j] != nullptr && stale_[j] == 0 ? 1 : 0;
+  }
+  return built;
+}
+
+bool RealGasCharacteristic::reweight(const ConduitGeometry &geometry, const std::vector<Corner> &corners) {
+  if (corners_.empty() || corners.size() != corners_.size()) {
+    return false;
+  }
+  for (std::size_t k = 0; k < corners.size(); ++k) {
+    if (corners[k].first != corners_[k].first) {
+      return false;
+    }
+  }
+  double sum = 0.0;
+  for (const auto &corner : corners) {
+    if (!(corner.second >= 0.0)) {
+      return false;
+    }
+    sum += corner.second;
+  }
+  if (!(std::abs(sum - 1.0) <= 1e-12)) {
+    return false;
+  }
+  geometry_ = geometry;
+  closed_ = geometry.closed();
+  corners_ = corners;
+  std::fill(ready_.begin(), ready_.end(), nullptr);
+  std::fill(stale_.begin(), stale_.end(), 1);
+  return true;
 }
 
 double RealGasCharacteristic::nonIdeality(double density, double temperature, double pressure,
@@ -353,15 +389,21 @@ double RealGasCharacteristic::densityAt(double nonIdeality) const {
 RealGasCharacteristic::Column &RealGasCharacteristic::values(std::size_t j) const {
   if (j >= columns_.size()) {
     columns_.resize(j + 1);
+    stale_.resize(j + 1, 0);
   }
   auto &slot = columns_[j];
-  if (!slot && !corners_.empty()) {
+  if ((!slot || stale_[j] != 0) && !corners_.empty()) {
     std::vector<std::pair<const Column *, double>> parts;
     parts.reserve(corners_.size());
     for (const auto &[table, weight] : corners_) {
       parts.emplace_back(&table->values(j), weight);
     }
-    slot = std::make_unique<Column>(parts);
+    if (slot) {
+      slot->blend(parts);
+    } else {
+      slot = std::make_unique<Column>(parts);
+    }
+    stale_[j] = 0;
   }
   if (!slot) {
     if (j == 0) {

@@ -382,6 +382,59 @@ TEST_CASE("real-gas characteristic: a crack's table blended from a grid in ln fL
   }
 }
 
+TEST_CASE("real-gas characteristic: a blend reweighted is the blend built anew, bit for bit",
+          "[gas][conduit][real-gas]") {
+  // A crack conduit whose fL/D moves within its grid cell keeps its blend and takes new weights
+  // (FlowTables): every value must be the fresh blend's, also for columns built before and after.
+  const auto eos = nitroglycerin();
+  const auto resolution = CharacteristicResolution::coarse();
+  const auto node = [&](double frictionParameter) {
+    const ConduitGeometry slit{1.0, 1.0, 1.0, 1.0, frictionParameter};
+    return std::make_shared<const RealGasCharacteristic>(slit, eos, FlowMode::consistent,
+                                                         resolution.nonIdealitySpacing, resolution.intervals);
+  };
+  const auto a = node(1.0);
+  const auto b = node(std::exp(resolution.gridStep));
+  const auto geometry = [&](double weight) {
+    return ConduitGeometry{1.0, 1.0, 1.0, 1.0, std::exp(weight * resolution.gridStep)};
+  };
+  const auto sameBits = [](double x, double y) {
+    std::uint64_t bx = 0, by = 0;
+    std::memcpy(&bx, &x, sizeof x);
+    std::memcpy(&by, &y, sizeof y);
+    return bx == by;
+  };
+  const double t0 = 3300.0;
+  RealGasCharacteristic kept(geometry(0.2), {{a, 0.8}, {b, 0.2}});
+  (void)kept.evaluateFlux(0.5, 0.3); // columns of the old weights, to be blended again
+  REQUIRE(kept.builtColumns() > 0);
+  REQUIRE(kept.reweight(geometry(0.7), {{a, 0.3}, {b, 0.7}}));
+  CHECK(kept.builtColumns() == 0);
+  const RealGasCharacteristic fresh(geometry(0.7), {{a, 0.3}, {b, 0.7}});
+  for (const double rho0 : {1.0, 130.0, 1500.0}) {
+    const double v =
+        RealGasCharacteristic::nonIdeality(rho0, t0, eos->pressure(rho0, t0), eos->gasConstant());
+    for (int i = 0; i <= 20; ++i) {
+      const double r = 0.999 * i / 20.0;
+      const auto x = kept.evaluateFlux(r, v);
+      const auto y = fresh.evaluateFlux(r, v);
+      CHECK(sameBits(x.massFlux, y.massFlux));
+      CHECK(sameBits(x.massFluxSlope, y.massFluxSlope));
+      CHECK(sameBits(x.massFluxNonIdealitySlope, y.massFluxNonIdealitySlope));
+    }
+  }
+  CHECK(kept.builtColumns() == fresh.builtColumns());
+  // Other corners, or weights that do not sum to 1, are refused and change nothing.
+  const auto c = node(std::exp(2.0 * resolution.gridStep));
+  CHECK_FALSE(kept.reweight(geometry(1.5), {{b, 0.5}, {c, 0.5}}));
+  CHECK_FALSE(kept.reweight(geometry(0.7), {{a, 0.5}, {b, 0.6}}));
+  CHECK(sameBits(kept.massFlux(0.5, 0.3), fresh.massFlux(0.5, 0.3)));
+  // A table of the duct ODE is no blend.
+  RealGasCharacteristic table(geometry(0.0), eos, FlowMode::consistent, resolution.nonIdealitySpacing,
+                              resolution.intervals);
+  CHECK_FALSE(table.reweight(geometry(0.7), {{a, 0.3}, {b, 0.7}}));
+}
+
 TEST_CASE("real-gas characteristic: a table is the same on one thread as on several",
           "[gas][conduit][real-gas]") {
   // A column's nodes are solved on OpenMP's threads, each into its own slot: the fluxes and their

@@ -62,6 +62,12 @@ public:
   [[nodiscard]] const ConduitGeometry &geometry() const { return geometry_; }
   [[nodiscard]] int builtColumns() const; // columns tabulated so far
 
+  // A blend takes other weights of its own corner tables (a crack's fL/D moved within its grid
+  // cell), as if built anew: its columns are blended again, in their storage, as they are next
+  // needed (a crack update freed and allocated every column of each changed conduit). False, and
+  // nothing changed, when these are not its corners or the weights are not >= 0 summing to 1.
+  bool reweight(const ConduitGeometry &geometry, const std::vector<Corner> &corners);
+
 private:
   class Column;
   struct Evaluation {
@@ -92,6 +98,7 @@ private:
   std::vector<Corner> corners_; // a blend's tables (empty: columns built from the duct ODE)
   mutable std::vector<std::unique_ptr<Column>> columns_;
   mutable std::vector<const Column *> ready_; // columns_ whose dPhi/dv is built, by index
+  mutable std::vector<char> stale_;           // a blend's columns_ of weights before reweight
 };
 
 } // namespace blast::gas
