@@ -3,9 +3,7 @@
 // and shatters (thousands of failed edges, ~90 crack chambers). Counters: wall seconds per macro step of the
 // solid, of the gas (ARKODE advances, table builds) and of the coupling's own work (volumes, crack chambers
 // and conduits, loads), and the coupling's share of the solid's (target <= 0.2), without and with
-// the gas's advance. The heap is set up as `blastfdem run` sets it (a crack update frees and
-// allocates flow tables at every macro step).
-#include "LargePages.h"
+// the gas's advance.
 #include "blast/coupling/CoupledModel.h"
 
 #include <benchmark/benchmark.h>
@@ -42,14 +40,3 @@ void BM_CoupledExample3(benchmark::State &state) {
 BENCHMARK(BM_CoupledExample3)->Arg(2)->Arg(10)->Arg(300)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 } // namespace
-
-int main(int argc, char **argv) {
-  blast::cli::preferLargePages();
-  benchmark::Initialize(&argc, argv);
-  if (benchmark::ReportUnrecognizedArguments(argc, argv)) {
-    return 1;
-  }
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  return 0;
-}
