@@ -50,6 +50,7 @@ void CohesiveInterfaces::append(const CohesiveInterface &face, const MeshEdges &
   faces_.push_back(face);
   cached_.emplace_back();
   ends_.emplace_back();
+  edges_.push_back(face.edge);
   springBound_.push_back(springBoundOf(face));
   handedOver_.push_back(0);
   link(faces_.size() - 1, edges);
@@ -249,11 +250,13 @@ void CohesiveInterfaces::restore(std::vector<CohesiveInterface> faces, double in
   insertionEnergy_ = insertionEnergy;
   cached_.assign(faces_.size(), Cached{});
   ends_.assign(faces_.size(), {});
+  edges_.resize(faces_.size());
   springBound_.resize(faces_.size());
   handedOver_.resize(faces_.size());
   for (std::size_t i = 0; i < faces_.size(); ++i) {
     cacheLaw(i);
     springBound_[i] = springBoundOf(faces_[i]);
+    edges_[i] = faces_[i].edge;
     handedOver_[i] = faces_[i].handedOver ? 1 : 0;
   }
 }

@@ -139,8 +139,7 @@ void SurfaceLoads::addForces(const State &state, bool accumulateWork, bool repla
       }
       const auto i = static_cast<std::size_t>(liveCracks_[k].face);
       const double p = liveCracks_[k].pressure;
-      const auto &face = state.interfaces[i];
-      const auto &tri = state.topology.edgeTriangle[face.edge];
+      const auto &tri = state.topology.edgeTriangle[state.interfaces.edge(i)];
       if (state.eroded[tri[0]] != 0 || state.eroded[tri[1]] != 0) {
         continue; // no crack left there: the network reports it closed
       }
@@ -196,11 +195,9 @@ std::vector<PressureWork> SurfaceLoads::crackPressureWork(const State &state) co
     if (unloaded(accounts[0]) && unloaded(accounts[1])) {
       continue; // no area loaded: no swept rate (most faces; their nodes lie scattered)
     }
-    const auto &face = state.interfaces[i];
-    const auto &tri = state.topology.edgeTriangle[face.edge];
-    const std::array<std::array<int, 2>, 2> sides{
-        state.topology.edgeNodes(tri[0], state.topology.edgeLocal[face.edge][0]),
-        state.topology.edgeNodes(tri[1], state.topology.edgeLocal[face.edge][1])};
+    // Each side's nodes from the face's compact ends (its state and the topology lie elsewhere).
+    const auto &ends = state.interfaces.ends(i);
+    const std::array<std::array<int, 2>, 2> sides{{{ends[0][0], ends[1][0]}, {ends[1][1], ends[0][1]}}};
     for (std::size_t side = 0; side < 2; ++side) {
       work[i].sweptRate += sweptRate(state, accounts[side], sides[side][0], sides[side][1]);
     }

@@ -73,6 +73,8 @@ public:
   // the first side runs ends[0][0] -> ends[1][0], the second ends[1][1] -> ends[0][1]. Current
   // once relink() has followed the last node split.
   [[nodiscard]] const std::array<std::array<int, 2>, 2> &ends(std::size_t i) const { return ends_[i]; }
+  // Face i's mesh edge (faces()[i].edge, read without touching the face's state).
+  [[nodiscard]] int edge(std::size_t i) const { return edges_[i]; }
 
   [[nodiscard]] double criticalOpening() const;                     // infinite without fracture (joints only)
   [[nodiscard]] double damage(const CohesiveInterface &face) const; // max opening / critical; 1 separated
@@ -108,6 +110,7 @@ private:
   // Each face's end node pairs (p, q) and each end's spring row bound 2 x penalty x weight (N/m),
   // apart from cached_: the step's bound reads only these.
   std::vector<std::array<std::array<int, 2>, 2>> ends_;
+  std::vector<int> edges_; // faces_[i].edge
   std::vector<std::array<double, 2>> springBound_;
   // faces_[i].handedOver, one byte per face: the per-step loops skip handed-over faces (most of a
   // shattered block's) without loading their state.
