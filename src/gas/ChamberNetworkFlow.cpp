@@ -107,8 +107,7 @@ void ChamberNetwork::buildCharacteristics(ConduitEntry &entry) const {
     return;
   }
   if (realGas_) {
-    entry.realForward =
-        tables_.realGas(entry.spec.geometry, entry.spec.resolution, std::move(entry.realForward));
+    entry.realForward = tables_.realGas(entry.spec.geometry, entry.spec.resolution, entry.realForward);
     entry.realReverse.reset();
     return;
   }

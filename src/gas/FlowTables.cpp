@@ -84,7 +84,7 @@ std::shared_ptr<const ConduitCharacteristic> FlowTables::perfectGas(const Condui
 
 std::shared_ptr<const RealGasCharacteristic>
 FlowTables::realGas(const ConduitGeometry &geometry, const CharacteristicResolution &resolution,
-                    std::shared_ptr<const RealGasCharacteristic> previous) {
+                    const std::shared_ptr<const RealGasCharacteristic> &previous) {
   // The key to 30 significant bits: equal geometries computed along different paths (a grid node's
   // fL/D from exp(k h), the same from a conduit's L and D) differ in their last bits.
   const double ratio = roundedKey(geometry.outletArea / geometry.inletArea);
@@ -111,7 +111,10 @@ FlowTables::realGas(const ConduitGeometry &geometry, const CharacteristicResolut
   corners.emplace_back(odeTable(cell.lower), 1.0 - cell.weight);
   corners.emplace_back(odeTable(cell.upper), cell.weight);
   // The conduit's own: a crack whose length changes keeps no table of each length. Its last blend,
-  // held by it alone (made here, not const), takes the new weights when its cell is the same.
+  // held by the conduit alone, takes the new weights when its cell is the same. Every blend is made
+  // here, below, as a non-const object (so the cast is sound; the shared tables of the duct ODE are
+  // const and no blend: reweight refuses them untouched), and a network's conduits are updated on
+  // one thread (the count is exact).
   if (previous && previous.use_count() == 1 &&
       std::const_pointer_cast<RealGasCharacteristic>(previous)->reweight(keyDuct(ratio, friction), corners)) {
     return previous;

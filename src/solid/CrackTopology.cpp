@@ -60,6 +60,20 @@ const CrackNetwork &CrackTopology::extend(std::span<const int> failedEdges, cons
   if (count == known) {
     return network_;
   }
+  try {
+    extendCracks(failedEdges, meshNode, meshNodeGroups, origins);
+  } catch (...) {
+    reset(); // half extended (an allocation failed): the next call builds all anew
+    throw;
+  }
+  return network_;
+}
+
+void CrackTopology::extendCracks(std::span<const int> failedEdges, std::span<const int> meshNode,
+                                 std::span<const std::vector<int>> meshNodeGroups,
+                                 std::span<const int> origins) {
+  const std::size_t known = meshOf_.size();
+  const std::size_t count = failedEdges.size();
   addFaces(failedEdges, meshNode);
 
   // The cracks new faces reached, rebuilt; the others kept. Cracks stay in the order of their
@@ -98,7 +112,6 @@ const CrackNetwork &CrackTopology::extend(std::span<const int> failedEdges, cons
       orderCrack(network_.cracks[static_cast<std::size_t>(rebuiltAt[root])], meshNodeGroups, origins);
     }
   }
-  return network_;
 }
 
 void CrackTopology::orderCrack(Crack &crack, std::span<const std::vector<int>> meshNodeGroups,

@@ -15,7 +15,7 @@ if(TARGET blastfdem)
   if(BLAST_BUILD_BENCHMARKS)
     # Speed of evaluations (run by hand, not a test): blast_bench_calib.
     add_executable(blast_bench_calib CalibrationBench.cpp)
-    target_link_libraries(blast_bench_calib PRIVATE benchmark::benchmark_main blastfdem::calib blast_warnings)
+    target_link_libraries(blast_bench_calib PRIVATE blast_bench_main blastfdem::calib blast_warnings)
     target_compile_definitions(blast_bench_calib PRIVATE BLASTFDEM_EXECUTABLE="$<TARGET_FILE:blastfdem>"
                                                          BLAST_SOURCE_DIR_FALLBACK="${PROJECT_SOURCE_DIR}")
     add_dependencies(blast_bench_calib blastfdem)

@@ -5,6 +5,7 @@
 #include "blast/gas/Conduit.h"
 #include "blast/gas/ConduitSolver.h"
 #include "blast/gas/DensityPowerEos.h"
+#include "blast/gas/FlowTables.h"
 #include "blast/gas/IdealGas.h"
 #include "blast/gas/NobleAbelEos.h"
 #include "blast/gas/RealGasCharacteristic.h"
@@ -433,6 +434,32 @@ TEST_CASE("real-gas characteristic: a blend reweighted is the blend built anew, 
   RealGasCharacteristic table(geometry(0.0), eos, FlowMode::consistent, resolution.nonIdealitySpacing,
                               resolution.intervals);
   CHECK_FALSE(table.reweight(geometry(0.7), {{a, 0.3}, {b, 0.7}}));
+}
+
+TEST_CASE("flow tables: a crack's blend is reweighted only when its conduit alone holds it",
+          "[gas][conduit][real-gas]") {
+  FlowTables tables(nitroglycerin(), FlowMode::consistent);
+  const auto resolution = CharacteristicResolution::coarse();
+  const auto slit = [&](double frictionParameter) { // D = 1, f = 1: fL/D = L
+    return ConduitGeometry{1e-4, 1e-4, frictionParameter, 1.0, 1.0};
+  };
+  const double lower = std::exp(3.0 * resolution.gridStep); // a grid node: cell [3, 4)
+  auto table = tables.realGas(slit(lower * std::exp(0.3 * resolution.gridStep)), resolution);
+  const RealGasCharacteristic *first = table.get();
+  (void)table->massFlux(0.5, 0.2);
+  // Within its cell, held by the conduit alone: the same object, reweighted.
+  table = tables.realGas(slit(lower * std::exp(0.6 * resolution.gridStep)), resolution, table);
+  CHECK(table.get() == first);
+  CHECK(table->builtColumns() == 0);
+  // Held by someone else as well: left as it is, and a new blend returned.
+  const auto held = table;
+  const double before = held->massFlux(0.5, 0.2);
+  const auto other = tables.realGas(slit(lower * std::exp(0.9 * resolution.gridStep)), resolution, held);
+  CHECK(other.get() != held.get());
+  CHECK(held->massFlux(0.5, 0.2) == before);
+  // In another cell: a new blend.
+  const auto moved = tables.realGas(slit(lower * std::exp(1.5 * resolution.gridStep)), resolution, other);
+  CHECK(moved.get() != other.get());
 }
 
 TEST_CASE("real-gas characteristic: a table is the same on one thread as on several",

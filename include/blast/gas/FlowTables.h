@@ -30,10 +30,11 @@ public:
   // it on the grid of that step in ln fL/D.
   [[nodiscard]] std::shared_ptr<const ConduitCharacteristic> perfectGas(const ConduitGeometry &geometry,
                                                                         double gridStep);
-  // `previous`: the conduit's last table; a blend it alone holds is reweighted rather than made anew.
+  // `previous`: the conduit's last table; a blend that only `previous` holds is reweighted (and
+  // returned) rather than made anew.
   [[nodiscard]] std::shared_ptr<const RealGasCharacteristic>
   realGas(const ConduitGeometry &geometry, const CharacteristicResolution &resolution,
-          std::shared_ptr<const RealGasCharacteristic> previous = {});
+          const std::shared_ptr<const RealGasCharacteristic> &previous = {});
   // Perfect-gas ducts the atlas serves take its blends from now on; the tables kept so far go.
   void shareCrackCharacteristics(double logStep);
 

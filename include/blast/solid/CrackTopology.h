@@ -26,6 +26,8 @@ public:
 
 private:
   void addFaces(std::span<const int> failedEdges, std::span<const int> meshNode);
+  void extendCracks(std::span<const int> failedEdges, std::span<const int> meshNode,
+                    std::span<const std::vector<int>> meshNodeGroups, std::span<const int> origins);
   void orderCrack(Crack &crack, std::span<const std::vector<int>> meshNodeGroups,
                   std::span<const int> origins);
 
