@@ -297,18 +297,27 @@ RealGasCharacteristic::RealGasCharacteristic(const ConduitGeometry &geometry, st
       closed_(geometry.closed()), intervals_(firstCorner(corners).intervals_),
       spacing_(firstCorner(corners).spacing_), inverseSpacing_(firstCorner(corners).inverseSpacing_),
       nodeSpacing_(firstCorner(corners).nodeSpacing_), corners_(std::move(corners)) {
-  double sum = 0.0;
   for (const auto &[table, weight] : corners_) {
     if (!table || table->intervals_ != intervals_ || table->spacing_ != spacing_ || table->eos_ != eos_ ||
         table->mode_ != mode_ || !table->corners_.empty() || !(weight >= 0.0)) {
       throw Error("real-gas conduit characteristic: a blend takes tables built from the duct ODE that share "
                   "EOS, mode, spacing and intervals, with weights >= 0");
     }
-    sum += weight;
   }
-  if (!(std::abs(sum - 1.0) <= 1e-12)) {
+  if (!blendWeights(corners_)) {
     throw Error("real-gas conduit characteristic: the blend's weights must sum to 1");
   }
+}
+
+bool RealGasCharacteristic::blendWeights(const std::vector<Corner> &corners) {
+  double sum = 0.0;
+  for (const auto &corner : corners) {
+    if (!(corner.second >= 0.0)) {
+      return false;
+    }
+    sum += corner.second;
+  }
+  return std::abs(sum - 1.0) <= 1e-12;
 }
 
 RealGasCharacteristic::~RealGasCharacteristic() = default;
@@ -337,14 +346,7 @@ bool RealGasCharacteristic::reweight(const ConduitGeometry &geometry, const std:
       return false;
     }
   }
-  double sum = 0.0;
-  for (const auto &corner : corners) {
-    if (!(corner.second >= 0.0)) {
-      return false;
-    }
-    sum += corner.second;
-  }
-  if (!(std::abs(sum - 1.0) <= 1e-12)) {
+  if (!blendWeights(corners)) {
     return false;
   }
   geometry_ = geometry;

@@ -143,11 +143,9 @@ void SurfaceLoads::addForces(const State &state, bool accumulateWork, bool repla
       if (state.eroded[tri[0]] != 0 || state.eroded[tri[1]] != 0) {
         continue; // no crack left there: the network reports it closed
       }
-      const auto &ends = state.interfaces.ends(i);
-      const std::array<int, 2> sideA{ends[0][0], ends[1][0]};
-      const std::array<int, 2> sideB{ends[1][1], ends[0][1]};
+      const auto sides = state.interfaces.sides(i);
       for (int side = 0; side < 2; ++side) {
-        const auto &s = side == 0 ? sideA : sideB;
+        const auto &s = sides[static_cast<std::size_t>(side)];
         const double dx = state.x[2 * s[1]] - state.x[2 * s[0]],
                      dy = state.x[2 * s[1] + 1] - state.x[2 * s[0] + 1];
         const double half = 0.5 * faceWeight(state, s[0], s[1]);
@@ -196,8 +194,7 @@ std::vector<PressureWork> SurfaceLoads::crackPressureWork(const State &state) co
       continue; // no area loaded: no swept rate (most faces; their nodes lie scattered)
     }
     // Each side's nodes from the face's compact ends (its state and the topology lie elsewhere).
-    const auto &ends = state.interfaces.ends(i);
-    const std::array<std::array<int, 2>, 2> sides{{{ends[0][0], ends[1][0]}, {ends[1][1], ends[0][1]}}};
+    const auto sides = state.interfaces.sides(i);
     for (std::size_t side = 0; side < 2; ++side) {
       work[i].sweptRate += sweptRate(state, accounts[side], sides[side][0], sides[side][1]);
     }

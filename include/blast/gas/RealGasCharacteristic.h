@@ -79,6 +79,8 @@ private:
     double local = 0.0;
   };
   [[nodiscard]] static const RealGasCharacteristic &firstCorner(const std::vector<Corner> &corners);
+  // Weights >= 0 summing to 1 (to 1e-12).
+  [[nodiscard]] static bool blendWeights(const std::vector<Corner> &corners);
   [[nodiscard]] Column &values(std::size_t j) const; // column j with its flux table
   // ... and its dPhi/dv; inline, as the right-hand side's hot path finds its built columns here.
   [[nodiscard]] const Column &column(std::size_t j) const {

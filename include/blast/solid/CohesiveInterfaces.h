@@ -73,6 +73,11 @@ public:
   // the first side runs ends[0][0] -> ends[1][0], the second ends[1][1] -> ends[0][1]. Current
   // once relink() has followed the last node split.
   [[nodiscard]] const std::array<std::array<int, 2>, 2> &ends(std::size_t i) const { return ends_[i]; }
+  // Face i's two sides as node pairs, each in its triangle's order: {a0, a1} and {b0, b1}.
+  [[nodiscard]] std::array<std::array<int, 2>, 2> sides(std::size_t i) const {
+    const auto &e = ends_[i];
+    return {{{e[0][0], e[1][0]}, {e[1][1], e[0][1]}}};
+  }
   // Face i's mesh edge (faces()[i].edge, read without touching the face's state).
   [[nodiscard]] int edge(std::size_t i) const { return edges_[i]; }
 

@@ -40,17 +40,6 @@ struct CrackNetwork {
   [[nodiscard]] double totalLength() const;
 };
 
-// Which failed edges form which crack: faces (the node pairs of both sides of each failed edge)
-// that share a mesh node belong to one crack; each crack lists the boundary groups its faces
-// touch and its faces ordered outwards from the first of them (breadth-first over shared mesh
-// nodes). `failedEdges[i]` is the mesh edge of failed edge i; the geometry is left at zero
-// (measureCracks). `origins`: boundary groups the order starts from by preference. Changes only
-// when an edge fails or a node splits.
-[[nodiscard]] CrackNetwork crackTopology(std::span<const int> failedEdges, const MeshEdges &edges,
-                                         std::span<const int> meshNode,
-                                         std::span<const std::vector<int>> meshNodeGroups,
-                                         std::span<const int> origins = {});
-
 // The state of failed edge i beside the geometry: whether it has separated, its damage, and
 // whether it holds no gap (a face of eroded debris is reported closed).
 struct CrackFaceState {

@@ -38,4 +38,15 @@ private:
   std::vector<int> distance_;                 // hops from the crack's origin faces
 };
 
+// Which failed edges form which crack: faces (the node pairs of both sides of each failed edge)
+// that share a mesh node belong to one crack; each crack lists the boundary groups its faces
+// touch and its faces ordered outwards from the first of them (breadth-first over shared mesh
+// nodes). `failedEdges[i]` is the mesh edge of failed edge i; the geometry is left at zero
+// (measureCracks). `origins`: boundary groups the order starts from by preference. The graph a
+// CrackTopology extended to these edges builds, in one call.
+[[nodiscard]] CrackNetwork crackTopology(std::span<const int> failedEdges, const MeshEdges &edges,
+                                         std::span<const int> meshNode,
+                                         std::span<const std::vector<int>> meshNodeGroups,
+                                         std::span<const int> origins = {});
+
 } // namespace blast::solid
