@@ -424,6 +424,53 @@ RealGasCharacteristic::Column &RealGasCharacteristic::values(std::size_t j) cons
   return *slot;
 }
 
+void RealGasCharacteristic::buildMissing(std::size_t j) const {
+  // The value columns that column(j) and column(j + 1) read, in the order they would read them
+  // (so that a failure is the one they would have met first): column j's own, then its
+  // neighbours' for dPhi/dv; column j + 1's neighbour above.
+  std::vector<std::size_t> needed;
+  if (!ready(j)) {
+    if (j == 0) {
+      needed.insert(needed.end(), {0, 1, 2});
+    } else {
+      needed.insert(needed.end(), {j, j - 1, j + 1});
+    }
+  }
+  if (!ready(j + 1)) {
+    needed.insert(needed.end(), {j + 1, j, j + 2});
+  }
+  // Those built from the duct ODE: this table's, or each corner's of a blend.
+  std::vector<const RealGasCharacteristic *> tables;
+  if (corners_.empty()) {
+    tables.push_back(this);
+  } else {
+    for (const auto &corner : corners_) {
+      tables.push_back(corner.first.get());
+    }
+  }
+  std::vector<std::pair<const RealGasCharacteristic *, std::size_t>> missing;
+  for (const std::size_t k : needed) {
+    for (const RealGasCharacteristic *table : tables) {
+      const bool built = k < table->columns_.size() && table->columns_[k] != nullptr;
+      const std::pair<const RealGasCharacteristic *, std::size_t> entry{table, k};
+      if (!built && std::find(missing.begin(), missing.end(), entry) == missing.end()) {
+        missing.push_back(entry);
+      }
+    }
+  }
+  if (missing.size() < 2) {
+    return; // nothing to build together
+  }
+  // Each task writes only its own column's slot: the slots exist before they start.
+  for (const auto &[table, k] : missing) {
+    if (k >= table->columns_.size()) {
+      table->columns_.resize(k + 1);
+      table->stale_.resize(k + 1, 0);
+    }
+  }
+  runTasks(missing.size(), [&](std::size_t i) { (void)missing[i].first->values(missing[i].second); });
+}
+
 const RealGasCharacteristic::Column &RealGasCharacteristic::buildColumn(std::size_t j) const {
   Column &c = values(j);
   if (!c.hasNonIdealitySlopes()) {
@@ -449,8 +496,9 @@ RealGasCharacteristic::Evaluation RealGasCharacteristic::locate(double r, double
   Evaluation e;
   const double position = std::max(v, 0.0) * inverseSpacing_;
   e.column = static_cast<std::size_t>(position);
-  const Column &a = column(e.column);
-  const Column &b = column(e.column + 1);
+  const auto [pairA, pairB] = columnPair(e.column);
+  const Column &a = *pairA;
+  const Column &b = *pairB;
   const Hermite across(position - static_cast<double>(e.column), spacing_);
   e.weight = position - static_cast<double>(e.column);
   const double chokeRoot = across.value(a.chokeRoot(), a.chokeRootRate(), b.chokeRoot(), b.chokeRootRate());
@@ -491,8 +539,9 @@ double RealGasCharacteristic::massFlux(double backPressureRatio, double nonIdeal
   // locate() without the derivatives.
   const double position = std::max(nonIdeality, 0.0) * inverseSpacing_;
   const auto j = static_cast<std::size_t>(position);
-  const Column &a = column(j);
-  const Column &b = column(j + 1);
+  const auto [pairA, pairB] = columnPair(j);
+  const Column &a = *pairA;
+  const Column &b = *pairB;
   const HermiteValue across(position - static_cast<double>(j), spacing_);
   const double chokeRoot = across.value(a.chokeRoot(), a.chokeRootRate(), b.chokeRoot(), b.chokeRootRate());
   const double s = std::sqrt(1.0 - std::max(backPressureRatio, 0.0));

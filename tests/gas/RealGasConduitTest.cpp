@@ -23,6 +23,7 @@
 #include <cstring>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #if defined(_OPENMP)
@@ -464,9 +465,10 @@ TEST_CASE("flow tables: a crack's blend is reweighted only when its conduit alon
 
 TEST_CASE("real-gas characteristic: a table is the same on one thread as on several",
           "[gas][conduit][real-gas]") {
-  // A column's nodes are solved on OpenMP's threads, each into its own slot: the fluxes and their
+  // A column's nodes are solved on OpenMP's threads, each into its own slot, and the columns an
+  // evaluation lacks (its own, or a blend's corners') are built together: the fluxes and their
   // slopes must not depend on the number of threads, to the bit (a coupled run's history does not
-  // depend on the machine's core count).
+  // depend on the machine's core count), nor may more columns be built.
   const auto eos = nitroglycerin();
   const auto coarse = CharacteristicResolution::coarse();
   const ConduitGeometry slit{1e-4, 1e-4, 0.5, 2e-4, 0.02};
@@ -484,17 +486,31 @@ TEST_CASE("real-gas characteristic: a table is the same on one thread as on seve
     return out;
   };
 #if defined(_OPENMP)
-  const int threads = omp_get_max_threads();
-  omp_set_num_threads(1);
-  const RealGasCharacteristic serial(slit, eos, FlowMode::consistent, coarse.nonIdealitySpacing,
-                                     coarse.intervals);
-  const auto one = sample(serial);
-  omp_set_num_threads(std::max(threads, 3));
-  const RealGasCharacteristic parallel(slit, eos, FlowMode::consistent, coarse.nonIdealitySpacing,
-                                       coarse.intervals);
-  const auto several = sample(parallel);
-  omp_set_num_threads(threads);
-  CHECK(parallel.builtColumns() == serial.builtColumns());
+  // A table, and a blend of two that shares none of its columns, on `threads`: the values sampled
+  // and the columns built (the table's, the blend's, its corners').
+  const auto build = [&](int threads) {
+    const int before = omp_get_max_threads();
+    omp_set_num_threads(threads);
+    const RealGasCharacteristic table(slit, eos, FlowMode::consistent, coarse.nonIdealitySpacing,
+                                      coarse.intervals);
+    auto values = sample(table);
+    std::vector<std::shared_ptr<const RealGasCharacteristic>> corners;
+    for (const double frictionParameter : {0.4, 0.4 * std::exp(coarse.gridStep)}) {
+      const ConduitGeometry corner{1e-4, 1e-4, frictionParameter / 0.02 * 2e-4, 2e-4, 0.02};
+      corners.push_back(std::make_shared<const RealGasCharacteristic>(
+          corner, eos, FlowMode::consistent, coarse.nonIdealitySpacing, coarse.intervals));
+    }
+    const RealGasCharacteristic blend(slit, {{corners[0], 0.35}, {corners[1], 0.65}});
+    const auto blended = sample(blend);
+    values.insert(values.end(), blended.begin(), blended.end());
+    const std::vector<int> built{table.builtColumns(), blend.builtColumns(), corners[0]->builtColumns(),
+                                 corners[1]->builtColumns()};
+    omp_set_num_threads(before);
+    return std::make_pair(values, built);
+  };
+  const auto [one, builtOne] = build(1);
+  const auto [several, builtSeveral] = build(std::max(omp_get_max_threads(), 3));
+  CHECK(builtSeveral == builtOne);
   REQUIRE(one.size() == several.size());
   for (std::size_t k = 0; k < one.size(); ++k) {
     INFO("value " << k);

@@ -87,6 +87,18 @@ private:
     return j < ready_.size() && ready_[j] != nullptr ? *ready_[j] : buildColumn(j);
   }
   [[nodiscard]] const Column &buildColumn(std::size_t j) const;
+  [[nodiscard]] bool ready(std::size_t j) const { return j < ready_.size() && ready_[j] != nullptr; }
+  // Columns j and j + 1, as an evaluation between them reads them. The tables built from the duct
+  // ODE that they need and lack (their own, or a blend's corners', at j - 1 to j + 2) are built
+  // first, at once, as tasks on OpenMP's threads: each such table's choking solve runs alone,
+  // which left the other thread idle for two fifths of a column's build.
+  [[nodiscard]] std::pair<const Column *, const Column *> columnPair(std::size_t j) const {
+    if (!ready(j) || !ready(j + 1)) {
+      buildMissing(j);
+    }
+    return {&column(j), &column(j + 1)};
+  }
+  void buildMissing(std::size_t j) const;
   [[nodiscard]] Evaluation locate(double r, double v) const;
 
   ConduitGeometry geometry_;
