@@ -506,8 +506,17 @@ void ContactModel::processNode(std::size_t begin, std::size_t end, std::span<con
   for (std::size_t c = begin + prefetchAhead; c < prefetchEnd; ++c) {
     __builtin_prefetch(&faceGeometry_[static_cast<std::size_t>(candidates_[c].face)]);
   }
+  // Most nodes were in contact with nothing at the previous call: then none of their pairs needs
+  // the scan below, which the pairs hidden behind a face asked every step.
+  bool anyActive = false;
+  for (std::size_t c = begin; c < end; ++c) {
+    anyActive = anyActive || candidates_[c].wasActive;
+  }
   // Whether the node was in contact at the previous call with a face joined to `face`.
   auto contactNextTo = [&](int face) {
+    if (!anyActive) {
+      return false;
+    }
     for (std::size_t c = begin; c < end; ++c) {
       if (candidates_[c].wasActive && candidates_[c].face != face &&
           facesShareNode(candidates_[c].face, face)) {
@@ -517,14 +526,12 @@ void ContactModel::processNode(std::size_t begin, std::size_t end, std::span<con
     return false;
   };
   std::size_t penetrated = 0;
-  bool anyActive = false;
   for (std::size_t i = 0; i < count; ++i) {
     Candidate &candidate = candidates_[begin + i];
     const FaceGeometry &g = faceGeometry_[static_cast<std::size_t>(candidate.face)];
     Hit &hit = hits[i];
     hit = Hit{};
     hit.distanceSquared = std::numeric_limits<double>::infinity();
-    anyActive = anyActive || candidate.wasActive;
     if (!(g.length > 0.0)) {
       continue;
     }
@@ -532,8 +539,10 @@ void ContactModel::processNode(std::size_t begin, std::size_t end, std::span<con
     const double s = (ap.x * g.dx + ap.y * g.dy) / (g.length * g.length);
     const double depth = -(ap.x * g.dy - ap.y * g.dx) / g.length; // minus the gap along the outward normal
     hit.parameter = s; // the distance to the face only where a pair is penetrated (below)
-    const bool behind =
-        s >= 0.0 && s <= 1.0 && depth > 0.0 && depth <= parameters_.maxPenetrationRatio * g.length;
+    // Evaluated whole, without branches: pairs in front, behind and beside alternate at random,
+    // and the branches of a short-circuit chain were mispredicted.
+    const double cap = parameters_.maxPenetrationRatio * g.length;
+    const bool behind = ((s >= 0.0) & (s <= 1.0) & (depth > 0.0) & (depth <= cap)) != 0;
     // A new pair (its node or face just came onto the surface: a crack exposed it) found this deep
     // did not get there by moving: penalty penetrations are ~ p / (10 E) of the face. Not at the
     // first call, whose overlaps are the given initial state (pushed apart in full).
@@ -551,7 +560,8 @@ void ContactModel::processNode(std::size_t begin, std::size_t end, std::span<con
     }
     candidate.isNew = false;
     candidate.previousDepth = depth;
-    candidate.initialDepth = std::clamp(depth, 0.0, candidate.initialDepth);
+    // std::clamp's branch on the sign of the depth was mispredicted as often as the pairs alternate.
+    candidate.initialDepth = std::min(std::max(depth, 0.0), candidate.initialDepth);
     hit.depth = depth - candidate.initialDepth;
     hit.penetrated = behind && hit.depth > 0.0;
     if (hit.penetrated && candidate.ownFace != unrestricted) {
