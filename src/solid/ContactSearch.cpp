@@ -24,15 +24,15 @@ Box ContactModel::searchBox(std::span<const double> positions, std::size_t f, do
 
 void ContactModel::addCandidate(std::span<const double> positions, std::size_t slot, std::size_t f,
                                 double reach, std::vector<Candidate> &out) const {
-  const int restriction = pairing(static_cast<int>(slot), static_cast<int>(f));
-  if (restriction == excluded) {
-    return;
-  }
   const Vec2 p = at(positions, surfaceNodes_[slot]);
   const Vec2 a = at(positions, faces_[f][0]);
   const Vec2 b = at(positions, faces_[f][1]);
   const double radius = searchRadius(a, b, reach, parameters_.maxPenetrationRatio);
-  if (squaredDistanceToSegment(p, a, b) <= radius * radius) {
+  if (!(squaredDistanceToSegment(p, a, b) <= radius * radius)) {
+    return; // most of a box's corners are beyond the radius: tested before the pairing's loops
+  }
+  const int restriction = pairing(static_cast<int>(slot), static_cast<int>(f));
+  if (restriction != excluded) {
     Candidate c;
     c.node = surfaceNodes_[slot];
     c.face = static_cast<int>(f);

@@ -18,28 +18,28 @@ void SpatialGrid::build(std::span<const Box> boxes, double minimumCellSize) {
     return;
   }
 
-  double extent = std::max(minimumCellSize, 0.0);
   originX_ = std::numeric_limits<double>::max();
   originY_ = std::numeric_limits<double>::max();
+  extents_.clear();
+  double largest = 0.0;
   for (const Box &box : boxes_) {
     if (!std::isfinite(box.xmin) || !std::isfinite(box.ymin) || !std::isfinite(box.xmax) ||
         !std::isfinite(box.ymax) || box.xmax < box.xmin || box.ymax < box.ymin) {
       throw SolverError("contact grid: a box is not finite (the solid state has diverged)");
     }
-    extent = std::max({extent, box.xmax - box.xmin, box.ymax - box.ymin});
+    extents_.push_back(std::max(box.xmax - box.xmin, box.ymax - box.ymin));
+    largest = std::max(largest, extents_.back());
     originX_ = std::min(originX_, box.xmin);
     originY_ = std::min(originY_, box.ymin);
   }
+  const auto median = extents_.begin() + static_cast<std::ptrdiff_t>(extents_.size() / 2);
+  std::nth_element(extents_.begin(), median, extents_.end());
+  // A box spans at most 17 cells a side: (largest / cell) + 1.
+  constexpr double widestSpan = 16.0;
+  const double extent = std::max({minimumCellSize, *median, largest / widestSpan});
   // Zero-size boxes only (points): any positive cell works.
   cellSize_ = extent > 0.0 ? extent : 1.0;
   inverseCellSize_ = 1.0 / cellSize_;
-
-  // Power-of-two table with about two buckets per entry keeps collisions rare.
-  std::size_t buckets = 1;
-  while (buckets < 2 * boxes_.size()) {
-    buckets *= 2;
-  }
-  bucketMask_ = buckets - 1;
 
   scratch_.clear();
   for (std::size_t b = 0; b < boxes_.size(); ++b) {
@@ -53,6 +53,16 @@ void SpatialGrid::build(std::span<const Box> boxes, double minimumCellSize) {
         scratch_.push_back(Entry{ix, iy, static_cast<std::uint32_t>(b)});
       }
     }
+  }
+
+  // Power-of-two table with about two buckets per entry keeps collisions rare.
+  std::size_t buckets = 1;
+  while (buckets < 2 * scratch_.size()) {
+    buckets *= 2;
+  }
+  bucketMask_ = buckets - 1;
+  if (scratch_.size() >= std::numeric_limits<std::uint32_t>::max() / 4) {
+    throw SolverError("contact grid: too many boxes");
   }
 
   // Counting sort of the entries by bucket (CSR).

@@ -83,6 +83,44 @@ TEST_CASE("grid point queries find exactly the boxes brute force finds", "[solid
   }
 }
 
+TEST_CASE("grid point queries are exact when a few boxes are far larger than the median",
+          "[solid][contact][grid]") {
+  // A graded mesh's surface: most boxes small, some 10 to 1000 times larger (the far field, a
+  // stretched face). The cell follows the median (or 1/16 of the largest box): large boxes are
+  // binned into many cells, and each must still be reported once for every point inside it.
+  std::mt19937_64 random(4242);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::vector<Box> boxes;
+  std::vector<double> points;
+  for (int i = 0; i < 3000; ++i) {
+    const double x = unit(random);
+    const double y = unit(random);
+    const double size = i % 50 == 0 ? 0.01 * std::pow(10.0, 3.0 * unit(random)) : 0.001 * unit(random);
+    boxes.push_back(Box{x, y, x + size * unit(random), y + size});
+    points.push_back(unit(random));
+    points.push_back(unit(random));
+    points.push_back(boxes.back().xmax); // on the boundary: closed boxes
+    points.push_back(boxes.back().ymax);
+  }
+  std::vector<double> extents;
+  for (const Box &box : boxes) {
+    extents.push_back(std::max(box.xmax - box.xmin, box.ymax - box.ymin));
+  }
+  std::sort(extents.begin(), extents.end());
+  SpatialGrid grid;
+  grid.build(boxes);
+  // The documented cell: the median extent or 1/16 of the largest, not the largest (up to 10 m).
+  CHECK(grid.cellSize() == std::max(extents[extents.size() / 2], extents.back() / 16.0));
+  CHECK(grid.cellSize() < extents.back() / 10.0);
+  const auto expected = brutePairs(boxes, points);
+  CHECK(expected.size() > points.size() / 4); // not vacuous
+  CHECK(gridPairs(grid, points) == expected);
+  // A minimum cell size still bounds it from below.
+  grid.build(boxes, 0.2);
+  CHECK(grid.cellSize() >= 0.2);
+  CHECK(gridPairs(grid, points) == expected);
+}
+
 TEST_CASE("grid rejects non-finite boxes and handles empty input", "[solid][contact][grid]") {
   SpatialGrid grid;
   grid.build({});

@@ -1,9 +1,12 @@
 #pragma once
 // Broad-phase binning for contact detection (Munjiza & Andrews' NBS idea, "no binary search"):
-// axis-aligned boxes are binned into a uniform grid whose cell is at least the largest box
-// extent, so each box touches at most 2 x 2 cells and a point query inspects a single cell.
-// Cells are hashed into a table sized by the number of boxes, so memory stays O(N) however far
-// apart fragments fly. Building and querying are O(N); storage is reused between builds.
+// axis-aligned boxes are binned into a uniform grid and a point query inspects a single cell.
+// The cell is the median box extent (at least 1/16 of the largest): a typical box touches 2 x 2
+// cells and the few large ones up to 17 x 17. (A cell of the largest extent, NBS's choice, made
+// every query of a graded mesh scan the hundreds of small boxes sharing the far field's cells:
+// 11 ms per search of Example 3's shattered block.) Cells are hashed into a table sized by the
+// number of entries, so memory stays O(N) however far apart fragments fly. Building and querying
+// are O(N); storage is reused between builds.
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -25,7 +28,8 @@ struct Box {
 class SpatialGrid {
 public:
   // Bins `boxes` (closed boxes with finite coordinates; throws blast::SolverError otherwise).
-  // The cell size is the largest box extent, or `minimumCellSize` if that is larger.
+  // The cell size is the median box extent or 1/16 of the largest, whichever is larger, or
+  // `minimumCellSize` if that is larger still.
   void build(std::span<const Box> boxes, double minimumCellSize = 0.0);
 
   // Calls visit(boxIndex) exactly once for every box that contains the point (x, y).
@@ -72,6 +76,7 @@ private:
   std::vector<Entry> entries_;             // sorted by bucket
   std::vector<std::uint32_t> bucketStart_; // CSR offsets into entries_, size buckets + 1
   std::vector<Entry> scratch_;
+  std::vector<double> extents_; // build()'s scratch
   double originX_ = 0.0;
   double originY_ = 0.0;
   double cellSize_ = 0.0;
