@@ -36,8 +36,9 @@ CASES = {
 }
 
 
-def run(program, args, check=True):
-    result = subprocess.run([program, "run", *args], capture_output=True, text=True)
+def run(program, args, check=True, threads=None):
+    env = None if threads is None else {**os.environ, "OMP_NUM_THREADS": str(threads)}
+    result = subprocess.run([program, "run", *args], capture_output=True, text=True, env=env)
     if check and result.returncode != 0:
         sys.exit(f"FAIL: blastfdem run {' '.join(args)} exited {result.returncode}:\n{result.stderr[-2000:]}")
     return result
@@ -156,14 +157,25 @@ def check_refusals(program, source, work):
                          "--restart", restart], check=False)
     if past.returncode != 2 or "past solver.end_time" not in past.stderr:
         sys.exit(f"FAIL: a restart past the new end time: exit {past.returncode}: {past.stderr}")
+    # Checkpointed on 2 threads and continued on 1: refused, naming the way to the checkpoint's count
+    # (the model may not change, so not solid.threads).
+    threaded = os.path.join(work, "threaded")
+    run(program, [solid, "-o", threaded, "-q", "--set", "solver.end_time=2e-5", "--checkpoint-every", "3600"],
+        threads=2)
+    fewer = run(program, [solid, "-o", os.path.join(work, "threaded2"), "-q", "--set", "solver.end_time=4e-5",
+                          "--restart", os.path.join(threaded, "restart.nc")], check=False, threads=1)
+    if fewer.returncode != 2 or "checkpointed with 2 threads" not in fewer.stderr or \
+            "OMP_NUM_THREADS=2" not in fewer.stderr:
+        sys.exit(f"FAIL: a 2-thread checkpoint continued on 1 thread: exit {fewer.returncode}: {fewer.stderr}")
     # A refused restart into another folder leaves that folder's files alone.
     kept = os.path.join(work, "kept")
     run(program, [gas, "-o", kept, "-q"])
     run(program, [gas, "-o", kept, "-q", "--set", "eos.gamma=1.3", "--restart", restart], check=False)
     if not os.path.exists(os.path.join(kept, "history.nc")):
         sys.exit("FAIL: a refused restart removed the history of the folder it was to write into")
-    print("ok: a changed key (named), a restart file of another kind, a file that is none and a checkpoint past "
-          "the end time are refused (exit 2); a refused restart leaves its output folder as it was")
+    print("ok: a changed key (named), a restart file of another kind, a file that is none, a checkpoint past "
+          "the end time and one of another thread count are refused (exit 2); a refused restart leaves its "
+          "output folder as it was")
 
 
 def check_off_grid(program, source, work):
