@@ -363,14 +363,18 @@ bool ContactModel::closedTwinVee(int slot, int face, int end, std::span<const do
   return false;
 }
 
-int ContactModel::team(std::size_t items, std::size_t fewest) {
-  int threads = 1;
+int ContactModel::threadsFor(std::size_t items, std::size_t fewest) const {
 #if defined(_OPENMP)
-  threads = items > fewest ? (parameters_.threads > 0 ? parameters_.threads : omp_get_max_threads()) : 1;
+  return items > fewest ? (parameters_.threads > 0 ? parameters_.threads : omp_get_max_threads()) : 1;
 #else
   (void)items;
   (void)fewest;
+  return 1;
 #endif
+}
+
+int ContactModel::team(std::size_t items, std::size_t fewest) {
+  const int threads = threadsFor(items, fewest);
   if (scratch_.size() < static_cast<std::size_t>(threads)) {
     scratch_.resize(static_cast<std::size_t>(threads));
   }
@@ -409,18 +413,34 @@ void ContactModel::addForces(std::span<const double> positions, std::span<const 
     return;
   }
   const double buffer = parameters_.searchBuffer;
-  for (std::size_t slot = 0; slot < surfaceNodes_.size(); ++slot) {
+  // On the solid's threads: the first node (in slot order) with a non-finite position, and whether
+  // any node moved beyond the buffer since its search.
+  const auto slots = static_cast<long>(surfaceNodes_.size());
+  long firstBad = slots;
+  bool moved = false;
+  const bool searchDue = searchNeeded_;
+#if defined(_OPENMP)
+#pragma omp parallel for schedule(static) num_threads(threadsFor(surfaceNodes_.size(), 4096))                \
+    reduction(min                                                                                            \
+              : firstBad) reduction(||                                                                       \
+                                    : moved)
+#endif
+  for (long s = 0; s < slots; ++s) {
+    const auto slot = static_cast<std::size_t>(s);
     const Vec2 p = at(positions, surfaceNodes_[slot]);
     if (!std::isfinite(p.x) || !std::isfinite(p.y)) {
-      throw SolverError("contact: node " + std::to_string(surfaceNodes_[slot]) +
-                        " has a non-finite position (the solid state has diverged)");
-    }
-    if (!searchNeeded_ && searched_[slot] != 0) {
+      firstBad = std::min(firstBad, s);
+    } else if (!searchDue && searched_[slot] != 0) {
       const double dx = p.x - searchPositions_[2 * slot];
       const double dy = p.y - searchPositions_[2 * slot + 1];
-      searchNeeded_ = dx * dx + dy * dy > buffer * buffer;
+      moved = moved || dx * dx + dy * dy > buffer * buffer;
     }
   }
+  if (firstBad < slots) {
+    throw SolverError("contact: node " + std::to_string(surfaceNodes_[static_cast<std::size_t>(firstBad)]) +
+                      " has a non-finite position (the solid state has diverged)");
+  }
+  searchNeeded_ = searchNeeded_ || moved;
   if (searchNeeded_) {
     search(positions);
   } else if (incrementalPending_) {
@@ -475,7 +495,11 @@ void ContactModel::addForces(std::span<const double> positions, std::span<const 
       scatterContact(k, forces);
     }
   }
-  for (std::size_t slot = 0; slot < surfaceNodes_.size(); ++slot) {
+#if defined(_OPENMP)
+#pragma omp parallel for schedule(static) num_threads(threadsFor(surfaceNodes_.size(), 4096))
+#endif
+  for (long s = 0; s < slots; ++s) {
+    const auto slot = static_cast<std::size_t>(s);
     const Vec2 p = at(positions, surfaceNodes_[slot]);
     previousPositions_[2 * slot] = p.x;
     previousPositions_[2 * slot + 1] = p.y;

@@ -11,6 +11,10 @@
 #include <numbers>
 #include <vector>
 
+#if defined(_OPENMP)
+#include <omp.h>
+#endif
+
 namespace blast::solid {
 
 using namespace contact;
@@ -18,33 +22,53 @@ using namespace contact;
 void ContactModel::computeTributary(std::span<const double> positions, std::vector<double> &tributary,
                                     std::vector<double> &shortestFace,
                                     std::vector<FaceGeometry> *geometry) const {
-  std::fill(tributary.begin(), tributary.end(), 0.0);
-  std::fill(shortestFace.begin(), shortestFace.end(), std::numeric_limits<double>::infinity());
-  if (geometry != nullptr) {
-    geometry->resize(faces_.size());
-  }
-  for (std::size_t f = 0; f < faces_.size(); ++f) {
-    const Face &face = faces_[f];
-    const Vec2 a = at(positions, face[0]);
-    const Vec2 b = at(positions, face[1]);
-    const double length = std::sqrt((b.x - a.x) * (b.x - a.x) + (b.y - a.y) * (b.y - a.y));
-    if (geometry != nullptr) {
-      (*geometry)[f] = FaceGeometry{a.x, a.y, b.x - a.x, b.y - a.y, length};
+  std::vector<FaceGeometry> local;
+  std::vector<FaceGeometry> &faceGeometry = geometry != nullptr ? *geometry : local;
+  faceGeometry.resize(faces_.size());
+  const auto faceCount = static_cast<long>(faces_.size());
+  const auto slotCount = static_cast<long>(surfaceNodes_.size());
+  // Every step, on the solid's threads: each face's geometry, then each node's sums over its own
+  // faces in increasing face order (nodeFaces_), the order in which a loop over the faces adds
+  // them, so that the sums do not depend on the threads.
+#if defined(_OPENMP)
+#pragma omp parallel num_threads(threadsFor(faces_.size(), 4096))
+#endif
+  {
+#if defined(_OPENMP)
+#pragma omp for schedule(static)
+#endif
+    for (long f = 0; f < faceCount; ++f) {
+      const Face &face = faces_[static_cast<std::size_t>(f)];
+      const Vec2 a = at(positions, face[0]);
+      const Vec2 b = at(positions, face[1]);
+      const double length = std::sqrt((b.x - a.x) * (b.x - a.x) + (b.y - a.y) * (b.y - a.y));
+      faceGeometry[static_cast<std::size_t>(f)] = FaceGeometry{a.x, a.y, b.x - a.x, b.y - a.y, length};
     }
-    const auto slotA = static_cast<std::size_t>(nodeSlot_[static_cast<std::size_t>(face[0])]);
-    const auto slotB = static_cast<std::size_t>(nodeSlot_[static_cast<std::size_t>(face[1])]);
-    if (parameters_.axisymmetric) {
-      // Ring area of the half face next to each node: 2 pi (L/2) (mean radius of that half).
-      const double ra = std::max(a.x, 0.0);
-      const double rb = std::max(b.x, 0.0);
-      tributary[slotA] += std::numbers::pi * length * (3.0 * ra + rb) / 4.0;
-      tributary[slotB] += std::numbers::pi * length * (3.0 * rb + ra) / 4.0;
-    } else {
-      tributary[slotA] += 0.5 * length;
-      tributary[slotB] += 0.5 * length;
+#if defined(_OPENMP)
+#pragma omp for schedule(static)
+#endif
+    for (long s = 0; s < slotCount; ++s) {
+      const auto slot = static_cast<std::size_t>(s);
+      const int node = surfaceNodes_[slot];
+      double sum = 0.0;
+      double shortest = std::numeric_limits<double>::infinity();
+      for (int k = nodeFaceStart_[slot]; k < nodeFaceStart_[slot + 1]; ++k) {
+        const int f = nodeFaces_[static_cast<std::size_t>(k)];
+        const Face &face = faces_[static_cast<std::size_t>(f)];
+        const double length = faceGeometry[static_cast<std::size_t>(f)].length;
+        if (parameters_.axisymmetric) {
+          // Ring area of the half face next to the node: 2 pi (L/2) (mean radius of that half).
+          const double own = std::max(at(positions, node).x, 0.0);
+          const double other = std::max(at(positions, face[0] == node ? face[1] : face[0]).x, 0.0);
+          sum += std::numbers::pi * length * (3.0 * own + other) / 4.0;
+        } else {
+          sum += 0.5 * length;
+        }
+        shortest = std::min(shortest, length);
+      }
+      tributary[slot] = sum;
+      shortestFace[slot] = shortest;
     }
-    shortestFace[slotA] = std::min(shortestFace[slotA], length);
-    shortestFace[slotB] = std::min(shortestFace[slotB], length);
   }
 }
 

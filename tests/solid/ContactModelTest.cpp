@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <vector>
 
@@ -369,6 +370,21 @@ TEST_CASE("contact rejects bad parameters and surfaces", "[solid][contact]") {
   std::vector<double> v(8, 0.0), f(8, 0.0);
   CHECK_THROWS_AS(contact.addForces(x, v, 1.0e-6, f), blast::SolverError);
   CHECK_THROWS_AS(contact.addForces(std::span<const double>(x).first(4), v, 1.0e-6, f), blast::Error);
+  // A surface large enough for the solid's threads: the message names the first bad node.
+  ContactModel large(parameters(1.0e9));
+  std::vector<Face> faces;
+  std::vector<double> positions;
+  for (int k = 0; k < 5000; ++k) {
+    faces.push_back(Face{2 * k, 2 * k + 1});
+    positions.insert(positions.end(), {0.01 * k, 0.0, 0.01 * k + 0.005, 0.0});
+  }
+  large.setSurface(faces, std::vector<int>(faces.size(), 0), 10000);
+  positions[2 * 7001] = std::nan("");
+  positions[2 * 3001 + 1] = std::numeric_limits<double>::infinity();
+  const std::vector<double> still(positions.size(), 0.0);
+  std::vector<double> forces(positions.size(), 0.0);
+  CHECK_THROWS_WITH(large.addForces(positions, still, 1.0e-6, forces),
+                    Catch::Contains("node 3001 has a non-finite position"));
 }
 
 TEST_CASE("a node split at a crack mouth is not paired with its twin's neighbouring face",

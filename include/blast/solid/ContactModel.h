@@ -176,6 +176,8 @@ private:
   // The threads for a loop over `items` (one below `fewest`, else the solid's), each with its
   // scratch.
   int team(std::size_t items, std::size_t fewest);
+  // The threads for a loop over `items`: one below `fewest`, else the solid's.
+  [[nodiscard]] int threadsFor(std::size_t items, std::size_t fewest) const;
   // Pair k's contact force on its node and the reaction on its face's nodes (none out of contact).
   void scatterContact(std::size_t k, std::span<double> forces) const;
   // The friction energy pair k's stick spring holds, lost when the pair goes (J).
