@@ -8,7 +8,7 @@ description: >
   the held 10 GPa turns a triangle at the slot's bottom corner inside out, and the solid stops)
   (Figs. 27-29), and the effective stress at 0.05-0.5 ms (Figs. 30-32). The paper's 15 ms, with
   Fig. 26 d-f, are the long case example3-coupled-15ms (run by name: the coupled run takes about
-  40 s for its first millisecond on a 2-core machine, about 6 minutes for the 15 ms).
+  25 s for its first millisecond on a 2-core machine, about 5 minutes for the 15 ms).
 runs:
   # Fig. 21 needs records finer than the cells' 0.17 us; the millisecond run records every 1 us.
   - {name: detonation, model: ../../models/example3-coupled.yaml,

@@ -242,8 +242,8 @@ against {released / 1e6:.1f} MJ released.
 
 **Not covered here:** the paper's 15 ms (Fig. 26 d-f at 5, 10, 15 ms) are the long case
 example3-coupled-15ms, which `blastfdem validate` runs only when named
-(`blastfdem validate example3-coupled-15ms`): the coupled run takes about 40 s for its first
-millisecond on a 2-core machine and about 6 minutes for the 15 ms, so the suite stops at 1 ms. The held algorithm is run to 10 us only: at 11 us the 10 GPa held on the wall (half
+(`blastfdem validate example3-coupled-15ms`): the coupled run takes about 25 s for its first
+millisecond on a 2-core machine and about 5 minutes for the 15 ms, so the suite stops at 1 ms. The held algorithm is run to 10 us only: at 11 us the 10 GPa held on the wall (half
 of E) crushes a triangle at the slot's bottom corner inside out, and the solid refuses to go on with
 an inverted element. So Fig. 27's drop at the release (69.4 us) is not reproduced here; the sudden
 expansion it shows is what `loading: held` does at `held_until`: the gas takes at once the volume the
