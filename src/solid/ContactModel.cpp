@@ -420,10 +420,10 @@ void ContactModel::addForces(std::span<const double> positions, std::span<const 
   bool moved = false;
   const bool searchDue = searchNeeded_;
 #if defined(_OPENMP)
-#pragma omp parallel for schedule(static) num_threads(threadsFor(surfaceNodes_.size(), 4096))                \
-    reduction(min                                                                                            \
-              : firstBad) reduction(||                                                                       \
-                                    : moved)
+// clang-format off
+#pragma omp parallel for schedule(static) num_threads(threadsFor(surfaceNodes_.size(), 4096)) \
+    reduction(min: firstBad) reduction(||: moved)
+// clang-format on
 #endif
   for (long s = 0; s < slots; ++s) {
     const auto slot = static_cast<std::size_t>(s);

@@ -4,9 +4,9 @@
 // The cell is the median box extent (at least 1/16 of the largest): a typical box touches 2 x 2
 // cells and the few large ones up to 17 x 17. (A cell of the largest extent, NBS's choice, made
 // every query of a graded mesh scan the hundreds of small boxes sharing the far field's cells:
-// 11 ms per search of Example 3's shattered block.) Cells are hashed into a table sized by the
-// number of entries, so memory stays O(N) however far apart fragments fly. Building and querying
-// are O(N); storage is reused between builds.
+// 11 of the 12.7 ms of a search of Example 3's shattered block.) Cells are hashed into a table
+// sized by the number of entries, so memory stays O(N) however far apart fragments fly. Building
+// and querying are O(N); storage is reused between builds.
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
