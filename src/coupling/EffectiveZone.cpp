@@ -23,6 +23,7 @@ EffectiveZone EffectiveZone::circle(std::array<double, 2> center, double radius)
   zone.shape_ = Shape::circle;
   zone.center_ = center;
   zone.radius_ = radius;
+  zone.bounds_ = {center[0] - radius, center[1] - radius, center[0] + radius, center[1] + radius};
   return zone;
 }
 
@@ -34,6 +35,7 @@ EffectiveZone EffectiveZone::rectangle(std::array<double, 2> lower, std::array<d
   zone.shape_ = Shape::rectangle;
   zone.vertices_ = {lower, upper};
   zone.rectangleCorners_ = {lower, {upper[0], lower[1]}, upper, {lower[0], upper[1]}};
+  zone.bounds_ = {lower[0], lower[1], upper[0], upper[1]};
   return zone;
 }
 
@@ -44,6 +46,11 @@ EffectiveZone EffectiveZone::polygon(std::vector<std::array<double, 2>> vertices
   EffectiveZone zone;
   zone.shape_ = Shape::polygon;
   zone.vertices_ = std::move(vertices);
+  zone.bounds_ = {zone.vertices_[0][0], zone.vertices_[0][1], zone.vertices_[0][0], zone.vertices_[0][1]};
+  for (const auto &v : zone.vertices_) {
+    zone.bounds_ = {std::min(zone.bounds_[0], v[0]), std::min(zone.bounds_[1], v[1]),
+                    std::max(zone.bounds_[2], v[0]), std::max(zone.bounds_[3], v[1])};
+  }
   return zone;
 }
 
@@ -82,6 +89,13 @@ SegmentInZone EffectiveZone::clip(std::array<double, 2> a, std::array<double, 2>
   // A convex zone holds the whole segment between two of its points: most crack faces lie inside.
   const bool convex = shape_ == Shape::rectangle || shape_ == Shape::circle;
   if (convex && contains(a[0], a[1]) && contains(b[0], b[1])) {
+    return out;
+  }
+  // Late in a run most crack faces lie away from the zone: a segment whose box is clear of the
+  // shape's has no piece inside and crosses nothing.
+  if (std::max(a[0], b[0]) < bounds_[0] || std::max(a[1], b[1]) < bounds_[1] ||
+      std::min(a[0], b[0]) > bounds_[2] || std::min(a[1], b[1]) > bounds_[3]) {
+    out.share = 0.0;
     return out;
   }
   const double dx = b[0] - a[0], dy = b[1] - a[1];

@@ -4,6 +4,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <array>
+#include <random>
 #include <vector>
 
 using namespace blast::coupling;
@@ -62,6 +64,41 @@ TEST_CASE("effective zone: the share of a segment inside it", "[coupling][zone]"
   CHECK(l.clip({1.5, 0.5}, {0.5, 1.5}).share == Approx(1.0).epsilon(1e-14));
   CHECK(l.clip({0.2, 1.8}, {1.8, 1.8}).share == Approx(0.5).epsilon(1e-14));
   CHECK(EffectiveZone::everywhere().clip({0.0, 0.0}, {1e9, 0.0}).share == 1.0);
+}
+
+TEST_CASE("effective zone: random segments near and far, against a sampled share", "[coupling][zone]") {
+  // Most faces of a shattered block lie far from the zone (clip skips them by the shape's box) or
+  // inside it: every segment's share must match the fraction of 20 000 samples along it inside the
+  // zone (to 2e-4, the sampling's resolution with margin), and one clear of the shape's box has no
+  // crossing.
+  std::mt19937_64 random(99);
+  std::uniform_real_distribution<double> coordinate(-1.0, 4.0);
+  const std::vector<EffectiveZone> zones{
+      EffectiveZone::circle({1.0, 1.0}, 0.7), EffectiveZone::rectangle({0.5, 0.2}, {2.0, 1.5}),
+      EffectiveZone::polygon({{0, 0}, {0, 2}, {1, 2}, {1, 1}, {2, 1}, {2, 0}})};
+  int far = 0, across = 0;
+  for (const auto &zone : zones) {
+    for (int k = 0; k < 600; ++k) {
+      const std::array<double, 2> a{coordinate(random), coordinate(random)};
+      const std::array<double, 2> b{a[0] + 0.3 * (coordinate(random) - 1.5),
+                                    a[1] + 0.3 * (coordinate(random) - 1.5)};
+      constexpr int samples = 20000;
+      int inside = 0;
+      for (int i = 0; i < samples; ++i) {
+        const double t = (i + 0.5) / samples;
+        inside += zone.contains(a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1])) ? 1 : 0;
+      }
+      const auto clipped = zone.clip(a, b);
+      INFO("segment (" << a[0] << ", " << a[1] << ") - (" << b[0] << ", " << b[1] << ")");
+      CHECK(clipped.share == Approx(static_cast<double>(inside) / samples).margin(2e-4));
+      if (inside == 0 && clipped.crossings.empty()) {
+        ++far;
+      }
+      across += clipped.crossings.empty() ? 0 : 1;
+    }
+  }
+  CHECK(far > 500);    // not vacuous: many segments lie away from the shapes
+  CHECK(across > 100); // and many cross their boundaries
 }
 
 TEST_CASE("effective zone: a crack face across its boundary, and the vent's opening", "[coupling][zone]") {

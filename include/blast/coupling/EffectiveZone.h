@@ -43,6 +43,7 @@ private:
   double radius_ = 0.0;
   std::vector<std::array<double, 2>> vertices_;             // polygon, or the rectangle's two corners
   std::array<std::array<double, 2>, 4> rectangleCorners_{}; // in order round the outline (clip's edges)
+  std::array<double, 4> bounds_{}; // xmin, ymin, xmax, ymax of the shape (not everywhere)
 };
 
 // The opening at each end of each crack face as one number per pair of side nodes: the mean of the
