@@ -64,11 +64,11 @@ void SolidModel::restoreState(const io::RestartReader &in, const std::string &pr
   if (counters[5] != threads_) {
     // The model may not change on restart, so the way to the checkpoint's count is the
     // environment (solid.threads: 0 takes OpenMP's default).
-    in.fail(prefix + ".counters", "the run was checkpointed with " + std::to_string(counters[5]) +
-                                      " threads, this one has " + std::to_string(threads_) +
-                                      " (its sums depend on the count: continue it on " +
-                                      std::to_string(counters[5]) + ", e.g. with OMP_NUM_THREADS=" +
-                                      std::to_string(counters[5]) + " if solid.threads is 0)");
+    in.fail(prefix + ".counters",
+            "the run was checkpointed with " + std::to_string(counters[5]) + " threads, this one has " +
+                std::to_string(threads_) + " (its sums depend on the count: continue it on " +
+                std::to_string(counters[5]) + ", e.g. with OMP_NUM_THREADS=" + std::to_string(counters[5]) +
+                " if solid.threads is 0)");
   }
   if ((in.integer(prefix + ".has_contact") != 0) != static_cast<bool>(contact_)) {
     in.fail(prefix + ".has_contact", "contact is on in one of the two runs only");
