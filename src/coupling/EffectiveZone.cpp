@@ -92,9 +92,11 @@ SegmentInZone EffectiveZone::clip(std::array<double, 2> a, std::array<double, 2>
     return out;
   }
   // Late in a run most crack faces lie away from the zone: a segment whose box is clear of the
-  // shape's has no piece inside and crosses nothing.
-  if (std::max(a[0], b[0]) < bounds_[0] || std::max(a[1], b[1]) < bounds_[1] ||
-      std::min(a[0], b[0]) > bounds_[2] || std::min(a[1], b[1]) > bounds_[3]) {
+  // shape's has no piece inside and crosses nothing. The shape's box is widened by 1e-9 of its
+  // size, so that a segment the tests below would round onto the boundary is still tested.
+  const double margin = 1e-9 * ((bounds_[2] - bounds_[0]) + (bounds_[3] - bounds_[1]));
+  if (std::max(a[0], b[0]) < bounds_[0] - margin || std::max(a[1], b[1]) < bounds_[1] - margin ||
+      std::min(a[0], b[0]) > bounds_[2] + margin || std::min(a[1], b[1]) > bounds_[3] + margin) {
     out.share = 0.0;
     return out;
   }

@@ -468,7 +468,25 @@ void RealGasCharacteristic::buildMissing(std::size_t j) const {
       table->stale_.resize(k + 1, 0);
     }
   }
-  runTasks(missing.size(), [&](std::size_t i) { (void)missing[i].first->values(missing[i].second); });
+  // A failure stops the evaluation where reading the columns one by one would have stopped: the
+  // columns after the first that failed, built alongside it, are dropped again (nothing refers to
+  // them yet), so that the table holds what it held before and its failure is the same one.
+  std::vector<std::exception_ptr> failures(missing.size());
+  runTasks(missing.size(), [&](std::size_t i) {
+    try {
+      (void)missing[i].first->values(missing[i].second);
+    } catch (...) {
+      failures[i] = std::current_exception();
+    }
+  });
+  const auto failed = std::find_if(failures.begin(), failures.end(),
+                                   [](const std::exception_ptr &e) { return e != nullptr; });
+  if (failed != failures.end()) {
+    for (auto i = static_cast<std::size_t>(failed - failures.begin()) + 1; i < missing.size(); ++i) {
+      missing[i].first->columns_[missing[i].second].reset();
+    }
+    std::rethrow_exception(*failed);
+  }
 }
 
 const RealGasCharacteristic::Column &RealGasCharacteristic::buildColumn(std::size_t j) const {

@@ -11,10 +11,6 @@
 #include <numbers>
 #include <vector>
 
-#if defined(_OPENMP)
-#include <omp.h>
-#endif
-
 namespace blast::solid {
 
 using namespace contact;

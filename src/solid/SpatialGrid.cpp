@@ -34,12 +34,32 @@ void SpatialGrid::build(std::span<const Box> boxes, double minimumCellSize) {
   }
   const auto median = extents_.begin() + static_cast<std::ptrdiff_t>(extents_.size() / 2);
   std::nth_element(extents_.begin(), median, extents_.end());
-  // A box spans at most 17 cells a side: (largest / cell) + 1.
-  constexpr double widestSpan = 16.0;
-  const double extent = std::max({minimumCellSize, *median, largest / widestSpan});
-  // Zero-size boxes only (points): any positive cell works.
-  cellSize_ = extent > 0.0 ? extent : 1.0;
+  const double extent = std::max(minimumCellSize, *median);
+  // Zero-size boxes only (points): any positive cell works (the largest box, or 1).
+  cellSize_ = extent > 0.0 ? extent : (largest > 0.0 ? largest : 1.0);
   inverseCellSize_ = 1.0 / cellSize_;
+  // A few boxes far larger than the median (a stretched face) would each fill many cells: the
+  // cell doubles until all entries together are at most `budget` per box, so memory stays O(N).
+  constexpr double budget = 16.0;
+  const auto entryCount = [&] {
+    double count = 0.0; // in double: a huge box's cells could overflow an integer product
+    for (const Box &box : boxes_) {
+      const auto span = [&](double low, double high, double origin) {
+        return static_cast<double>(cellIndex(high - origin) - cellIndex(low - origin) + 1);
+      };
+      count += span(box.xmin, box.xmax, originX_) * span(box.ymin, box.ymax, originY_);
+    }
+    return count;
+  };
+  double entries = entryCount();
+  while (entries > budget * static_cast<double>(boxes_.size()) + 64.0) {
+    cellSize_ *= 2.0;
+    inverseCellSize_ = 1.0 / cellSize_;
+    entries = entryCount();
+  }
+  if (entries >= static_cast<double>(std::numeric_limits<std::uint32_t>::max() / 4)) {
+    throw SolverError("contact grid: too many boxes");
+  }
 
   scratch_.clear();
   for (std::size_t b = 0; b < boxes_.size(); ++b) {
@@ -61,9 +81,6 @@ void SpatialGrid::build(std::span<const Box> boxes, double minimumCellSize) {
     buckets *= 2;
   }
   bucketMask_ = buckets - 1;
-  if (scratch_.size() >= std::numeric_limits<std::uint32_t>::max() / 4) {
-    throw SolverError("contact grid: too many boxes");
-  }
 
   // Counting sort of the entries by bucket (CSR).
   bucketStart_.assign(buckets + 1, 0);

@@ -4,6 +4,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <array>
 #include <random>
 #include <vector>
@@ -76,8 +77,13 @@ TEST_CASE("effective zone: random segments near and far, against a sampled share
   const std::vector<EffectiveZone> zones{
       EffectiveZone::circle({1.0, 1.0}, 0.7), EffectiveZone::rectangle({0.5, 0.2}, {2.0, 1.5}),
       EffectiveZone::polygon({{0, 0}, {0, 2}, {1, 2}, {1, 1}, {2, 1}, {2, 0}})};
+  // Each shape's box (xmin, ymin, xmax, ymax).
+  const std::vector<std::array<double, 4>> boxes{
+      {0.3, 0.3, 1.7, 1.7}, {0.5, 0.2, 2.0, 1.5}, {0.0, 0.0, 2.0, 2.0}};
   int far = 0, across = 0;
-  for (const auto &zone : zones) {
+  for (std::size_t z = 0; z < zones.size(); ++z) {
+    const auto &zone = zones[z];
+    const auto &box = boxes[z];
     for (int k = 0; k < 600; ++k) {
       const std::array<double, 2> a{coordinate(random), coordinate(random)};
       const std::array<double, 2> b{a[0] + 0.3 * (coordinate(random) - 1.5),
@@ -91,7 +97,10 @@ TEST_CASE("effective zone: random segments near and far, against a sampled share
       const auto clipped = zone.clip(a, b);
       INFO("segment (" << a[0] << ", " << a[1] << ") - (" << b[0] << ", " << b[1] << ")");
       CHECK(clipped.share == Approx(static_cast<double>(inside) / samples).margin(2e-4));
-      if (inside == 0 && clipped.crossings.empty()) {
+      if (std::max(a[0], b[0]) < box[0] || std::max(a[1], b[1]) < box[1] || std::min(a[0], b[0]) > box[2] ||
+          std::min(a[1], b[1]) > box[3]) {
+        CHECK(clipped.share == 0.0); // clear of the shape's box: exactly outside
+        CHECK(clipped.crossings.empty());
         ++far;
       }
       across += clipped.crossings.empty() ? 0 : 1;

@@ -2,6 +2,7 @@
 // independent integrations, the perfect-gas limit, and the tabulated characteristic Phi(r, ln Z).
 #include "blast/gas/RealGasConduit.h"
 
+#include "blast/core/Error.h"
 #include "blast/gas/Conduit.h"
 #include "blast/gas/ConduitSolver.h"
 #include "blast/gas/DensityPowerEos.h"
@@ -461,6 +462,63 @@ TEST_CASE("flow tables: a crack's blend is reweighted only when its conduit alon
   // In another cell: a new blend.
   const auto moved = tables.realGas(slit(lower * std::exp(1.5 * resolution.gridStep)), resolution, other);
   CHECK(moved.get() != other.get());
+}
+
+namespace {
+
+// An EOS valid only below `cap` (kg/m^3): the columns of a table above it cannot be built.
+class CappedEos final : public EquationOfState {
+public:
+  CappedEos(std::shared_ptr<const EquationOfState> inner, double cap) : inner_(std::move(inner)), cap_(cap) {}
+  [[nodiscard]] std::string name() const override { return "capped " + inner_->name(); }
+  [[nodiscard]] double gamma() const override { return inner_->gamma(); }
+  [[nodiscard]] double gasConstant() const override { return inner_->gasConstant(); }
+  [[nodiscard]] double pressure(double rho, double t) const override { return inner_->pressure(rho, t); }
+  [[nodiscard]] double internalEnergy(double rho, double t) const override {
+    return inner_->internalEnergy(rho, t);
+  }
+  [[nodiscard]] double temperature(double rho, double u) const override {
+    return inner_->temperature(rho, u);
+  }
+  [[nodiscard]] double soundSpeed(double rho, double t) const override { return inner_->soundSpeed(rho, t); }
+  [[nodiscard]] double isentropeTemperature(double rho0, double t0, double rho) const override {
+    return inner_->isentropeTemperature(rho0, t0, rho);
+  }
+  [[nodiscard]] double pressureDensityDerivative(double rho, double t) const override {
+    return inner_->pressureDensityDerivative(rho, t);
+  }
+  [[nodiscard]] double pressureTemperatureDerivative(double rho, double t) const override {
+    return inner_->pressureTemperatureDerivative(rho, t);
+  }
+  [[nodiscard]] double maxDensity() const override { return cap_; }
+
+private:
+  std::shared_ptr<const EquationOfState> inner_;
+  double cap_;
+};
+
+} // namespace
+
+TEST_CASE("real-gas characteristic: a column that cannot be built fails as read one by one",
+          "[gas][conduit][real-gas]") {
+  // An evaluation in column 4 reads columns 4, 3, 5, 6 (its own, its neighbours for dPhi/dv, the
+  // next one's upper neighbour). With the EOS valid only below column 4's density, column 4 fails
+  // first: the table must not keep column 3, which was built beside it but would not have been
+  // reached, and it must go on serving the columns below.
+  const auto coarse = CharacteristicResolution::coarse();
+  const double dv = coarse.nonIdealitySpacing;
+  const ConduitGeometry slit{1e-4, 1e-4, 0.5, 2e-4, 0.02};
+  const RealGasCharacteristic probe(slit, nitroglycerin(), FlowMode::consistent, dv, coarse.intervals);
+  const double cap = 0.5 * (probe.densityAt(3.0 * dv) + probe.densityAt(4.0 * dv));
+  const RealGasCharacteristic table(slit, std::make_shared<const CappedEos>(nitroglycerin(), cap),
+                                    FlowMode::consistent, dv, coarse.intervals);
+  CHECK_THROWS_AS(table.massFlux(0.5, 4.5 * dv), blast::SolverError);
+  CHECK(table.builtColumns() == 0);
+  // Column 1 reads columns 0 to 3, all below the cap.
+  CHECK(table.massFlux(0.5, 1.5 * dv) > 0.0);
+  CHECK(table.builtColumns() == 4);
+  CHECK_THROWS_AS(table.massFlux(0.5, 4.5 * dv), blast::SolverError);
+  CHECK(table.builtColumns() == 4);
 }
 
 TEST_CASE("real-gas characteristic: a table is the same on one thread as on several",

@@ -3,8 +3,10 @@
 # history and snapshots bit for bit; a run killed while checkpointing continues to the same
 # history; a changed model or a foreign file is refused.
 function(blast_add_restart_test name case)
+  # --openmp: the solid's thread count follows OMP_NUM_THREADS (without OpenMP it is always 1).
   add_test(NAME "${name}" COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/restart_runs.py
-                                  $<TARGET_FILE:blastfdem> ${PROJECT_SOURCE_DIR} --case ${case})
+                                  $<TARGET_FILE:blastfdem> ${PROJECT_SOURCE_DIR} --case ${case}
+                                  $<$<TARGET_EXISTS:OpenMP::OpenMP_CXX>:--openmp>)
   set_tests_properties("${name}" PROPERTIES LABELS restart TIMEOUT 900)
 endfunction()
 if(TARGET blastfdem)

@@ -134,7 +134,7 @@ def check_killed(program, source, work):
           f"{records} records bit for bit")
 
 
-def check_refusals(program, source, work):
+def check_refusals(program, source, work, openmp):
     gas = os.path.join(source, "models/vessel-blowdown.yaml")
     solid = os.path.join(source, "models/solid/example3-block.yaml")
     first = os.path.join(work, "refuse")
@@ -158,7 +158,21 @@ def check_refusals(program, source, work):
     if past.returncode != 2 or "past solver.end_time" not in past.stderr:
         sys.exit(f"FAIL: a restart past the new end time: exit {past.returncode}: {past.stderr}")
     # Checkpointed on 2 threads and continued on 1: refused, naming the way to the checkpoint's count
-    # (the model may not change, so not solid.threads).
+    # (the model may not change, so not solid.threads). Without OpenMP every run has one thread.
+    if openmp:
+        check_thread_count(program, solid, work)
+    # A refused restart into another folder leaves that folder's files alone.
+    kept = os.path.join(work, "kept")
+    run(program, [gas, "-o", kept, "-q"])
+    run(program, [gas, "-o", kept, "-q", "--set", "eos.gamma=1.3", "--restart", restart], check=False)
+    if not os.path.exists(os.path.join(kept, "history.nc")):
+        sys.exit("FAIL: a refused restart removed the history of the folder it was to write into")
+    print("ok: a changed key (named), a restart file of another kind, a file that is none, a checkpoint past "
+          "the end time" + (" and one of another thread count" if openmp else "") + " are refused (exit 2); "
+          "a refused restart leaves its output folder as it was")
+
+
+def check_thread_count(program, solid, work):
     threaded = os.path.join(work, "threaded")
     run(program, [solid, "-o", threaded, "-q", "--set", "solver.end_time=2e-5", "--checkpoint-every", "3600"],
         threads=2)
@@ -167,15 +181,6 @@ def check_refusals(program, source, work):
     if fewer.returncode != 2 or "checkpointed with 2 threads" not in fewer.stderr or \
             "OMP_NUM_THREADS=2" not in fewer.stderr:
         sys.exit(f"FAIL: a 2-thread checkpoint continued on 1 thread: exit {fewer.returncode}: {fewer.stderr}")
-    # A refused restart into another folder leaves that folder's files alone.
-    kept = os.path.join(work, "kept")
-    run(program, [gas, "-o", kept, "-q"])
-    run(program, [gas, "-o", kept, "-q", "--set", "eos.gamma=1.3", "--restart", restart], check=False)
-    if not os.path.exists(os.path.join(kept, "history.nc")):
-        sys.exit("FAIL: a refused restart removed the history of the folder it was to write into")
-    print("ok: a changed key (named), a restart file of another kind, a file that is none, a checkpoint past "
-          "the end time and one of another thread count are refused (exit 2); a refused restart leaves its "
-          "output folder as it was")
 
 
 def check_off_grid(program, source, work):
@@ -199,11 +204,12 @@ def main():
     parser.add_argument("program")
     parser.add_argument("source")
     parser.add_argument("--case", choices=[*CASES, "killed", "checks"], required=True)
+    parser.add_argument("--openmp", action="store_true", help="the program was built with OpenMP")
     args = parser.parse_args()
     work = tempfile.mkdtemp(prefix="blastfdem-restart-")
     try:
         if args.case == "checks":
-            check_refusals(args.program, args.source, work)
+            check_refusals(args.program, args.source, work, args.openmp)
         elif args.case == "killed":
             check_killed(args.program, args.source, work)
         else:

@@ -109,9 +109,11 @@ TEST_CASE("grid point queries are exact when a few boxes are far larger than the
   std::sort(extents.begin(), extents.end());
   SpatialGrid grid;
   grid.build(boxes);
-  // The documented cell: the median extent or 1/16 of the largest, not the largest (up to 10 m).
-  CHECK(grid.cellSize() == std::max(extents[extents.size() / 2], extents.back() / 16.0));
+  // The documented cell: at least the median extent, doubled only as far as the entries' budget
+  // needs, far below the largest box (up to 10 m), and at most 16 entries a box (plus 64).
+  CHECK(grid.cellSize() >= extents[extents.size() / 2]);
   CHECK(grid.cellSize() < extents.back() / 10.0);
+  CHECK(grid.entryCount() <= 16 * boxes.size() + 64);
   const auto expected = brutePairs(boxes, points);
   CHECK(expected.size() > points.size() / 4); // not vacuous
   CHECK(gridPairs(grid, points) == expected);

@@ -1,12 +1,13 @@
 #pragma once
 // Broad-phase binning for contact detection (Munjiza & Andrews' NBS idea, "no binary search"):
 // axis-aligned boxes are binned into a uniform grid and a point query inspects a single cell.
-// The cell is the median box extent (at least 1/16 of the largest): a typical box touches 2 x 2
-// cells and the few large ones up to 17 x 17. (A cell of the largest extent, NBS's choice, made
-// every query of a graded mesh scan the hundreds of small boxes sharing the far field's cells:
-// 11 of the 12.7 ms of a search of Example 3's shattered block.) Cells are hashed into a table
-// sized by the number of entries, so memory stays O(N) however far apart fragments fly. Building
-// and querying are O(N); storage is reused between builds.
+// The cell is the median box extent: a typical box touches 2 x 2 cells and a larger one more,
+// the cell doubling while the boxes would fill more than 16 cells each on average. (A cell of the
+// largest extent, NBS's choice, made every query of a graded mesh scan the hundreds of small
+// boxes sharing the far field's cells: 11 of the 12.7 ms of a search of Example 3's shattered
+// block.) Cells are hashed into a table sized by the number of entries, so memory stays O(N)
+// however far apart fragments fly. Building and querying are O(N); storage is reused between
+// builds.
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -28,8 +29,8 @@ struct Box {
 class SpatialGrid {
 public:
   // Bins `boxes` (closed boxes with finite coordinates; throws blast::SolverError otherwise).
-  // The cell size is the median box extent or 1/16 of the largest, whichever is larger, or
-  // `minimumCellSize` if that is larger still.
+  // The cell size is the median box extent (or `minimumCellSize` if that is larger), doubled
+  // while the boxes would make more than 16 entries each (plus 64) in all.
   void build(std::span<const Box> boxes, double minimumCellSize = 0.0);
 
   // Calls visit(boxIndex) exactly once for every box that contains the point (x, y).
@@ -50,6 +51,7 @@ public:
 
   [[nodiscard]] double cellSize() const { return cellSize_; }
   [[nodiscard]] std::size_t boxCount() const { return boxes_.size(); }
+  [[nodiscard]] std::size_t entryCount() const { return entries_.size(); } // (box, cell) pairs
 
 private:
   struct Entry {
