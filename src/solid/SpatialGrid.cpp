@@ -57,7 +57,8 @@ void SpatialGrid::build(std::span<const Box> boxes, double minimumCellSize) {
     inverseCellSize_ = 1.0 / cellSize_;
     entries = entryCount();
   }
-  if (entries >= static_cast<double>(std::numeric_limits<std::uint32_t>::max() / 4)) {
+  constexpr std::uint32_t mostEntries = std::numeric_limits<std::uint32_t>::max() / 4; // CSR offsets
+  if (entries >= static_cast<double>(mostEntries)) {
     throw SolverError("contact grid: too many boxes");
   }
 
