@@ -183,7 +183,7 @@ void ContactModel::setSurface(std::vector<Face> faces, std::vector<int> faceFrag
   // The pairs kept take their restriction afresh: the nodes' own faces may have changed.
   for (Candidate &c : candidates_) {
     c.slot = nodeSlot_[static_cast<std::size_t>(c.node)];
-    c.ownFace = c.slot >= 0 ? pairing(c.slot, c.face) : excluded;
+    applyPairing(c);
   }
   kept = 0;
   for (std::size_t k = 0; k < candidates_.size(); ++k) {
@@ -506,9 +506,8 @@ void ContactModel::processNode(std::size_t begin, std::size_t end, std::span<con
       hit.penetrated = closedVee(node, candidate.ownFace, candidate.face, positions);
     }
     if (hit.penetrated) {
-      const int twin = twinEnd(node, candidate.face);
-      if (twin >= 0) {
-        hit.penetrated = closedTwinVee(candidate.slot, candidate.face, twin, positions);
+      if (candidate.twin >= 0) {
+        hit.penetrated = closedTwinVee(candidate.slot, candidate.face, candidate.twin, positions);
       }
     }
     if (tracked && behind && hit.depth > 0.0 && !hit.penetrated) {

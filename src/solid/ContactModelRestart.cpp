@@ -154,6 +154,9 @@ void ContactModel::restoreState(const io::RestartReader &in, const std::string &
   if (!fits) {
     in.fail(prefix, "its contact surface and candidate pairs do not fit together (a damaged file)");
   }
+  for (auto &c : candidates_) {
+    c.twin = static_cast<signed char>(twinEnd(c.node, c.face)); // not in the file: the surface's
+  }
 }
 
 } // namespace blast::solid

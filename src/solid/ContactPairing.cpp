@@ -38,6 +38,12 @@ int ContactModel::pairing(int slot, int face) const {
   return ownFace;
 }
 
+void ContactModel::applyPairing(Candidate &c) const {
+  c.ownFace = c.slot >= 0 ? pairing(c.slot, c.face) : excluded;
+  c.twin = c.ownFace == excluded ? static_cast<signed char>(-1)
+                                 : static_cast<signed char>(twinEnd(c.node, c.face));
+}
+
 bool ContactModel::closedVee(int node, int ownFace, int face, std::span<const double> positions) const {
   // The two faces meet at a common node (the pivot); they are opposite sides of a crack when the
   // angle between them at the pivot is below 5 degrees, far below any mesh angle, so the body's own

@@ -31,13 +31,12 @@ void ContactModel::addCandidate(std::span<const double> positions, std::size_t s
   if (!(squaredDistanceToSegment(p, a, b) <= radius * radius)) {
     return; // most of a box's corners are beyond the radius: tested before the pairing's loops
   }
-  const int restriction = pairing(static_cast<int>(slot), static_cast<int>(f));
-  if (restriction != excluded) {
-    Candidate c;
-    c.node = surfaceNodes_[slot];
-    c.face = static_cast<int>(f);
-    c.slot = static_cast<int>(slot);
-    c.ownFace = restriction;
+  Candidate c;
+  c.node = surfaceNodes_[slot];
+  c.face = static_cast<int>(f);
+  c.slot = static_cast<int>(slot);
+  applyPairing(c);
+  if (c.ownFace != excluded) {
     out.push_back(c);
   }
 }
@@ -96,11 +95,11 @@ void ContactModel::search(std::span<const double> positions) {
       ++j;
     }
     if (j < candidates_.size() && candidates_[j].node == c.node && candidates_[j].face == c.face) {
-      const int slot = c.slot;
-      const int ownFace = c.ownFace;
+      const Candidate found = c;
       c = candidates_[j];
-      c.slot = slot;
-      c.ownFace = ownFace;
+      c.slot = found.slot;
+      c.ownFace = found.ownFace;
+      c.twin = found.twin;
       newPairForces_[k] = pairForces_[j];
     }
   }

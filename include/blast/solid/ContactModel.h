@@ -132,6 +132,9 @@ private:
     double previousDepth = 0.0; // m: depth behind the face's line at the previous call
     bool wasActive = false;     // in contact at the previous call
     bool isNew = true;          // not evaluated yet (its node or face may have just come onto the surface)
+    // twinEnd(node, face), kept with ownFace: asked of every pair behind its face every step, it
+    // depends only on the surface (in the padding, the pair's 40 bytes stay 40).
+    signed char twin = -1;
   };
   // A pair's friction state and contact force: all zero unless it is in contact (wasActive).
   struct PairForce {
@@ -206,6 +209,8 @@ private:
   [[nodiscard]] bool closedVee(int node, int ownFace, int face, std::span<const double> positions) const;
   // Which end (0, 1) of `face` is a twin of `node` (same original mesh node), or -1.
   [[nodiscard]] int twinEnd(int node, int face) const;
+  // A pair's restriction and twin end (pairing(), twinEnd()) from the current surface.
+  void applyPairing(Candidate &c) const;
   // Whether the node (slot), or one of its own faces, lies along `face` away from its twin end `end`
   // (under 5 degrees): a corner that slid into the face, or the closed sides of one crack.
   [[nodiscard]] bool closedTwinVee(int slot, int face, int end, std::span<const double> positions) const;
