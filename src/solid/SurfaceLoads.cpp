@@ -121,7 +121,7 @@ void SurfaceLoads::addForces(const State &state, bool accumulateWork, bool repla
     liveCracks_.clear();
     for (std::size_t i = 0; i < state.interfaces.size(); ++i) {
       const double p = crackPressure_(state.time, static_cast<int>(i));
-      if (p != 0.0 || !idle(crackLoads_[i][0]) || !idle(crackLoads_[i][1])) {
+      if (p != 0.0 || crackHeld_[i] != 0) {
         liveCracks_.push_back({static_cast<int>(i), p});
       }
     }
@@ -153,6 +153,7 @@ void SurfaceLoads::addForces(const State &state, bool accumulateWork, bool repla
         push(s[0], s[1], -p * dy * half, p * dx * half, -loaded * dy * half, loaded * dx * half,
              crackLoads_[i][static_cast<std::size_t>(side)]);
       }
+      crackHeld_[i] = idle(crackLoads_[i][0]) && idle(crackLoads_[i][1]) ? 0 : 1;
     }
   }
 }
@@ -231,6 +232,10 @@ void SurfaceLoads::restoreState(const io::RestartReader &in, const std::string &
   }
   loadFaces_ = std::move(loadFaces);
   crackLoads_ = std::move(crackLoads);
+  crackHeld_.assign(crackLoads_.size(), 0);
+  for (std::size_t i = 0; i < crackLoads_.size(); ++i) {
+    crackHeld_[i] = idle(crackLoads_[i][0]) && idle(crackLoads_[i][1]) ? 0 : 1;
+  }
 }
 
 } // namespace blast::solid

@@ -57,7 +57,10 @@ public:
                    std::span<const std::array<int, 2>> faces);
   void setCrackPressure(FacePressure pressure);
   // A new cohesive interface: the accounts of the crack pressure on its two sides.
-  void addCrackFaces() { crackLoads_.emplace_back(); }
+  void addCrackFaces() {
+    crackLoads_.emplace_back();
+    crackHeld_.push_back(0);
+  }
 
   [[nodiscard]] bool active(bool anyInterface) const {
     return !loadFaces_.empty() || (crackPressure_ && anyInterface);
@@ -104,6 +107,9 @@ private:
   std::vector<LoadFace> loadFaces_;
   FacePressure crackPressure_;
   std::vector<std::array<LoadAccount, 2>> crackLoads_; // per interface: the crack pressure on its sides
+  // Per interface: a side's account holds a force or an area from the last step. The scan over
+  // every interface each step reads this byte, not the two accounts' 96 (most faces hold no gas).
+  std::vector<char> crackHeld_;
   struct LiveCrack {
     int face = -1;
     double pressure = 0.0;
