@@ -216,8 +216,7 @@ void ContactModel::setSurface(std::vector<Face> faces, std::vector<int> faceFrag
     pendingSlots_.erase(std::unique(pendingSlots_.begin(), pendingSlots_.end()), pendingSlots_.end());
   }
   placeBySlot(previousNodes, previousByNode, previousPositions_, hasPrevious_);
-  tributary_.assign(surfaceNodes_.size(), 0.0);
-  shortestFace_.assign(surfaceNodes_.size(), 0.0);
+  geometryCurrent_ = false;
   searchNeeded_ = !incremental;
   incrementalPending_ = incremental;
 }
@@ -361,7 +360,7 @@ void ContactModel::addForces(std::span<const double> positions, std::span<const 
     searchChanges(positions);
   }
 
-  computeTributary(positions, tributary_, shortestFace_, &faceGeometry_);
+  computeFaceGeometry(positions, faceGeometry_);
 
   // Node groups are independent (each owns its candidates' state), so they run in parallel; the
   // forces are scattered afterwards in candidate order, so the result does not depend on threads.
@@ -420,6 +419,7 @@ void ContactModel::addForces(std::span<const double> positions, std::span<const 
     hasPrevious_[slot] = 1;
   }
   called_ = true;
+  geometryCurrent_ = true;
 }
 
 void ContactModel::processNode(std::size_t begin, std::size_t end, std::span<const double> positions,
@@ -657,7 +657,9 @@ void ContactModel::processNode(std::size_t begin, std::size_t end, std::span<con
     }
   }
 
-  const double area = tributary_[static_cast<std::size_t>(candidates_[begin].slot)];
+  // Only here, for the few nodes in contact: their shares are not needed for the others.
+  const double area =
+      nodeShare(static_cast<std::size_t>(candidates_[begin].slot), faceGeometry_, positions, false).tributary;
   const double mu = parameters_.friction;
   for (std::size_t i = 0; i < count; ++i) {
     const Hit &hit = hits[i];

@@ -54,8 +54,6 @@ void ContactModel::saveState(io::RestartWriter &out, const std::string &prefix) 
                 c.initialDepth,   c.previousDepth, c.isNew};
   }
   out.putRecords(prefix + ".candidates", pairs);
-  out.put(prefix + ".tributary", tributary_);
-  out.put(prefix + ".shortest_face", shortestFace_);
   out.putRecords(prefix + ".group_start", groupStart_);
   out.putIntegers(prefix + ".counts",
                   std::vector<std::int64_t>{
@@ -93,8 +91,7 @@ void ContactModel::restoreState(const io::RestartReader &in, const std::string &
                       r.initialDepth, r.previousDepth, r.wasActive, r.isNew};
     pairForces_[k] = {r.stickForce, r.stickStiffness, r.previousForce, r.contactForce, r.contactParameter};
   }
-  tributary_ = in.reals(prefix + ".tributary");
-  shortestFace_ = in.reals(prefix + ".shortest_face");
+  geometryCurrent_ = false;
   groupStart_ = in.records<std::size_t>(prefix + ".group_start");
   const auto counts = in.integers(prefix + ".counts");
   in.expectCount(prefix + ".counts", 7, counts.size());
@@ -114,8 +111,7 @@ void ContactModel::restoreState(const io::RestartReader &in, const std::string &
   bool fits = faceFragment_.size() == faces_.size() && nodeSlot_.size() == nodeCount_ &&
               nodeFaceStart_.size() == slots + 1 && searchPositions_.size() == 2 * slots &&
               previousPositions_.size() == 2 * slots && hasPrevious_.size() == slots &&
-              searched_.size() == slots && tributary_.size() == slots && shortestFace_.size() == slots &&
-              (originalNode_.empty() || originalNode_.size() == nodeCount_);
+              searched_.size() == slots && (originalNode_.empty() || originalNode_.size() == nodeCount_);
   const auto within = [](long long value, std::size_t size) {
     return value >= 0 && static_cast<std::size_t>(value) < size;
   };

@@ -27,6 +27,7 @@
 
 #include <array>
 #include <cstddef>
+#include <limits>
 #include <span>
 #include <tuple>
 #include <vector>
@@ -193,9 +194,19 @@ private:
   // the slots that got one.
   void placeBySlot(std::span<const int> nodes, std::span<const std::array<double, 2>> values,
                    std::vector<double> &bySlot, std::vector<char> &present) const;
-  void computeTributary(std::span<const double> positions, std::vector<double> &tributary,
-                        std::vector<double> &shortestFace,
-                        std::vector<FaceGeometry> *geometry = nullptr) const;
+  // A surface node's share of its own faces: the tributary length (axisymmetric: ring area) that
+  // scales its penalty, and the shortest of them (for the stable step's bound).
+  struct NodeShare {
+    double tributary = 0.0;                                        // m (axisymmetric: m^2)
+    double shortestFace = std::numeric_limits<double>::infinity(); // m
+  };
+  // Every face's geometry at `positions`, on the solid's threads.
+  void computeFaceGeometry(std::span<const double> positions, std::vector<FaceGeometry> &faceGeometry) const;
+  // Slot's share from the faces' geometry; `positions` per node, or per slot when `bySlot`.
+  [[nodiscard]] NodeShare nodeShare(std::size_t slot, std::span<const FaceGeometry> faceGeometry,
+                                    std::span<const double> positions, bool bySlot) const;
+  // Every slot's share at `positions` (allocates: for the stable step, not every step).
+  [[nodiscard]] std::vector<NodeShare> nodeShares(std::span<const double> positions) const;
   [[nodiscard]] bool facesShareNode(int f, int g) const;
   static constexpr int excluded = -2;     // pairing(): never in contact
   static constexpr int unrestricted = -1; // pairing(): an ordinary pair
@@ -214,8 +225,7 @@ private:
   // Whether the node (slot), or one of its own faces, lies along `face` away from its twin end `end`
   // (under 5 degrees): a corner that slid into the face, or the closed sides of one crack.
   [[nodiscard]] bool closedTwinVee(int slot, int face, int end, std::span<const double> positions) const;
-  [[nodiscard]] double nodeStiffnessBound(std::size_t slot, std::span<const double> tributary,
-                                          std::span<const double> shortestFace) const;
+  [[nodiscard]] double nodeStiffnessBound(const NodeShare &share) const;
   // Resolves the candidates [begin, end) of one node: updates their state and contact forces.
   void processNode(std::size_t begin, std::size_t end, std::span<const double> positions,
                    std::span<const double> velocities, double dt, Scratch &scratch, NodeTotals &totals);
@@ -248,12 +258,11 @@ private:
   std::vector<Candidate> newCandidates_;    // search scratch
   std::vector<PairForce> newPairForces_;    // search scratch
   std::vector<Candidate> mergedCandidates_; // search scratch
-  std::vector<double> tributary_;           // per slot: tributary length (m; axisymmetric: ring area, m^2)
-  std::vector<double> shortestFace_;        // per slot: shortest own face, m
   std::vector<std::size_t> groupStart_;     // candidates_ offsets where a node's candidates begin (+ end)
   std::vector<Scratch> scratch_;            // per thread
   std::vector<NodeTotals> groupTotals_;     // per node group, summed in group order
   std::vector<FaceGeometry> faceGeometry_;  // per face, at the current call
+  bool geometryCurrent_ = false;            // faceGeometry_ is that of the current surface's last call
 
   double frictionDissipated_ = 0.0;
   double penaltyEnergy_ = 0.0;
