@@ -8,35 +8,22 @@
 
 namespace blast::gas {
 
-double EquationOfState::maxDensity() const {
-  return std::numeric_limits<double>::infinity();
-}
-
-void EquationOfState::checkDensity(double density) const {
+void EquationOfState::rejectState(double density, double temperature) const {
+  std::ostringstream message;
   if (!(density > 0.0) || !std::isfinite(density) || !(density < maxDensity())) {
-    std::ostringstream message;
     message << name() << " EOS: density " << density << " kg/m^3 is outside its range (0, " << maxDensity()
             << ")";
-    throw SolverError(message.str());
-  }
-}
-
-void EquationOfState::checkState(double density, double temperature) const {
-  checkDensity(density);
-  if (!(temperature > 0.0) || !std::isfinite(temperature)) {
-    std::ostringstream message;
+  } else {
     message << name() << " EOS: temperature " << temperature << " K is not positive and finite";
-    throw SolverError(message.str());
   }
+  throw SolverError(message.str());
 }
 
-void EquationOfState::checkEnergy(double internalEnergy) const {
-  if (!(internalEnergy > 0.0) || !std::isfinite(internalEnergy)) {
-    std::ostringstream message;
-    message << name() << " EOS: specific internal energy " << internalEnergy
-            << " J/kg is not positive and finite (u = Cv T needs T > 0)";
-    throw SolverError(message.str());
-  }
+void EquationOfState::rejectEnergy(double internalEnergy) const {
+  std::ostringstream message;
+  message << name() << " EOS: specific internal energy " << internalEnergy
+          << " J/kg is not positive and finite (u = Cv T needs T > 0)";
+  throw SolverError(message.str());
 }
 
 void EquationOfState::thermalStates(std::span<const double> density, std::span<const double> internalEnergy,

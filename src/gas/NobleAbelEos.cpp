@@ -14,10 +14,6 @@ NobleAbelEos::NobleAbelEos(double gamma, double gasConstant, double covolume)
                            "covolume must be >= 0 and finite (m^3/kg)");
 }
 
-double NobleAbelEos::maxDensity() const {
-  return covolume_ > 0.0 ? 1.0 / covolume_ : std::numeric_limits<double>::infinity();
-}
-
 double NobleAbelEos::pressure(double density, double temperature) const {
   checkState(density, temperature);
   return density * gasConstant_ * temperature / (1.0 - covolume_ * density);

@@ -5,6 +5,7 @@
 // blast::SolverError; no function returns NaN. The const functions are called from several
 // threads at once (a real-gas table's column solves its nodes in parallel): a model keeps no
 // mutable state.
+#include <limits>
 #include <span>
 #include <string>
 
@@ -34,7 +35,7 @@ public:
   [[nodiscard]] virtual double pressureDensityDerivative(double density, double temperature) const = 0;
   [[nodiscard]] virtual double pressureTemperatureDerivative(double density, double temperature) const = 0;
   // Largest density where the model is valid (kg/m^3); +inf if none.
-  [[nodiscard]] virtual double maxDensity() const;
+  [[nodiscard]] virtual double maxDensity() const { return std::numeric_limits<double>::infinity(); }
   // True when P = rho R T exactly (no correction term): the conduits then use the perfect-gas
   // closed forms instead of integrating the real-gas relations.
   [[nodiscard]] virtual bool isPerfectGas() const { return false; }
@@ -50,12 +51,33 @@ protected:
   EquationOfState(const EquationOfState &) = default;
   EquationOfState &operator=(const EquationOfState &) = default;
 
-  // Throws SolverError unless 0 < density < maxDensity() and 0 < temperature (both finite).
-  void checkState(double density, double temperature) const;
-  void checkDensity(double density) const;
-  void checkEnergy(double internalEnergy) const;
+  // Throw SolverError unless 0 < density < maxDensity() and 0 < temperature (both finite), or
+  // 0 < internalEnergy (finite). Inline, so that a final model's checks compile to two compares
+  // (its maxDensity() known): they guard every call, and a real-gas table's duct integration
+  // makes millions. The messages are built out of line.
+  void checkState(double density, double temperature) const {
+    if (!(density > 0.0 && density < maxDensity() && temperature > 0.0 &&
+          temperature < std::numeric_limits<double>::infinity())) [[unlikely]] {
+      rejectState(density, temperature);
+    }
+  }
+  void checkDensity(double density) const {
+    if (!(density > 0.0 && density < maxDensity())) [[unlikely]] {
+      rejectState(density, 1.0);
+    }
+  }
+  void checkEnergy(double internalEnergy) const {
+    if (!(internalEnergy > 0.0 && internalEnergy < std::numeric_limits<double>::infinity())) [[unlikely]] {
+      rejectEnergy(internalEnergy);
+    }
+  }
   // Checks every state of a batch (the same conditions as checkDensity and checkEnergy).
   void checkStates(std::span<const double> density, std::span<const double> internalEnergy) const;
+
+private:
+  // The messages of a state the checks above refused (density first, then temperature).
+  [[noreturn]] void rejectState(double density, double temperature) const;
+  [[noreturn]] void rejectEnergy(double internalEnergy) const;
 };
 
 } // namespace blast::gas

@@ -4,6 +4,8 @@
 // Noble-Abel equation of state: thermodynamic derivations for ballistics modelling", DSTO-TN-0670, 2005).
 #include "blast/gas/EquationOfState.h"
 
+#include <limits>
+
 namespace blast::gas {
 
 class NobleAbelEos final : public EquationOfState {
@@ -26,8 +28,10 @@ public:
                      std::span<double> temperature, std::span<double> pressure) const override;
   [[nodiscard]] double pressureDensityDerivative(double density, double temperature) const override;
   [[nodiscard]] double pressureTemperatureDerivative(double density, double temperature) const override;
-  // 1/covolume (kg/m^3).
-  [[nodiscard]] double maxDensity() const override;
+  // 1/covolume (kg/m^3); inline, so that the checks of every call compile to compares.
+  [[nodiscard]] double maxDensity() const override {
+    return covolume_ > 0.0 ? 1.0 / covolume_ : std::numeric_limits<double>::infinity();
+  }
 
 private:
   double gamma_;
