@@ -9,10 +9,12 @@ namespace blast {
 Progress::Style Progress::Style::forStream(std::FILE *stream) {
   Style style;
   if (stream != nullptr && ::isatty(::fileno(stream)) == 0) {
-    // A log file: a line every 30 s is enough to follow a run and keeps an hour's log at 120 lines.
+    // A log file or a pipe: a line every 10 s (the first after 5 s) follows a run closely enough
+    // (a harness that reads the pipe tells a long run from a hung one by two lines in 30 s) and
+    // keeps an hour's log at 360 lines.
     style.rewriteLine = false;
-    style.silentFor = 30.0;
-    style.interval = 30.0;
+    style.silentFor = 5.0;
+    style.interval = 10.0;
   }
   return style;
 }

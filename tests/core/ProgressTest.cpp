@@ -37,7 +37,7 @@ TEST_CASE("Progress into a file or pipe writes whole lines, one per interval", "
   std::FILE *log = std::tmpfile();
   REQUIRE(log != nullptr);
   CHECK_FALSE(Progress::Style::forStream(log).rewriteLine); // a file is not a terminal
-  CHECK(Progress::Style::forStream(log).interval == 30.0);
+  CHECK(Progress::Style::forStream(log).interval == 10.0);
   {
     Progress progress("coupled", 0.0, 1.0, log, Progress::Style{false, 0.1, 0.1});
     run(progress, 0.55);

@@ -2,7 +2,7 @@
 // Progress of a long run on stderr: simulated time, steps, rate and ETA.
 // Silent for the first second so that short runs and tests print nothing. On a terminal the line
 // is rewritten in place a few times a second; into a file or a pipe (a batch job's log) a whole
-// line is written every 30 s instead, so that the log reads line by line.
+// line is written every 10 s instead (the first after 5 s), so that the log reads line by line.
 #include <chrono>
 #include <cstdio>
 #include <string>
@@ -15,7 +15,7 @@ public:
     bool rewriteLine = true; // carriage return, one line rewritten (a terminal)
     double silentFor = 1.0;  // s of wall time before the first line
     double interval = 0.25;  // s of wall time between two lines
-    // The style for `stream`: rewritten on a terminal, a line every 30 s otherwise.
+    // The style for `stream`: rewritten on a terminal, a line every 10 s otherwise.
     [[nodiscard]] static Style forStream(std::FILE *stream);
   };
 
