@@ -380,6 +380,7 @@ SolidModel::Inversion SolidModel::elementForces(std::size_t begin, std::size_t e
 }
 
 void SolidModel::computeForces(bool accumulateWork) {
+  ++forceEvaluations_;
   const std::size_t nt = topo_.triangles.size();
   const bool axisymmetric = settings_.analysis == Analysis::Axisymmetric;
   const bool store = settings_.fracture.enabled;

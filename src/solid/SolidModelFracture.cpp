@@ -171,6 +171,7 @@ void SolidModel::setCrackOrigins(std::vector<int> groups) {
   crackOrigins_ = std::move(groups);
   crackTopology_.reset(); // every crack ordered anew from the new origins
   crackTopologyVersion_ = ~std::uint64_t{0};
+  crackMeasuredAt_ = ~std::uint64_t{0};
 }
 
 std::array<double, 2> SolidModel::endWeights(int a, int b, double length0) const {

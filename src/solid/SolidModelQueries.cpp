@@ -178,11 +178,17 @@ std::vector<PressureWork> SolidModel::crackPressureWork() const {
 const CrackNetwork &SolidModel::crackNetwork() const {
   if (interfaces_.empty()) {
     crackTopology_.reset();
+    crackMeasuredAt_ = ~std::uint64_t{0};
     return crackTopology_.network();
   }
   // Which faces form which crack changes only when an edge fails or a node splits: the rest is
-  // the faces' state, read afresh each time.
-  if (crackTopologyVersion_ != topo_.version || crackTopology_.network().faces.size() != interfaces_.size()) {
+  // the faces' state, measured afresh once the forces (and so positions or damage) have moved on.
+  const bool sameTopology =
+      crackTopologyVersion_ == topo_.version && crackTopology_.network().faces.size() == interfaces_.size();
+  if (sameTopology && crackMeasuredAt_ == forceEvaluations_) {
+    return crackTopology_.network(); // measured in this state already
+  }
+  if (!sameTopology) {
     std::vector<int> failed;
     failed.reserve(interfaces_.size());
     for (const auto &face : interfaces_) {
@@ -203,6 +209,7 @@ const CrackNetwork &SolidModel::crackNetwork() const {
     state[i].shut = eroded_[tri[0]] != 0 || eroded_[tri[1]] != 0;
   }
   measureCracks(network, x_, state);
+  crackMeasuredAt_ = forceEvaluations_;
   return network;
 }
 

@@ -98,6 +98,7 @@ void SolidModel::restoreState(const io::RestartReader &in, const std::string &pr
   topo_.version = static_cast<std::uint64_t>(counters[6]);
   crackTopology_.reset(); // the crack graph is rebuilt from the topology
   crackTopologyVersion_ = ~std::uint64_t{0};
+  crackMeasuredAt_ = ~std::uint64_t{0};
   externalWork_ = energies[0];
   dampingDissipated_ = energies[1];
   initialEnergy_ = energies[2];

@@ -232,9 +232,12 @@ private:
   std::vector<Constraint> constraints_;
   std::unique_ptr<ContactModel> contact_;
   // What crackNetwork() returns: which faces form which crack, extended when an edge fails or a
-  // node splits (topo_.version counts both), and the faces' geometry, measured at each call in
-  // place (a copy of thousands of faces per call was ~4 % of a coupled run's crack update at
-  // 300 us).
+  // node splits (topo_.version counts both), and the faces' geometry, measured in place (a copy of
+  // thousands of faces per call was ~4 % of a coupled run's crack update at 300 us) once per state:
+  // forceEvaluations_ counts the force evaluations, the only way positions and the interfaces'
+  // damage move on (a coupled run asks at each record and again at the next macro step's start).
+  std::uint64_t forceEvaluations_ = 0;
+  mutable std::uint64_t crackMeasuredAt_ = ~std::uint64_t{0}; // forceEvaluations_ when measured
   mutable std::uint64_t crackTopologyVersion_ = ~std::uint64_t{0};
   mutable CrackTopology crackTopology_;
   std::vector<int> crackOrigins_;
