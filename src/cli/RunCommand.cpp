@@ -53,6 +53,15 @@ int dispatch(const io::InputNode &root, const std::string &outputDirectory, bool
 #endif
   }
   if (root.has("solid")) {
+    // A solid with a gas network but no coupling block: say what is missing, not that the gas's
+    // keys are unknown to a solid model.
+    for (const char *gasKey : {"chambers", "eos", "conduits", "charges"}) {
+      if (root.has(gasKey)) {
+        root.fail(gasKey, "a model with a solid and a gas network needs a `coupling` block that joins them "
+                          "(which boundary bounds which chamber); without it, a solid model has no `" +
+                              std::string(gasKey) + "`");
+      }
+    }
 #ifdef BLAST_HAVE_SOLID
     solid::SolidRunOptions options;
     options.outputDirectory = outputDirectory;

@@ -5,8 +5,65 @@
 #include "blast/io/RunLimits.h"
 #include "blast/solid/SolidRun.h"
 
+#include <algorithm>
+#include <limits>
+#include <sstream>
+
 namespace blast::coupling {
 namespace {
+
+// The nodes of a chamber's wall: those of its boundary's faces whose middle lies on its part.
+std::vector<std::array<double, 2>> wallNodes(const solid::SolidModel &solid, const std::string &boundary,
+                                             const BoundaryPart &part) {
+  const auto x = solid.positions();
+  std::vector<std::array<double, 2>> nodes;
+  for (const auto &[a, b] : solid.boundaryFaces(boundary)) {
+    const auto ia = 2 * static_cast<std::size_t>(a), ib = 2 * static_cast<std::size_t>(b);
+    if (part.contains(0.5 * (x[ia] + x[ib]), 0.5 * (x[ia + 1] + x[ib + 1]))) {
+      nodes.push_back({x[ia], x[ia + 1]});
+      nodes.push_back({x[ib], x[ib + 1]});
+    }
+  }
+  return nodes;
+}
+
+std::string pointText(const std::array<double, 2> &p) {
+  std::ostringstream out;
+  out << "(" << p[0] << ", " << p[1] << ") m";
+  return out.str();
+}
+
+// The zone must hold the chamber's wall: the gas loads faces and enters cracks only inside it, so a
+// zone beside the wall would vent every crack at once.
+void requireZoneHoldsWall(const io::InputNode &zoneNode, const EffectiveZone &zone,
+                          std::span<const std::array<double, 2>> wall, const std::string &chamber) {
+  for (const auto &p : wall) {
+    if (!zone.contains(p[0], p[1])) {
+      zoneNode.fail("", "must contain the wall of chamber '" + chamber +
+                            "' (the gas loads faces and enters cracks " +
+                            "only inside it), but its wall's point " + pointText(p) +
+                            " lies outside the zone (" + zone.describe() + ")");
+    }
+  }
+}
+
+// A front that never crosses the wall would load all of it at its start (or none of it).
+void requireFrontCrossesWall(const io::InputNode &frontNode, const DetonationFront &front,
+                             std::span<const std::array<double, 2>> wall, const std::string &chamber) {
+  double low = std::numeric_limits<double>::infinity();
+  double high = -low;
+  for (const auto &p : wall) {
+    low = std::min(low, p[static_cast<std::size_t>(front.axis)]);
+    high = std::max(high, p[static_cast<std::size_t>(front.axis)]);
+  }
+  if (std::max(front.from, front.to) < low || std::min(front.from, front.to) > high) {
+    std::ostringstream message;
+    message << "the front's path from " << front.from << " to " << front.to << " m along "
+            << (front.axis == 0 ? "x" : "y") << " must cross the wall of chamber '" << chamber
+            << "', which spans [" << low << ", " << high << "] m";
+    frontNode.fail("from", message.str());
+  }
+}
 
 std::array<double, 2> readPoint(const io::InputNode &node, const std::string &key) {
   const auto values = node.numbers(key, Range::any(), "m");
@@ -69,6 +126,9 @@ CoupledModel loadCoupledModel(const io::InputNode &root) {
       }
     }
   }
+  if (root.has("bodies")) {
+    root.fail("bodies", "a coupled model moves its walls with the solid: gas `bodies` are not allowed");
+  }
   gas::GasModel gas = gas::loadGasModel(root, gas::EosRegistry::withBuiltins(), pistonEvents);
   model.title = gas.title;
   model.endTime = gas.endTime;
@@ -122,6 +182,7 @@ CoupledModel loadCoupledModel(const io::InputNode &root) {
     }
   }
   std::vector<ChamberCoupling> chambers;
+  std::vector<std::string> coupled; // the gas chambers the couplings name
   for (const auto &node : coupling.list("chambers")) {
     ChamberCoupling c;
     const std::string name = node.text("chamber");
@@ -149,7 +210,11 @@ CoupledModel loadCoupledModel(const io::InputNode &root) {
       if (solid->boundaryGroup(c.piston) < 0) {
         piston->fail("boundary", "the solid has no boundary named '" + c.piston + "'");
       }
-      c.pistonEvent = piston->text("name") + "_exit";
+      const std::string pistonName = piston->text("name");
+      if (pistonName.empty()) {
+        piston->fail("name", "must not be empty (its exit event is named '<name>_exit')");
+      }
+      c.pistonEvent = pistonName + "_exit";
       if (node.has("part") || node.has("front")) {
         node.fail("piston", "a chamber closed by a piston takes its whole boundary (no `part` or `front`)");
       }
@@ -171,10 +236,32 @@ CoupledModel loadCoupledModel(const io::InputNode &root) {
     }
     c.crackFriction = node.number("crack_friction", 0.0, Range::closed(0.0, 10.0), "1");
     c.ventRamp = node.number("vent_ramp", 0.0, Range::closed(0.0, 100.0), "m");
+    const auto wall = wallNodes(*solid, c.boundary, c.part);
+    if (const auto front = node.optionalChild("front"); front && !wall.empty()) {
+      requireFrontCrossesWall(*front, c.front, wall, name);
+    }
     if (const auto zone = node.optionalChild("effective_zone")) {
       c.zone = readEffectiveZone(*zone);
+      requireZoneHoldsWall(*zone, c.zone, wall, name);
     }
     chambers.push_back(std::move(c));
+    coupled.push_back(name);
+  }
+  // A chamber takes its volume from the solid exactly when a coupling names it.
+  for (const auto &node : root.list("chambers")) {
+    const std::string name = node.text("name");
+    const bool named = std::find(coupled.begin(), coupled.end(), name) != coupled.end();
+    if (node.has("volume_from") && !named) {
+      node.fail("volume_from",
+                "chamber '" + name +
+                    "' takes its volume from the solid, but no `coupling.chambers` entry names it");
+    }
+    if (named && !node.has("volume_from")) {
+      node.fail(node.has("volume") ? "volume" : "name",
+                "chamber '" + name +
+                    "' is coupled to the solid (`coupling.chambers`): its volume comes from the "
+                    "solid, so it needs `volume_from: solid` instead of a volume of its own");
+    }
   }
   try {
     model.simulation = std::make_unique<CoupledSimulation>(std::move(solid), std::move(gas.network),

@@ -10,6 +10,38 @@
 #include <string>
 
 namespace blast::coupling {
+namespace {
+
+using Point = std::array<double, 2>;
+
+// Twice the signed area of the triangle p q r (> 0: counter-clockwise).
+double orientation(const Point &p, const Point &q, const Point &r) {
+  return (q[0] - p[0]) * (r[1] - p[1]) - (q[1] - p[1]) * (r[0] - p[0]);
+}
+
+// Whether the closed segments a-b and c-d have a point in common (touching counts).
+bool segmentsMeet(const Point &a, const Point &b, const Point &c, const Point &d) {
+  const double d1 = orientation(c, d, a), d2 = orientation(c, d, b);
+  const double d3 = orientation(a, b, c), d4 = orientation(a, b, d);
+  if (((d1 > 0.0 && d2 < 0.0) || (d1 < 0.0 && d2 > 0.0)) &&
+      ((d3 > 0.0 && d4 < 0.0) || (d3 < 0.0 && d4 > 0.0))) {
+    return true;
+  }
+  const auto onSegment = [](const Point &p, const Point &q, const Point &r) { // r on p-q, given collinear
+    return std::min(p[0], q[0]) <= r[0] && r[0] <= std::max(p[0], q[0]) && std::min(p[1], q[1]) <= r[1] &&
+           r[1] <= std::max(p[1], q[1]);
+  };
+  return (d1 == 0.0 && onSegment(c, d, a)) || (d2 == 0.0 && onSegment(c, d, b)) ||
+         (d3 == 0.0 && onSegment(a, b, c)) || (d4 == 0.0 && onSegment(a, b, d));
+}
+
+std::string pointText(const Point &p) {
+  std::ostringstream out;
+  out << "(" << p[0] << ", " << p[1] << ")";
+  return out.str();
+}
+
+} // namespace
 
 EffectiveZone EffectiveZone::everywhere() {
   return {};
@@ -42,6 +74,44 @@ EffectiveZone EffectiveZone::rectangle(std::array<double, 2> lower, std::array<d
 EffectiveZone EffectiveZone::polygon(std::vector<std::array<double, 2>> vertices) {
   if (vertices.size() < 3) {
     throw Error("effective zone: a polygon needs at least 3 vertices");
+  }
+  // A simple polygon: no edge of zero length, no two edges that meet but at their shared vertex
+  // (a bow-tie's inside is ambiguous, and the crossing tests assume one outline).
+  const std::size_t n = vertices.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    if (vertices[i] == vertices[(i + 1) % n]) {
+      throw Error("effective zone: the polygon's vertices " + std::to_string(i + 1) + " and " +
+                  std::to_string((i + 1) % n + 1) + " coincide at " + pointText(vertices[i]));
+    }
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    const Point &a = vertices[i];
+    const Point &b = vertices[(i + 1) % n];
+    for (std::size_t j = i + 1; j < n; ++j) {
+      const bool next = j == i + 1;
+      const bool previous = i == 0 && j == n - 1;
+      const Point &c = vertices[j];
+      const Point &d = vertices[(j + 1) % n];
+      if (next || previous) {
+        // Neighbours share a vertex: they may not fold back along each other.
+        const Point &shared = next ? b : a;
+        const Point &p = next ? a : b;
+        const Point &q = next ? d : c;
+        const bool foldsBack =
+            orientation(p, shared, q) == 0.0 &&
+            (p[0] - shared[0]) * (q[0] - shared[0]) + (p[1] - shared[1]) * (q[1] - shared[1]) > 0.0;
+        if (foldsBack) {
+          throw Error("effective zone: the polygon's edges " + std::to_string(i + 1) + " and " +
+                      std::to_string(j + 1) + " fold back on each other at " + pointText(shared));
+        }
+        continue;
+      }
+      if (segmentsMeet(a, b, c, d)) {
+        throw Error("effective zone: the polygon is not simple (its edges " + std::to_string(i + 1) +
+                    ", from " + pointText(a) + ", and " + std::to_string(j + 1) + ", from " + pointText(c) +
+                    ", cross or touch)");
+      }
+    }
   }
   EffectiveZone zone;
   zone.shape_ = Shape::polygon;

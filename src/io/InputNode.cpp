@@ -380,6 +380,11 @@ double InputNode::toNumber(const InputValue &value, const std::string &key, cons
   if (!value.isScalar()) {
     failAt(&value, key, "expected a number in " + range.describe() + " [" + unit + "]");
   }
+  if (value.quoted) {
+    failAt(&value, key,
+           "'" + value.scalar + "' is in quotes, a string; write the number without them: a value in " +
+               range.describe() + " [" + unit + "]");
+  }
   double number = 0.0;
   const std::string &raw = value.scalar;
   std::size_t used = 0;

@@ -17,6 +17,7 @@ struct InputValue {
   Kind kind = Kind::Null;
   int line = 0; // 1-based; 0 when unknown
   std::string scalar;
+  bool quoted = false;             // a scalar written in quotes: a string, never a number
   std::vector<InputEntry> entries; // Kind::Map, in file order
   std::vector<InputValue> items;   // Kind::Sequence
   // What readers asked of a mapping: keys they asked for that it does not hold (defaults).

@@ -108,6 +108,7 @@ public:
       value.kind = InputValue::Kind::Scalar;
       value.line = lineOf(mark);
       value.scalar = text;
+      value.quoted = tag == "!"; // yaml-cpp's tag of a quoted scalar ("?" for a plain one)
       remember(anchor, place(std::move(value)));
     });
   }

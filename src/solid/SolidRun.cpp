@@ -13,6 +13,7 @@
 #include "blast/solid/TimeTable.h"
 #include "blast/solid/VtuWriter.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -100,9 +101,22 @@ Mesh readMesh(const io::InputNode &solid, std::vector<std::string> &closedBounda
     g.height = b.number("height", Range::positive(), "m");
     g.size = b.number("size", Range::positive(), "m");
     g.refinementDistance = b.number("refinement_distance", 0.0, Range::nonNegative(), "m");
+    // Each opening's name is a boundary of its own: one already taken (a block edge, another
+    // opening) would merge the two, and a condition or a chamber on it would take both.
+    std::vector<std::string> taken{"bottom", "right", "top", "left"};
+    const auto uniqueName = [&taken](const io::InputNode &opening) {
+      std::string name = opening.text("name");
+      if (name.empty() || std::find(taken.begin(), taken.end(), name) != taken.end()) {
+        opening.fail("name", "must be a name no other boundary has (the block's edges are bottom, right, top "
+                             "and left; each slot and hole needs its own), not '" +
+                                 name + "'");
+      }
+      taken.push_back(name);
+      return name;
+    };
     for (const auto &s : b.optionalList("slots")) {
       RectangularSlot slot;
-      slot.name = s.text("name");
+      slot.name = uniqueName(s);
       const auto c = readPair(s, "center", Range::any(), "m");
       slot.centerX = c[0];
       slot.centerY = c[1];
@@ -114,7 +128,7 @@ Mesh readMesh(const io::InputNode &solid, std::vector<std::string> &closedBounda
     }
     for (const auto &h : b.optionalList("holes")) {
       CircularHole hole;
-      hole.name = h.text("name");
+      hole.name = uniqueName(h);
       const auto c = readPair(h, "center", Range::any(), "m");
       hole.centerX = c[0];
       hole.centerY = c[1];

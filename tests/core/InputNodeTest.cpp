@@ -155,6 +155,15 @@ TEST_CASE("InputNode refuses YAML that yaml-cpp would read leniently", "[io][inp
   CHECK_THAT(messageOf([&] { (void)root.number("a", Range::any(), "m"); }),
              Catch::Contains("'0x10' is not a number (in decimal)"));
   CHECK_THAT(messageOf([&] { (void)root.number("b", Range::any(), "m"); }), Catch::Contains("m.yaml:2"));
+  // A number in quotes is a string (strict YAML), in either kind of quotes, and in a list.
+  const auto quoted = InputNode::fromString("a: \"110\"\nb: '2'\nc: [1, \"3\"]\nd: 4\n", "m.yaml");
+  CHECK_THAT(
+      messageOf([&] { (void)quoted.number("a", Range::positive(), "J/m^2"); }),
+      Catch::Contains("m.yaml:1: key 'a': '110' is in quotes, a string; write the number without them"));
+  CHECK_THAT(messageOf([&] { (void)quoted.integer("b", Range::positive()); }), Catch::Contains("m.yaml:2"));
+  CHECK_THAT(messageOf([&] { (void)quoted.numbers("c", Range::any(), "m"); }),
+             Catch::Contains("'3' is in quotes"));
+  CHECK(quoted.number("d", Range::positive(), "m") == 4.0);
   // A trailing document end alone is harmless.
   CHECK_NOTHROW(InputNode::fromString("a: 1\n...\n", "m.yaml"));
 }

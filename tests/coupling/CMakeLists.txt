@@ -24,3 +24,19 @@ if(TARGET blastfdem)
   set_tests_properties("coupled run: lumped cracks hold the borehole's gas and vent it past the zone"
                        PROPERTIES LABELS coupling)
 endif()
+
+# Bad input of a coupled model, refused before anything runs (`--check`, exit 2, naming the key):
+# a zone that leaves out the chamber's wall would vent every crack from the start; a front that
+# never crosses the wall would load all of it at once; an opening named like a block edge would
+# merge the two boundaries.
+set(example3 ${PROJECT_SOURCE_DIR}/models/example3-coupled.yaml)
+blast_add_command_test(coupling "coupled model: an effective zone must contain its chamber's wall" 2
+                       "example3-coupled.yaml:[0-9]+: key 'coupling.chambers\\[0\\].effective_zone': must contain the wall of chamber 'column'"
+                       run ${example3} --check --set coupling.chambers.0.effective_zone.rectangle.upper.0=1.0
+                       --set coupling.chambers.0.effective_zone.rectangle.upper.1=1.0)
+blast_add_command_test(coupling "coupled model: a detonation front must cross its chamber's wall" 2
+                       "key 'coupling.chambers\\[0\\].front.from': the front's path from 5 to 6 m along y must cross the wall"
+                       run ${example3} --check --set coupling.chambers.0.front.from=5 --set coupling.chambers.0.front.to=6)
+blast_add_command_test(coupling "coupled model: a hole may not take a block edge's name" 2
+                       "key 'solid.mesh.block.holes\\[0\\].name': must be a name no other boundary has"
+                       run ${PROJECT_SOURCE_DIR}/models/borehole-twin.yaml --check --set solid.mesh.block.holes.0.name=left)

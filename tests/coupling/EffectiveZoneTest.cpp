@@ -28,6 +28,21 @@ TEST_CASE("effective zone: circle, rectangle and polygon", "[coupling][zone]") {
   REQUIRE_THROWS_AS(EffectiveZone::polygon({{0, 0}, {1, 1}}), blast::Error);
 }
 
+TEST_CASE("effective zone: a polygon must be simple", "[coupling][zone]") {
+  const auto refused = [](std::vector<std::array<double, 2>> vertices, const std::string &words) {
+    INFO(words);
+    REQUIRE_THROWS_WITH(EffectiveZone::polygon(std::move(vertices)), Catch::Contains(words));
+  };
+  refused({{0.7, 0.2}, {1.3, 0.2}, {0.7, 1.8}, {1.3, 1.8}}, "not simple (its edges 2"); // a bow-tie
+  refused({{0, 0}, {1, 0}, {1, 0}, {0, 1}}, "coincide at (1, 0)");
+  refused({{0, 0}, {1, 0}, {2, 0}}, "fold back");                  // no area: edge 3 runs back along edge 1
+  refused({{0, 0}, {2, 0}, {2, 2}, {1, 0}, {0, 2}}, "not simple"); // a vertex on another edge
+  // Concave and clockwise or counter-clockwise, with a vertex on the straight line of two edges.
+  CHECK_NOTHROW(EffectiveZone::polygon({{0, 0}, {2, 0}, {2, 2}, {1, 1}, {0, 2}}));
+  CHECK_NOTHROW(EffectiveZone::polygon({{0, 2}, {1, 1}, {2, 2}, {2, 0}, {0, 0}}));
+  CHECK_NOTHROW(EffectiveZone::polygon({{0, 0}, {1, 0}, {2, 0}, {2, 1}, {0, 1}}));
+}
+
 // The share of a segment inside the zone is exact (the crossings with the boundary, each piece
 // between them tested at its middle) and moves continuously with the zone's size.
 TEST_CASE("effective zone: the share of a segment inside it", "[coupling][zone]") {
