@@ -127,7 +127,9 @@ CurveTarget readCurve(const InputNode &node, const std::string &name, const fs::
   const SeriesKey key = readKey(node);
   const auto [t0, t1] = readWindow(node);
   const double weight = node.number("weight", 1.0, Range::positive(), "1");
-  const double scale = node.number("scale", 0.0, Range::nonNegative(), table.unit(valueColumn));
+  // Left out: the largest |reference| in the window (0 stands for that below); given: > 0.
+  const double scale =
+      node.has("scale") ? node.number("scale", Range::positive(), table.unit(valueColumn)) : 0.0;
   try {
     return CurveTarget(name, key, table.column(timeColumn), table.column(valueColumn), weight, t0, t1, scale,
                        table.unit(valueColumn));
@@ -143,7 +145,8 @@ ScalarTarget readScalar(const InputNode &node, const std::string &name, const YA
   const SeriesKey key = readKey(node);
   const auto [t0, t1] = readWindow(node);
   const double weight = node.number("weight", 1.0, Range::positive(), "1");
-  const double scale = node.number("scale", 0.0, Range::nonNegative(), "unit of " + key.variable);
+  const double scale =
+      node.has("scale") ? node.number("scale", Range::positive(), "unit of " + key.variable) : 0.0;
   std::vector<ScalarCase> cases;
   if (node.has("cases")) {
     if (node.has("value")) {

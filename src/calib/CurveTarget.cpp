@@ -24,8 +24,8 @@ CurveTarget::CurveTarget(std::string name, SeriesKey key, std::vector<double> ti
   }
   for (std::size_t i = 0; i < times.size(); ++i) {
     if (i > 0 && !(times[i] > times[i - 1])) {
-      throw Error("curve target '" + name_ + "': reference times must increase (row " +
-                  std::to_string(i + 1) + ")");
+      throw Error("curve target '" + name_ + "': reference times must increase (data row " +
+                  std::to_string(i + 1) + ", the header not counted)");
     }
     if (times[i] >= windowStart && times[i] <= windowEnd) {
       times_.push_back(times[i]);

@@ -20,12 +20,18 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <thread>
 
 namespace blast::calib {
 namespace {
 namespace fs = std::filesystem;
+
+// A series or entry a target names that the model's output does not hold.
+struct MissingSeries : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
 
 std::string formatValue(double value) {
   char buffer[64];
@@ -231,13 +237,20 @@ RunResult SubprocessEvaluator::run(const Overrides &overrides, const std::vector
         const io::HistoryReader reader(history);
         result.output.time = reader.time();
         for (const auto &key : wanted) {
-          if (!reader.hasVariable(key.variable)) {
-            throw Error("the model output has no variable '" + key.variable + "'");
+          // A target naming a series or an entry the model does not write is a mistake of the
+          // calibration file, the same at every point: reported as bad input, so that it stops
+          // the calibration at its first run instead of failing every evaluation.
+          try {
+            if (!reader.hasVariable(key.variable)) {
+              throw Error("the model output has no variable '" + key.variable + "'");
+            }
+            Series series;
+            series.values = reader.series(key.variable, entryIndex(reader, history, key));
+            series.units = reader.units(key.variable);
+            result.output.series[key] = std::move(series);
+          } catch (const std::exception &e) {
+            throw MissingSeries(std::string("a target asks for what the model does not write: ") + e.what());
           }
-          Series series;
-          series.values = reader.series(key.variable, entryIndex(reader, history, key));
-          series.units = reader.units(key.variable);
-          result.output.series[key] = std::move(series);
         }
         for (const auto &[key, series] : result.output.series) {
           for (const double value : series.values) {
@@ -247,6 +260,9 @@ RunResult SubprocessEvaluator::run(const Overrides &overrides, const std::vector
           }
         }
         result.status = RunStatus::Ok;
+      } catch (const MissingSeries &e) {
+        result.status = RunStatus::BadInput;
+        result.message = e.what();
       } catch (const std::exception &e) {
         result.status = RunStatus::Failed;
         result.message = e.what();

@@ -180,6 +180,18 @@ void ChamberNetwork::addCharge(const ChargeSpec &charge) {
   structureChanged();
 }
 
+double ChamberNetwork::initialEnclosure(int i) const {
+  const ChamberEntry &entry = chambers_.at(i);
+  if (entry.law == VolumeLaw::external || entry.slot < 0) {
+    return 0.0;
+  }
+  const std::vector<double> y0(stateSize(), 0.0); // at t = 0 a body has not moved
+  double enclosure = 0.0;
+  double rate = 0.0;
+  volumeOf(entry, 0.0, y0, enclosure, rate);
+  return enclosure;
+}
+
 void ChamberNetwork::setExternalVolume(int chamber, double time, double volume, double volumeRate) {
   auto &entry = chambers_.at(chamber);
   if (entry.law != VolumeLaw::external) {

@@ -1,9 +1,11 @@
 #include "blast/gas/GasModel.h"
 
 #include "blast/core/Error.h"
+#include "blast/core/NumberText.h"
 #include "blast/io/RunLimits.h"
 
 #include <filesystem>
+#include <map>
 #include <unordered_set>
 
 #ifndef BLAST_INSTALLED_MODELS_DIR
@@ -53,6 +55,9 @@ int chamberIndex(const ChamberNetwork &network, const io::InputNode &node, const
 }
 
 void readChambers(const io::InputNode &root, ChamberNetwork &network) {
+  if (root.list("chambers").empty()) {
+    root.fail("chambers", "needs at least one chamber");
+  }
   for (const auto &node : root.list("chambers")) {
     ChamberSpec spec;
     spec.name = node.text("name");
@@ -134,6 +139,10 @@ void readConduits(const io::InputNode &root, ChamberNetwork &network) {
       g.darcyFriction = node.number("friction", 0.0, Range::closed(0.0, 10.0), "1");
     }
     spec.opensOn = node.text("opens_on", "");
+    if (spec.from == spec.to) {
+      node.fail("to", "conduit '" + spec.name + "' must join two different chambers (both ends are '" +
+                          node.text("to") + "')");
+    }
     try {
       network.addConduit(spec);
     } catch (const InputError &e) {
@@ -163,6 +172,7 @@ void readBodies(const io::InputNode &root, ChamberNetwork &network) {
 // Returns the events the charges fire (`<name>_detonated`).
 std::vector<std::string> readCharges(const io::InputNode &root, ChamberNetwork &network) {
   std::vector<std::string> events;
+  std::map<int, double> chargedMass; // per chamber, the charges read so far
   for (const auto &node : root.optionalList("charges")) {
     ChargeSpec charge;
     charge.name = node.text("name", "");
@@ -209,6 +219,19 @@ std::vector<std::string> readCharges(const io::InputNode &root, ChamberNetwork &
     } catch (const InputError &e) {
       // What is left to fail here is the explosive's volume or its state in the EOS.
       node.fail(charge.density > 0.0 ? "density" : "chamber", e.what());
+    }
+    // Once all of it has detonated the chamber holds at least the charges' products: a state the
+    // EOS must hold (a Noble-Abel gas is never denser than 1/covolume).
+    chargedMass[charge.chamber] += charge.mass;
+    const double enclosure = network.initialEnclosure(charge.chamber);
+    const double maxDensity = network.eos().maxDensity();
+    if (enclosure > 0.0 && !(chargedMass[charge.chamber] / enclosure < maxDensity)) {
+      node.fail("mass", "the products of " + numberText(chargedMass[charge.chamber]) +
+                            " kg of explosive in chamber '" + network.chamber(charge.chamber).name + "' (" +
+                            numberText(enclosure) + " m^3) would be " +
+                            numberText(chargedMass[charge.chamber] / enclosure) +
+                            " kg/m^3, beyond the EOS's largest density " + numberText(maxDensity) +
+                            " kg/m^3: allowed at most " + numberText(maxDensity * enclosure) + " kg in all");
     }
   }
   return events;
@@ -266,7 +289,7 @@ GasModel loadGasModel(const io::InputNode &root, const EosRegistry &registry,
   model.integrator.absoluteTolerance =
       solver.number("absolute_tolerance", 1e-10, Range::open(0.0, 1e-2), "1");
   model.integrator.maxStep = solver.number("max_step", 0.0, Range::nonNegative(), "s");
-  model.integrator.initialStep = solver.number("initial_step", 0.0, Range::nonNegative(), "s");
+  model.integrator.initialStep = solver.number("initial_step", 0.0, Range::closed(0.0, model.endTime), "s");
   model.integrator.maxNewtonIterations =
       static_cast<int>(solver.integer("max_newton_iterations", 3, Range::closed(1, 50)));
   model.integrator.predictor =

@@ -19,6 +19,12 @@ namespace blast::gas {
 GasRunSummary runGasModel(const io::InputNode &root, const GasRunOptions &options) {
   const auto wallStart = std::chrono::steady_clock::now();
   GasModel model = loadGasModel(root, EosRegistry::withBuiltins());
+  for (const auto &node : root.list("chambers")) {
+    if (node.has("volume_from")) {
+      node.fail("volume_from", "a gas network alone has no solid to take a volume from: only a coupled model "
+                               "(with `solid` and `coupling`) does; give the chamber a `volume`");
+    }
+  }
   root.checkUnknownKeys();
   if (options.checkOnly) {
     return {};

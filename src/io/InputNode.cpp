@@ -366,7 +366,8 @@ const InputValue &InputNode::require(const std::string &key) const {
   if (value == nullptr || value->isNull()) {
     std::string hint;
     for (const auto &entry : node_->entries) {
-      if (entry.key != key && editDistance(entry.key, key) <= 2) {
+      // (not for keys of one or two letters: `a` and `b` are two keys, not one misspelt)
+      if (entry.key != key && key.size() > 2 && editDistance(entry.key, key) <= 2) {
         hint = " (did you mean it for '" + entry.key + "' at line " + std::to_string(entry.line) + "?)";
       }
     }

@@ -46,7 +46,9 @@ std::vector<int> jointPath(const MeshEdges &edges, std::span<const double> nodes
   const int start = nearest(joint.from);
   const int goal = nearest(joint.to);
   if (start < 0 || start == goal) {
-    throw Error("joint: its two ends are nearest to one node of the mesh (a joint needs at least one edge)");
+    throw Error(
+        "joint: its two ends are nearest to one node of the mesh (a joint needs at least one edge: are its "
+        "ends closer than an element, or both outside the body?)");
   }
   // Interior edges by node; the boundary's nodes, and the longest edge at each node.
   std::vector<std::vector<std::pair<int, int>>> neighbours(nodeCount); // (node, edge)

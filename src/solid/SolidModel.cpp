@@ -190,7 +190,7 @@ std::array<int, 2> SolidModel::edgeNodes(int triangle, int local) const {
 void SolidModel::addVelocityCondition(const VelocityCondition &condition) {
   const int group = mesh_.groupId(condition.boundary);
   if (group < 0 || topo_.groupFaces[group].empty()) {
-    throw Error("solid: no boundary named '" + condition.boundary + "' for a velocity condition");
+    throw Error("solid: no boundary named '" + condition.boundary + "' for a boundary condition");
   }
   std::array<int, 2> function{-1, -1};
   if (condition.velocityX) {

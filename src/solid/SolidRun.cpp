@@ -21,6 +21,52 @@
 
 namespace blast::solid {
 namespace {
+
+struct Box {
+  double x0, y0, x1, y1;
+};
+
+// A slot (rectangle) or a hole (circle) of a meshed block, for the checks of where it lies.
+struct Opening {
+  std::string kind, name;
+  double cx = 0.0, cy = 0.0, halfWidth = 0.0, halfHeight = 0.0, radius = 0.0; // radius > 0: a hole
+
+  static Opening slot(const RectangularSlot &s) {
+    return {"slot", s.name, s.centerX, s.centerY, 0.5 * s.width, 0.5 * s.height, 0.0};
+  }
+  static Opening hole(const CircularHole &h) {
+    return {"hole", h.name, h.centerX, h.centerY, 0.0, 0.0, h.radius};
+  }
+  [[nodiscard]] bool isHole() const { return radius > 0.0; }
+  [[nodiscard]] Box bounds() const {
+    const double hx = isHole() ? radius : halfWidth, hy = isHole() ? radius : halfHeight;
+    return {cx - hx, cy - hy, cx + hx, cy + hy};
+  }
+  // Distance from (x, y) to this slot's rectangle (0 inside).
+  [[nodiscard]] double slotDistance(double x, double y) const {
+    const double dx = std::max(std::abs(x - cx) - halfWidth, 0.0);
+    const double dy = std::max(std::abs(y - cy) - halfHeight, 0.0);
+    return std::hypot(dx, dy);
+  }
+  // Whether the two openings overlap or touch.
+  [[nodiscard]] bool meets(const Opening &o) const {
+    if (isHole() && o.isHole()) {
+      return std::hypot(cx - o.cx, cy - o.cy) <= radius + o.radius;
+    }
+    if (isHole() != o.isHole()) {
+      const Opening &circle = isHole() ? *this : o;
+      const Opening &rectangle = isHole() ? o : *this;
+      return rectangle.slotDistance(circle.cx, circle.cy) <= circle.radius;
+    }
+    return std::abs(cx - o.cx) <= halfWidth + o.halfWidth && std::abs(cy - o.cy) <= halfHeight + o.halfHeight;
+  }
+  [[nodiscard]] std::string describe() const {
+    return kind + " '" + name + "' (" +
+           (isHole() ? "radius " + numberText(radius) + " m"
+                     : numberText(2.0 * halfWidth) + " m x " + numberText(2.0 * halfHeight) + " m") +
+           " at (" + numberText(cx) + ", " + numberText(cy) + ") m)";
+  }
+};
 constexpr long kStepsBeforeInstabilityCheck = 50;
 
 // A key that is either a number (constant) or a table {time: [s], value: [unit]}.
@@ -99,7 +145,10 @@ Mesh readMesh(const io::InputNode &solid, std::vector<std::string> &closedBounda
     g.y0 = origin[1];
     g.width = b.number("width", Range::positive(), "m");
     g.height = b.number("height", Range::positive(), "m");
-    g.size = b.number("size", Range::positive(), "m");
+    // An element larger than the block is no mesh of it (a few triangles, and an energy balance
+    // off by more than the energy).
+    const double largest = std::min(g.width, g.height);
+    g.size = b.number("size", Range::openClosed(0.0, largest), "m");
     g.refinementDistance = b.number("refinement_distance", 0.0, Range::nonNegative(), "m");
     // Each opening's name is a boundary of its own: one already taken (a block edge, another
     // opening) would merge the two, and a condition or a chamber on it would take both.
@@ -114,6 +163,25 @@ Mesh readMesh(const io::InputNode &solid, std::vector<std::string> &closedBounda
       taken.push_back(name);
       return name;
     };
+    // The openings must lie inside the block and apart from each other (Gmsh cannot mesh
+    // overlapping loops): checked here, against the key that places each.
+    std::vector<Opening> openings;
+    const auto place = [&](const io::InputNode &node, const Opening &opening) {
+      const Box block{g.x0, g.y0, g.x0 + g.width, g.y0 + g.height};
+      const Box bounds = opening.bounds();
+      if (!(bounds.x0 > block.x0 && bounds.y0 > block.y0 && bounds.x1 < block.x1 && bounds.y1 < block.y1)) {
+        node.fail("center", opening.describe() + " must lie inside the block, [" + numberText(block.x0) +
+                                ", " + numberText(block.x1) + "] x [" + numberText(block.y0) + ", " +
+                                numberText(block.y1) + "] m, without touching its edges");
+      }
+      for (const auto &other : openings) {
+        if (opening.meets(other)) {
+          node.fail("center", opening.describe() + " overlaps or touches " + other.describe() +
+                                  ": openings must lie apart");
+        }
+      }
+      openings.push_back(opening);
+    };
     for (const auto &s : b.optionalList("slots")) {
       RectangularSlot slot;
       slot.name = uniqueName(s);
@@ -122,7 +190,8 @@ Mesh readMesh(const io::InputNode &solid, std::vector<std::string> &closedBounda
       slot.centerY = c[1];
       slot.width = s.number("width", Range::positive(), "m");
       slot.height = s.number("height", Range::positive(), "m");
-      slot.size = s.number("size", 0.0, Range::nonNegative(), "m");
+      slot.size = s.number("size", 0.0, Range::closed(0.0, largest), "m");
+      place(s, Opening::slot(slot));
       closedBoundaries.push_back(slot.name);
       g.slots.push_back(slot);
     }
@@ -133,7 +202,8 @@ Mesh readMesh(const io::InputNode &solid, std::vector<std::string> &closedBounda
       hole.centerX = c[0];
       hole.centerY = c[1];
       hole.radius = h.number("radius", Range::positive(), "m");
-      hole.size = h.number("size", 0.0, Range::nonNegative(), "m");
+      hole.size = h.number("size", 0.0, Range::closed(0.0, largest), "m");
+      place(h, Opening::hole(hole));
       closedBoundaries.push_back(hole.name);
       g.holes.push_back(hole);
     }
@@ -159,6 +229,11 @@ std::unique_ptr<SolidModel> build(const io::InputNode &solid, std::vector<std::s
       solid.choice("analysis", "plane_strain", {"plane_strain", "axisymmetric"}) == "axisymmetric"
           ? Analysis::Axisymmetric
           : Analysis::PlaneStrain;
+  if (settings.analysis == Analysis::Axisymmetric && solid.has("thickness")) {
+    solid.fail("thickness",
+               "an axisymmetric solid is revolved about the axis x = 0: it has no thickness (leave "
+               "the key out, or use `analysis: plane_strain`)");
+  }
   settings.thickness = solid.number("thickness", 1.0, Range::positive(), "m");
   settings.material = readMaterial(solid.child("material"));
   if (const auto f = solid.optionalChild("fracture")) {
@@ -282,9 +357,10 @@ int runSolidModel(const io::InputNode &root, const SolidRunOptions &options) {
   const double endTime = solver.number("end_time", Range{0.0, io::kLongestEndTime, true, false}, "s");
   const double fixedStep = solver.number("time_step", 0.0, Range::nonNegative(), "s");
   const auto output = root.optionalChild("output");
-  const double historyInterval =
-      output ? output->number("interval", endTime / 1000.0, Range::atLeast(endTime / io::kMostRecords), "s")
-             : endTime / 1000.0;
+  const double historyInterval = output
+                                     ? output->number("interval", endTime / 1000.0,
+                                                      Range::closed(endTime / io::kMostRecords, endTime), "s")
+                                     : endTime / 1000.0;
   const double snapshotInterval = output ? output->number("snapshot_interval", endTime / 20.0,
                                                           Range::atLeast(endTime / io::kMostSnapshots), "s")
                                          : endTime / 20.0;

@@ -114,8 +114,9 @@ TEST_CASE("The subprocess evaluator reports failed and rejected runs", "[calib][
   CHECK_THAT(bad.message, Catch::Contains("gamma"));
   const RunResult unknown = evaluator.run({{"eos.nonsense", 1.0}}, {{"pressure", "vessel"}});
   CHECK(unknown.status == RunStatus::BadInput);
+  // An entry the model does not write is the calibration file's mistake, at every point alike.
   const RunResult missing = evaluator.run({}, {{"pressure", "nowhere"}});
-  CHECK(missing.status == RunStatus::Failed);
+  CHECK(missing.status == RunStatus::BadInput);
   CHECK_THAT(missing.message, Catch::Contains("nowhere") && Catch::Contains("vessel"));
   const RunResult index = evaluator.run({}, {{"pressure", "0"}, {"mass_flow", "nozzle"}, {"work", ""}});
   CHECK(index.status == RunStatus::Ok);

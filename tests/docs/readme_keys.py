@@ -62,7 +62,7 @@ def table_rows(readme):
 
 def same_interval(allowed, readme_range):
     """Whether the README's range states the reader's `allowed` (None: nothing to compare)."""
-    if allowed in ("text", "", "true | false") or re.search(r"[a-z_]+\s*[/*]", readme_range):
+    if allowed in ("text", "", "true | false") or re.search(r"[a-z_]+\s*[/*]|end_time", readme_range):
         return None  # a range written as an expression of other keys is not compared
     if allowed == "(-inf, inf)":
         return "any" in readme_range or "(-inf, inf)" in readme_range

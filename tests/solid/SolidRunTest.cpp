@@ -95,5 +95,45 @@ TEST_CASE("bad solid input names the key", "[solid][run][input]") {
   check(std::string(model).replace(model.find("interval: 2.0e-5"), 16, "interval: 2.0e-20"), "interval");
   check(std::string(model).replace(model.find("snapshot_interval: 1.0e-4"), 25, "snapshot_interval: 1.0e-30"),
         "snapshot_interval");
+  check(std::string(model).replace(model.find("interval: 2.0e-5"), 16, "interval: 1.0e-3"), "interval");
+  // An axisymmetric solid has no thickness (the key was ignored).
+  check(std::string(model).replace(model.find("solid:\n"), 7,
+                                   "solid:\n  analysis: axisymmetric\n  thickness: 2.0\n"),
+        "key 'solid.thickness': an axisymmetric solid");
   std::filesystem::remove_all(out);
+}
+
+TEST_CASE("a meshed block's openings lie inside it and apart, each with its own name",
+          "[solid][run][input]") {
+  // Refused before Gmsh sees them: overlapping loops made Gmsh throw past its API (an abort).
+  const auto block = [](const std::string &size, const std::string &openings) {
+    return "solid:\n  mesh:\n    block:\n      width: 2.0\n      height: 1.0\n      size: " + size + "\n" +
+           openings +
+           "  material: {density: 2400.0, youngs_modulus: 2.0e10, poisson_ratio: 0.1}\nsolver:\n  end_time: "
+           "1.0e-4\n";
+  };
+  const auto refused = [](const std::string &text, const std::string &words) {
+    INFO(text);
+    const auto root = io::InputNode::fromString(text, "block.yaml");
+    REQUIRE_THROWS_WITH(solid::buildSolidModel(root.child("solid")), Catch::Contains(words));
+  };
+  const std::string slot =
+      "      slots:\n        - {name: slot, center: [1.0, 0.5], width: 0.02, height: 0.6}\n";
+  refused(
+      block("0.2", slot + "      holes:\n        - {name: hole, center: [1.05, 0.5], radius: 0.05}\n"),
+      "block.yaml:10: key 'solid.mesh.block.holes[0].center': hole 'hole' (radius 0.05 m at (1.05, 0.5) m) "
+      "overlaps or touches slot 'slot'");
+  refused(block("0.2", "      holes:\n        - {name: a, center: [0.5, 0.5], radius: 0.1}\n"
+                       "        - {name: b, center: [0.69, 0.5], radius: 0.1}\n"),
+          "key 'solid.mesh.block.holes[1].center': hole 'b'");
+  refused(block("0.2", "      slots:\n        - {name: s, center: [1.0, 0.9], width: 0.02, height: 0.3}\n"),
+          "must lie inside the block, [0, 2] x [0, 1] m");
+  refused(block("0.2", "      holes:\n        - {name: top, center: [0.5, 0.5], radius: 0.1}\n"),
+          "key 'solid.mesh.block.holes[0].name': must be a name no other boundary has");
+  refused(block("1.5", ""), "key 'solid.mesh.block.size': value 1.5 is out of range; allowed (0, 1] [m]");
+  // Apart, they mesh.
+  const auto root = io::InputNode::fromString(
+      block("0.2", slot + "      holes:\n        - {name: hole, center: [1.5, 0.5], radius: 0.05}\n"),
+      "block.yaml");
+  CHECK(solid::buildSolidModel(root.child("solid"))->boundaryGroup("hole") >= 0);
 }

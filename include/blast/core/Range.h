@@ -16,6 +16,7 @@ struct Range {
   static Range nonNegative() { return {0.0, std::numeric_limits<double>::infinity(), false, true}; }
   static Range closed(double lo, double hi) { return {lo, hi, false, false}; }
   static Range open(double lo, double hi) { return {lo, hi, true, true}; }
+  static Range openClosed(double lo, double hi) { return {lo, hi, true, false}; } // (lo, hi]
   static Range atLeast(double lo) { return {lo, std::numeric_limits<double>::infinity(), false, true}; }
   static Range above(double lo) { return {lo, std::numeric_limits<double>::infinity(), true, true}; }
 

@@ -155,6 +155,9 @@ public:
   void applyDetonation(const DetonationEvent &event, std::span<double> y);
   // Volume of chamber i's explosive not yet detonated (m^3).
   [[nodiscard]] double chargeVolume(int i) const { return chambers_.at(i).chargeVolume; }
+  // Chamber i's enclosed volume at t = 0 (m^3; 0 for one that takes its volume from outside, not
+  // known before its solid is, and for a reservoir).
+  [[nodiscard]] double initialEnclosure(int i) const;
   // Opens the conduits waiting on `event`.
   void fireEvent(const std::string &event);
   [[nodiscard]] NetworkDynamicState dynamicState() const;
