@@ -240,17 +240,19 @@ RunResult SubprocessEvaluator::run(const Overrides &overrides, const std::vector
           // A target naming a series or an entry the model does not write is a mistake of the
           // calibration file, the same at every point: reported as bad input, so that it stops
           // the calibration at its first run instead of failing every evaluation.
+          std::size_t entry = 0;
           try {
             if (!reader.hasVariable(key.variable)) {
               throw Error("the model output has no variable '" + key.variable + "'");
             }
-            Series series;
-            series.values = reader.series(key.variable, entryIndex(reader, history, key));
-            series.units = reader.units(key.variable);
-            result.output.series[key] = std::move(series);
+            entry = entryIndex(reader, history, key);
           } catch (const std::exception &e) {
             throw MissingSeries(std::string("a target asks for what the model does not write: ") + e.what());
           }
+          Series series;
+          series.values = reader.series(key.variable, entry);
+          series.units = reader.units(key.variable);
+          result.output.series[key] = std::move(series);
         }
         for (const auto &[key, series] : result.output.series) {
           for (const double value : series.values) {

@@ -12,16 +12,18 @@
 namespace blast::coupling {
 namespace {
 
-// The nodes of a chamber's wall: those of its boundary's faces whose middle lies on its part.
+// The nodes of a chamber's wall: its boundary's nodes on its part (a face the part's plane cuts
+// is clipped there: its end beyond the plane is not the chamber's).
 std::vector<std::array<double, 2>> wallNodes(const solid::SolidModel &solid, const std::string &boundary,
                                              const BoundaryPart &part) {
   const auto x = solid.positions();
   std::vector<std::array<double, 2>> nodes;
   for (const auto &[a, b] : solid.boundaryFaces(boundary)) {
-    const auto ia = 2 * static_cast<std::size_t>(a), ib = 2 * static_cast<std::size_t>(b);
-    if (part.contains(0.5 * (x[ia] + x[ib]), 0.5 * (x[ia + 1] + x[ib + 1]))) {
-      nodes.push_back({x[ia], x[ia + 1]});
-      nodes.push_back({x[ib], x[ib + 1]});
+    for (const int n : {a, b}) {
+      const auto i = 2 * static_cast<std::size_t>(n);
+      if (part.contains(x[i], x[i + 1])) {
+        nodes.push_back({x[i], x[i + 1]});
+      }
     }
   }
   return nodes;

@@ -294,6 +294,7 @@ void InputNode::applyOverride(const std::string &assignment) {
         throw InputError(*file, next->line, walked, "override must name a plain value, not a block");
       }
       next->scalar = value;
+      next->quoted = false; // the override's text, read as the value it spells
     }
     current = next;
   }

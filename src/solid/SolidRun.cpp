@@ -146,21 +146,20 @@ Mesh readMesh(const io::InputNode &solid, std::vector<std::string> &closedBounda
     g.width = b.number("width", Range::positive(), "m");
     g.height = b.number("height", Range::positive(), "m");
     // An element larger than the block is no mesh of it (a few triangles, and an energy balance
-    // off by more than the energy).
-    const double largest = std::min(g.width, g.height);
+    // off by more than the energy); one longer than a thin strip is wide still meshes it.
+    const double largest = std::max(g.width, g.height);
     g.size = b.number("size", Range::openClosed(0.0, largest), "m");
     g.refinementDistance = b.number("refinement_distance", 0.0, Range::nonNegative(), "m");
-    // Each opening's name is a boundary of its own: one already taken (a block edge, another
-    // opening) would merge the two, and a condition or a chamber on it would take both.
-    std::vector<std::string> taken{"bottom", "right", "top", "left"};
-    const auto uniqueName = [&taken](const io::InputNode &opening) {
+    // Openings that share a name form one boundary (several holes under one pressure); one named
+    // like a block edge would merge with that edge, and a condition on it would take both.
+    const std::vector<std::string> edges{"bottom", "right", "top", "left"};
+    const auto uniqueName = [&edges](const io::InputNode &opening) {
       std::string name = opening.text("name");
-      if (name.empty() || std::find(taken.begin(), taken.end(), name) != taken.end()) {
-        opening.fail("name", "must be a name no other boundary has (the block's edges are bottom, right, top "
-                             "and left; each slot and hole needs its own), not '" +
+      if (name.empty() || std::find(edges.begin(), edges.end(), name) != edges.end()) {
+        opening.fail("name", "must not be empty nor a name of the block's edges (bottom, right, top, left), "
+                             "which would merge the opening with that edge: not '" +
                                  name + "'");
       }
-      taken.push_back(name);
       return name;
     };
     // The openings must lie inside the block and apart from each other (Gmsh cannot mesh

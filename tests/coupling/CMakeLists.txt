@@ -38,5 +38,5 @@ blast_add_command_test(coupling "coupled model: a detonation front must cross it
                        "key 'coupling.chambers\\[0\\].front.from': the front's path from 5 to 6 m along y must cross the wall"
                        run ${example3} --check --set coupling.chambers.0.front.from=5 --set coupling.chambers.0.front.to=6)
 blast_add_command_test(coupling "coupled model: a hole may not take a block edge's name" 2
-                       "key 'solid.mesh.block.holes\\[0\\].name': must be a name no other boundary has"
+                       "key 'solid.mesh.block.holes\\[0\\].name': must not be empty nor a name of the block's edges"
                        run ${PROJECT_SOURCE_DIR}/models/borehole-twin.yaml --check --set solid.mesh.block.holes.0.name=left)

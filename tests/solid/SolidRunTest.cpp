@@ -129,11 +129,12 @@ TEST_CASE("a meshed block's openings lie inside it and apart, each with its own 
   refused(block("0.2", "      slots:\n        - {name: s, center: [1.0, 0.9], width: 0.02, height: 0.3}\n"),
           "must lie inside the block, [0, 2] x [0, 1] m");
   refused(block("0.2", "      holes:\n        - {name: top, center: [0.5, 0.5], radius: 0.1}\n"),
-          "key 'solid.mesh.block.holes[0].name': must be a name no other boundary has");
-  refused(block("1.5", ""), "key 'solid.mesh.block.size': value 1.5 is out of range; allowed (0, 1] [m]");
-  // Apart, they mesh.
+          "key 'solid.mesh.block.holes[0].name': must not be empty nor a name of the block's edges");
+  refused(block("2.5", ""), "key 'solid.mesh.block.size': value 2.5 is out of range; allowed (0, 2] [m]");
+  // Apart, they mesh; two holes of one name are one boundary (one pressure on both).
   const auto root = io::InputNode::fromString(
-      block("0.2", slot + "      holes:\n        - {name: hole, center: [1.5, 0.5], radius: 0.05}\n"),
+      block("0.2", slot + "      holes:\n        - {name: hole, center: [1.5, 0.5], radius: 0.05}\n"
+                          "        - {name: hole, center: [0.5, 0.5], radius: 0.05}\n"),
       "block.yaml");
   CHECK(solid::buildSolidModel(root.child("solid"))->boundaryGroup("hole") >= 0);
 }
