@@ -189,6 +189,22 @@ CalibrationResult Calibration::run() {
   }
   result.initial = objective_.evaluate(x0, runner);
   if (!result.initial.ok && result.initial.badInput) {
+    // A path this file overrides that the model refuses is reported where this file names it:
+    // a key the model does not have at the path (a typo), a value it refuses at the initial value.
+    const std::string &message = result.initial.message;
+    for (const auto &source : spec_.pathSources) {
+      if (message.find("key '" + source.path + "'") != std::string::npos) {
+        const bool unknown = message.find("no such key") != std::string::npos;
+        std::string key = source.key;
+        if (!unknown && key.size() > 5 && key.compare(key.size() - 5, 5, ".path") == 0) {
+          key.replace(key.size() - 5, 5, ".initial");
+        }
+        throw InputError(spec_.file, source.line, key,
+                         "the model rejects its input at the initial parameters (" +
+                             std::string(unknown ? "no such key" : "the value of") + " '" + source.path +
+                             "'): " + message);
+      }
+    }
     throw InputError(spec_.file, 0, "model",
                      "the model rejects its input at the initial parameters: " + result.initial.message);
   }

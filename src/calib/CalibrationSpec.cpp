@@ -208,6 +208,8 @@ CalibrationSpec CalibrationSpec::load(const std::string &path) {
   }
   for (const auto &node : parameterNodes) {
     Parameter p = readParameter(node, model, spec.modelPath);
+    spec.pathSources.push_back(
+        {p.path, "parameters[" + std::to_string(spec.parameters.size()) + "].path", node.line()});
     for (const auto &other : spec.parameters) {
       if (other.path == p.path) {
         node.fail("path", "parameter '" + p.path + "' is listed twice");
@@ -227,6 +229,7 @@ CalibrationSpec CalibrationSpec::load(const std::string &path) {
         set->fail(key, "this path is a fitted parameter; it cannot also be set");
       }
       spec.fixed.emplace_back(key, set->number(key, Range::any(), "unit of " + key));
+      spec.pathSources.push_back({key, "set." + key, set->line()});
     }
   }
 

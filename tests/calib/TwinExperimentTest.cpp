@@ -190,6 +190,8 @@ TEST_CASE("blastfdem calibrate ends with exit status 2 and a clear message on ba
         calibrate("{path: eos.gama, lower: 1.1, upper: 1.6, initial: 1.4}", "pressure");
     CHECK(status == 2);
     CHECK_THAT(message, Catch::Contains("--set eos.gama=") && Catch::Contains("allowed here: gamma"));
+    // Reported at the parameter that names it, not at `model`.
+    CHECK_THAT(message, Catch::Contains("bad.yaml:3: key 'parameters[0].path': the model rejects its input"));
   }
   SECTION("a key left at its default is fitted from its initial value") {
     // vessel-blowdown.yaml leaves the nozzle's friction out (0): the search starts from 0.01.
@@ -203,5 +205,6 @@ TEST_CASE("blastfdem calibrate ends with exit status 2 and a clear message on ba
         calibrate("{path: eos.gamma, lower: 0.5, upper: 1.6, initial: 1.0}", "pressure");
     CHECK(status == 2);
     CHECK_THAT(message, Catch::Contains("rejects its input") && Catch::Contains("gamma"));
+    CHECK_THAT(message, Catch::Contains("key 'parameters[0].initial'"));
   }
 }

@@ -25,6 +25,14 @@ struct CalibrationSpec {
   double failurePenalty = 1e6; // objective of a failed evaluation
   double maxRunSeconds = 0.0;  // wall clock of one model run, past which it is killed and fails; 0: none
   double sensitivityStep = 1e-3;
+  // Where the file names each model path it overrides (a parameter's `path`, a `set:` key): a
+  // model that rejects such a path at the first run is reported there, not at `model`.
+  struct PathSource {
+    std::string path; // in the model
+    std::string key;  // in this file, e.g. "parameters[1].path"
+    int line = 0;
+  };
+  std::vector<PathSource> pathSources;
 
   // Throws blast::InputError for any bad key, an unknown parameter path in the model, bounds
   // that exclude the initial value, a CSV without the named column, ...
