@@ -135,9 +135,6 @@ CoupledModel loadCoupledModel(const io::InputNode &root) {
   model.title = gas.title;
   model.endTime = gas.endTime;
   model.outputInterval = gas.outputInterval;
-  if (gas.network->bodyCount() > 0) {
-    root.fail("bodies", "a coupled model moves its walls with the solid: gas `bodies` are not allowed");
-  }
   const auto solidNode = root.child("solid");
   auto solid = solid::buildSolidModel(solidNode);
   const auto solver = root.child("solver");

@@ -41,6 +41,7 @@ ContactModel::NodeShare ContactModel::nodeShare(std::size_t slot, std::span<cons
                           : static_cast<std::size_t>(n);
     return std::max(positions[2 * k], 0.0);
   };
+  const double own = parameters_.axisymmetric ? radius(node) : 0.0; // m
   NodeShare share;
   for (int k = nodeFaceStart_[slot]; k < nodeFaceStart_[slot + 1]; ++k) {
     const int f = nodeFaces_[static_cast<std::size_t>(k)];
@@ -48,7 +49,6 @@ ContactModel::NodeShare ContactModel::nodeShare(std::size_t slot, std::span<cons
     const double length = faceGeometry[static_cast<std::size_t>(f)].length;
     if (parameters_.axisymmetric) {
       // Ring area of the half face next to the node: 2 pi (L/2) (mean radius of that half).
-      const double own = radius(node);
       const double other = radius(face[0] == node ? face[1] : face[0]);
       share.tributary += std::numbers::pi * length * (3.0 * own + other) / 4.0;
     } else {

@@ -86,8 +86,8 @@ public:
   // Largest spring stiffness a node can see (for the stable step: omega^2 = k / m_node), N/m: a
   // Gershgorin bound 4 k_n over the surface nodes (2 for the node and the face's nodes moving
   // against each other, 2 for both passes of a conforming pair), with k_n from the node's own faces.
-  // Evaluated at the last addForces() positions (0 before the first on the current surface); the
-  // overload evaluates it at `positions` without changing any state.
+  // Evaluated at the last addForces() positions (0 before the first on the current surface or after a
+  // restore); the overload evaluates it at `positions` without changing any state.
   [[nodiscard]] double maxNodalStiffness() const;
   [[nodiscard]] double maxNodalStiffness(std::span<const double> positions) const;
   // Adds each surface node's bound 4 k_n above (N/m; axisymmetric: with the ring weight) to
